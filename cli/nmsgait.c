@@ -1,0 +1,161 @@
+/* nmsgait: command-line front end.  It parses options and reports; the library does the
+ * work.  Exit codes: 0 the run happened (a fall is a result), 2 bad input, 1 internal error. */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "nmsgait.h"
+
+#define DEFAULT_MODEL "models/hase2002.xml"
+#define DEFAULT_PARAMS "params/default.par"
+
+static void usage(FILE *f) {
+  fputs("usage: nmsgait simulate [--model FILE] [--params FILE] [--duration S] [--push SPEC]...\n"
+        "                        [--integrator heun|rk4] [--dt S] [--friction MU]\n"
+        "                        [--output-rate HZ] --out DIR\n"
+        "       nmsgait --help\n"
+        "\n"
+        "  --push SPEC   comma-separated key=value: t (start, s), dur (s), fx, fy, fz (N, global\n"
+        "                frame), body (segment, default pelvis); e.g. \"t=10,dur=0.2,fy=80\"\n"
+        "  --friction MU Coulomb limit on the ground springs (default off, as in the paper)\n",
+        f);
+}
+
+static int fail_input(const char *msg) {
+  fprintf(stderr, "nmsgait: %s\n", msg);
+  return NMS_ERR_INPUT;
+}
+
+static int parse_double(const char *opt, const char *s, double *out) {
+  char *end;
+  errno = 0;
+  double v = strtod(s, &end);
+  if (end == s || *end || errno == ERANGE || !isfinite(v)) {
+    fprintf(stderr, "nmsgait: option %s: '%s' is not a number\n", opt, s);
+    return -1;
+  }
+  *out = v;
+  return 0;
+}
+
+/* A default path is looked up in the working directory, then beside the executable. */
+static const char *find_default(const char *rel, const char *argv0, char *buf, size_t cap) {
+  if (access(rel, R_OK) == 0) return rel;
+  char exe[1024];
+  ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+  if (n > 0) {
+    exe[n] = '\0';
+    char *slash = strrchr(exe, '/');
+    if (slash) {
+      *slash = '\0';
+      snprintf(buf, cap, "%s/../%s", exe, rel);
+      if (access(buf, R_OK) == 0) return buf;
+    }
+  }
+  (void)argv0;
+  return rel;
+}
+
+static int cmd_simulate(int argc, char **argv) {
+  const char *model_path = NULL, *params_path = NULL, *out_dir = NULL;
+  const char *push_spec[NMS_MAX_PUSH];
+  int npush = 0;
+  nms_options opt;
+  nms_options_default(&opt);
+  double rate_hz = 1.0 / opt.output_dt_s;
+  for (int i = 2; i < argc; i++) {
+    const char *a = argv[i];
+    if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+      usage(stdout);
+      return 0;
+    }
+    int known = !strcmp(a, "--model") || !strcmp(a, "--params") || !strcmp(a, "--duration") ||
+                !strcmp(a, "--push") || !strcmp(a, "--out") || !strcmp(a, "--integrator") ||
+                !strcmp(a, "--dt") || !strcmp(a, "--friction") || !strcmp(a, "--output-rate");
+    if (!known) {
+      fprintf(stderr, "nmsgait simulate: unknown option '%s' (see nmsgait --help)\n", a);
+      return NMS_ERR_INPUT;
+    }
+    if (i + 1 >= argc) {
+      fprintf(stderr, "nmsgait simulate: option %s needs a value\n", a);
+      return NMS_ERR_INPUT;
+    }
+    const char *v = argv[++i];
+    if (!strcmp(a, "--model")) model_path = v;
+    else if (!strcmp(a, "--params")) params_path = v;
+    else if (!strcmp(a, "--out")) out_dir = v;
+    else if (!strcmp(a, "--push")) {
+      if (npush == NMS_MAX_PUSH) return fail_input("option --push: at most 16 pushes");
+      push_spec[npush++] = v;
+    } else if (!strcmp(a, "--integrator")) {
+      if (!strcmp(v, "heun")) opt.integrator = NMS_HEUN;
+      else if (!strcmp(v, "rk4")) opt.integrator = NMS_RK4;
+      else {
+        fprintf(stderr, "nmsgait simulate: option --integrator: '%s' is not heun or rk4\n", v);
+        return NMS_ERR_INPUT;
+      }
+    } else {
+      double x;
+      if (parse_double(a, v, &x)) return NMS_ERR_INPUT;
+      if (!strcmp(a, "--duration")) opt.duration_s = x;
+      else if (!strcmp(a, "--dt")) opt.dt_s = x;
+      else if (!strcmp(a, "--friction")) opt.friction_mu = x;
+      else if (!strcmp(a, "--output-rate")) {
+        if (!(x > 0)) return fail_input("option --output-rate: must be > 0");
+        rate_hz = x;
+      }
+    }
+  }
+  if (!out_dir) return fail_input("simulate: --out DIR is required");
+  opt.output_dt_s = 1.0 / rate_hz;
+  char buf[2][1100];
+  if (!model_path) model_path = find_default(DEFAULT_MODEL, argv[0], buf[0], sizeof buf[0]);
+  if (params_path && access(params_path, R_OK) != 0) {
+    fprintf(stderr, "nmsgait: %s: cannot open the parameter file\n", params_path);
+    return NMS_ERR_INPUT;
+  }
+  (void)find_default(DEFAULT_PARAMS, argv[0], buf[1], sizeof buf[1]);
+
+  nms_error err = {0};
+  nms_model *m = nms_model_load(model_path, &err);
+  if (!m) {
+    fprintf(stderr, "nmsgait: %s\n", err.msg);
+    return err.code;
+  }
+  opt.npush = npush;
+  for (int i = 0; i < npush; i++) {
+    char where[64];
+    snprintf(where, sizeof where, "option --push #%d", i + 1);
+    if (nms_push_parse(m, push_spec[i], where, &opt.push[i], &err)) {
+      fprintf(stderr, "nmsgait: %s\n", err.msg);
+      nms_model_free(m);
+      return err.code;
+    }
+  }
+  nms_result res;
+  int rc = nms_simulate(m, &opt, out_dir, &res, &err);
+  nms_model_free(m);
+  if (rc) {
+    fprintf(stderr, "nmsgait: %s\n", err.msg);
+    return err.code ? err.code : NMS_ERR_INTERNAL;
+  }
+  printf("simulated %.3f s in %.2f s wall (%.1fx real time), %d steps, %.2f m\n", res.sim_time_s,
+         res.wall_time_s, res.realtime_factor, res.steps, res.distance_m);
+  if (res.fell) printf("fell at %.3f s: %s\n", res.fall_time_s, res.fall_cause);
+  else printf("did not fall\n");
+  printf("outputs in %s/ (summary.json, *.sto)\n", out_dir);
+  return 0;
+}
+
+int main(int argc, char **argv) {
+  if (argc < 2 || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help")) {
+    usage(argc < 2 ? stderr : stdout);
+    return argc < 2 ? NMS_ERR_INPUT : 0;
+  }
+  if (!strcmp(argv[1], "simulate")) return cmd_simulate(argc, argv);
+  fprintf(stderr, "nmsgait: unknown command '%s' (see nmsgait --help)\n", argv[1]);
+  return NMS_ERR_INPUT;
+}

@@ -1,0 +1,40 @@
+/* derivative: one evaluation of the whole model. */
+#include "derivative.h"
+
+#include <string.h>
+
+#include "body.h"
+#include "contact.h"
+#include "muscle.h"
+#include "passive.h"
+
+int nms_state_size(const nms_model *m) {
+  (void)m;
+  return 2 * NMS_NQ;
+}
+
+void nms_derivative(void *system, double t, const double *x, double *dx) {
+  nms_system *s = system;
+  const nms_model *m = s->m;
+  nms_data *d = s->d;
+  const double *q = x, *qd = x + NMS_NQ;
+  d->n_eval++;
+
+  body_set_state(m, d, q, qd);
+  muscle_geometry(m, d, qd);
+  /* controller: no neural system yet, so the muscles are silent */
+  memset(d->stim, 0, sizeof d->stim);
+  muscle_forces(m, d);
+  passive_moments(m, q, qd, d->moment_passive);
+
+  double *n = d->gen_force;
+  for (int i = 0; i < NMS_NQ; i++) n[i] = d->moment_muscle[i] + d->moment_passive[i]; /* A3 */
+  contact_forces(m, d, s->opt->friction_mu, n);
+  for (int p = 0; p < s->opt->npush; p++) {
+    const nms_push *pu = &s->opt->push[p];
+    if (t >= pu->t_s && t < pu->t_s + pu->dur_s)
+      body_point_force(m, d, pu->body, pu->f_N, body_xipos(d, pu->body), n);
+  }
+  memcpy(dx, qd, sizeof(double) * NMS_NQ);
+  body_accelerations(m, d, n, dx + NMS_NQ);
+}

@@ -1,0 +1,99 @@
+/* nmsgait: public interface of the library.
+ *
+ * The split follows MuJoCo's: an immutable nms_model (body, muscles, contact, constants),
+ * shared read-only by any number of threads, and one nms_data per simulation holding every
+ * mutable quantity.  Nothing here uses globals.
+ */
+#ifndef NMSGAIT_H
+#define NMSGAIT_H
+
+#include <stddef.h>
+
+#define NMS_NQ 25            /* q1..q22, qx, qy, qz (A.1) */
+#define NMS_NANAT 19         /* anatomical DOF, q4..q22 */
+#define NMS_MAX_MUSCLE 64
+#define NMS_MAX_POINT 10     /* path points per muscle */
+#define NMS_MAX_CROSS 8      /* DOF crossed per muscle */
+#define NMS_NGROUP 5         /* right leg, left leg, trunk, right arm, left arm */
+#define NMS_MAX_GROUP_DOF 8
+#define NMS_MAX_GROUP_MUSCLE 32
+#define NMS_NCONTACT 8       /* 4 points per foot (A.4) */
+#define NMS_MAX_FALLCHECK 16
+#define NMS_MAX_PUSH 16
+#define NMS_MAX_NEURAL 64    /* neural states integrated with the body (issue: CPG) */
+
+/* Exit codes of the command-line tool, and error codes of the library. */
+enum { NMS_OK = 0, NMS_ERR_INTERNAL = 1, NMS_ERR_INPUT = 2 };
+
+typedef struct {
+  int code;        /* NMS_ERR_INPUT or NMS_ERR_INTERNAL */
+  char msg[1024];  /* names the file, line and field where there is one */
+} nms_error;
+
+void nms_error_set(nms_error *err, int code, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+typedef struct nms_model nms_model;
+typedef struct nms_data nms_data;
+
+typedef enum { NMS_HEUN = 0, NMS_RK4 = 1 } nms_integrator;
+
+/* External force on a segment over a time window (paper 3.2). */
+typedef struct {
+  double t_s, dur_s;
+  double f_N[3];   /* global frame */
+  int body;        /* MuJoCo body id */
+} nms_push;
+
+/* Options of one simulation: everything a run needs besides the model. */
+typedef struct {
+  double duration_s;
+  double dt_s;                /* 0.4 ms (paper 2.8) */
+  nms_integrator integrator;
+  double friction_mu;         /* Coulomb limit on the ground springs; 0 = off (paper) */
+  int npush;
+  nms_push push[NMS_MAX_PUSH];
+  double output_dt_s;         /* sampling of the .sto outputs */
+} nms_options;
+
+void nms_options_default(nms_options *opt);
+
+/* Model ---------------------------------------------------------------------------------- */
+nms_model *nms_model_load(const char *mjcf_path, nms_error *err);
+void nms_model_free(nms_model *m);
+int nms_model_body_id(const nms_model *m, const char *name); /* -1 if unknown */
+int nms_model_nmuscle(const nms_model *m);
+double nms_model_mass(const nms_model *m);
+
+/* Push specs ("t=10,dur=0.2,fy=80,body=pelvis"). 'where' names the source for messages. */
+int nms_push_parse(const nms_model *m, const char *spec, const char *where, nms_push *out,
+                   nms_error *err);
+
+/* Simulation ----------------------------------------------------------------------------- */
+typedef struct {
+  int fell;                 /* 1 fell, 0 not */
+  int diverged;             /* a state stopped being finite or ran away */
+  double fall_time_s;       /* valid when fell or diverged */
+  char fall_cause[160];
+  double sim_time_s;
+  int steps;                /* heel strikes of both feet */
+  double distance_m;        /* forward travel of the pelvis */
+  double speed_mps;
+  double stride_length_m;   /* NaN when not known */
+  double step_width_m;      /* NaN when not known */
+  double cycle_time_s;      /* NaN when not known */
+  double specific_power;    /* eq. 2, NaN when not known */
+  double tension_rate;      /* eq. 3 */
+  double criterion;         /* eq. 1 */
+  double cost_of_transport; /* J/(kg m) */
+  double wall_time_s;
+  double realtime_factor;
+  long n_eval;              /* derivative evaluations */
+} nms_result;
+
+/* Runs one simulation from the standing posture.  out_dir may be NULL (no files), else the
+ * .sto files and summary.json are written there, each through a temporary file and a rename. */
+int nms_simulate(const nms_model *m, const nms_options *opt, const char *out_dir,
+                 nms_result *res, nms_error *err);
+
+#endif

@@ -1,0 +1,395 @@
+/* simulate: one run from the standing posture, with its outputs (paper 2.5, 2.7, 2.8). */
+#include <cjson/cJSON.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "body.h"
+#include "contact.h"
+#include "derivative.h"
+#include "energy.h"
+#include "integrate.h"
+#include "io/sto.h"
+
+#define HEEL_STRIKE_N 20.0   /* a foot is on the ground while its vertical force exceeds this */
+#define RUNAWAY_SPEED 1e3    /* rad/s or m/s: beyond this a state has run away */
+
+void nms_options_default(nms_options *opt) {
+  memset(opt, 0, sizeof *opt);
+  opt->duration_s = 10.0;
+  opt->dt_s = 0.4e-3;
+  opt->integrator = NMS_HEUN;
+  opt->friction_mu = 0.0;
+  opt->output_dt_s = 0.01;
+}
+
+static double now_s(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* ---------------------------------------------------------------------------- outputs */
+enum { OUT_COORD, OUT_SPEED, OUT_GRF, OUT_MOMENT, OUT_MUSCLE, OUT_N };
+
+typedef struct {
+  sto_writer w[OUT_N];
+  int open;
+} outputs;
+
+#define MAX_COLS (3 * NMS_MAX_MUSCLE + 4)
+
+static int outputs_open(const nms_model *m, const char *dir, outputs *o, nms_error *err) {
+  memset(o, 0, sizeof *o);
+  char names[MAX_COLS][80];
+  const char *cols[MAX_COLS], *units[MAX_COLS];
+  int n;
+  for (int i = 0; i < MAX_COLS; i++) cols[i] = names[i];
+  /* coordinates and speeds, paper order */
+  for (int pass = 0; pass < 2; pass++) {
+    for (int i = 0; i < NMS_NQ; i++) {
+      snprintf(names[i], 80, "%s", m->coord[i].label);
+      units[i] = m->coord[i].is_angle ? (pass ? "deg/s" : "deg") : (pass ? "m/s" : "m");
+    }
+    if (sto_open(&o->w[pass ? OUT_SPEED : OUT_COORD], dir, pass ? "speeds" : "coordinates", NMS_NQ,
+                 cols, units, 1, err))
+      goto fail;
+  }
+  /* ground reaction force per foot, with the centre of pressure */
+  n = 0;
+  for (int f = 0; f < 2; f++) {
+    const char side = f ? 'l' : 'r';
+    const char *q[] = {"vx", "vy", "vz", "px", "py"};
+    for (int k = 0; k < 5; k++) {
+      snprintf(names[n], 80, "ground_force_%c_%s", side, q[k]);
+      units[n++] = k < 3 ? "N" : "m";
+    }
+  }
+  if (sto_open(&o->w[OUT_GRF], dir, "grf", n, cols, units, 0, err)) goto fail;
+  /* joint moments on the anatomical DOF: muscle and passive */
+  n = 0;
+  for (int i = 3; i < 22; i++) {
+    snprintf(names[n], 80, "%s_muscle_moment", m->coord[i].label);
+    units[n++] = "Nm";
+    snprintf(names[n], 80, "%s_passive_moment", m->coord[i].label);
+    units[n++] = "Nm";
+  }
+  if (sto_open(&o->w[OUT_MOMENT], dir, "moments", n, cols, units, 0, err)) goto fail;
+  /* muscles: force, stimulus, length */
+  n = 0;
+  for (int i = 0; i < m->nmuscle; i++) {
+    snprintf(names[n], 80, "%s_force", m->muscle[i].name);
+    units[n++] = "N";
+    snprintf(names[n], 80, "%s_stim", m->muscle[i].name);
+    units[n++] = "-";
+    snprintf(names[n], 80, "%s_length", m->muscle[i].name);
+    units[n++] = "m";
+  }
+  if (sto_open(&o->w[OUT_MUSCLE], dir, "muscles", n, cols, units, 0, err)) goto fail;
+  o->open = 1;
+  return 0;
+fail:
+  for (int i = 0; i < OUT_N; i++) sto_abort(&o->w[i]);
+  return -1;
+}
+
+static void outputs_row(const nms_model *m, const nms_data *d, outputs *o, double t,
+                        const double *x) {
+  double v[MAX_COLS];
+  const double rad2deg = 180.0 / M_PI;
+  for (int pass = 0; pass < 2; pass++) {
+    for (int i = 0; i < NMS_NQ; i++) {
+      const nms_coord *c = &m->coord[i];
+      double val = x[pass * NMS_NQ + c->qpos];
+      if (c->is_angle) val *= rad2deg;
+      else if (!pass) val += m->mj->body_pos[3 * m->pelvis_body + (c->paper_index - 23)];
+      v[i] = val;
+    }
+    sto_row(&o->w[pass ? OUT_SPEED : OUT_COORD], t, v);
+  }
+  int n = 0;
+  for (int f = 0; f < 2; f++) {
+    for (int k = 0; k < 3; k++) v[n++] = d->grf[f][k];
+    v[n++] = d->cop[f][0];
+    v[n++] = d->cop[f][1];
+  }
+  sto_row(&o->w[OUT_GRF], t, v);
+  n = 0;
+  for (int i = 3; i < 22; i++) {
+    v[n++] = d->moment_muscle[m->coord[i].qpos];
+    v[n++] = d->moment_passive[m->coord[i].qpos];
+  }
+  sto_row(&o->w[OUT_MOMENT], t, v);
+  n = 0;
+  for (int i = 0; i < m->nmuscle; i++) {
+    v[n++] = d->force_N[i];
+    v[n++] = d->stim[i];
+    v[n++] = d->length_m[i];
+  }
+  sto_row(&o->w[OUT_MUSCLE], t, v);
+}
+
+static int outputs_close(outputs *o, nms_error *err) {
+  int rc = 0;
+  for (int i = 0; i < OUT_N; i++)
+    if (sto_close(&o->w[i], err)) rc = -1;
+  return rc;
+}
+
+static void outputs_abort(outputs *o) {
+  for (int i = 0; i < OUT_N; i++) sto_abort(&o->w[i]);
+}
+
+/* ------------------------------------------------------------------------ gait events */
+typedef struct {
+  int on[2];
+  int nstrike;
+  double last_t[2], last_x[2];
+  int have_last[2];
+  double cycle_sum, stride_sum;
+  int ncycle;
+  double width_sum;
+  int nwidth;
+} gait_events;
+
+static void gait_update(const nms_model *m, const nms_data *d, gait_events *g, double t, int first) {
+  for (int f = 0; f < 2; f++) {
+    int on = d->grf[f][2] > HEEL_STRIKE_N;
+    if (!first && on && !g->on[f]) {
+      const double *p = body_xpos(d, m->foot_body[f]);
+      const double *p_other = body_xpos(d, m->foot_body[1 - f]);
+      g->nstrike++;
+      g->width_sum += fabs(p[1] - p_other[1]);
+      g->nwidth++;
+      if (g->have_last[f] && f == 0) {
+        g->cycle_sum += t - g->last_t[f];
+        g->stride_sum += p[0] - g->last_x[f];
+        g->ncycle++;
+      }
+      g->have_last[f] = 1;
+      g->last_t[f] = t;
+      g->last_x[f] = p[0];
+    }
+    g->on[f] = on;
+  }
+}
+
+/* ------------------------------------------------------------------------ summary */
+static void json_num(cJSON *o, const char *key, double v) {
+  if (isfinite(v)) cJSON_AddNumberToObject(o, key, v);
+  else cJSON_AddNullToObject(o, key);
+}
+
+static int write_summary(const nms_model *m, const nms_options *opt, const nms_result *r,
+                         const char *dir, nms_error *err) {
+  cJSON *o = cJSON_CreateObject();
+  cJSON_AddBoolToObject(o, "fell", r->fell);
+  json_num(o, "fall_time_s", r->fell ? r->fall_time_s : NAN);
+  if (r->fell) cJSON_AddStringToObject(o, "fall_cause", r->fall_cause);
+  else cJSON_AddNullToObject(o, "fall_cause");
+  cJSON_AddBoolToObject(o, "diverged", r->diverged);
+  json_num(o, "sim_time_s", r->sim_time_s);
+  cJSON_AddNumberToObject(o, "steps", r->steps);
+  json_num(o, "distance_m", r->distance_m);
+  json_num(o, "speed_mps", r->speed_mps);
+  json_num(o, "stride_length_m", r->stride_length_m);
+  json_num(o, "step_width_m", r->step_width_m);
+  json_num(o, "cycle_time_s", r->cycle_time_s);
+  json_num(o, "specific_power", r->specific_power);
+  json_num(o, "tension_rate", r->tension_rate);
+  json_num(o, "criterion", r->criterion);
+  json_num(o, "cost_of_transport_J_per_kg_m", r->cost_of_transport);
+  json_num(o, "wall_time_s", r->wall_time_s);
+  json_num(o, "realtime_factor", r->realtime_factor);
+  cJSON_AddNumberToObject(o, "derivative_evaluations", (double)r->n_eval);
+  cJSON_AddStringToObject(o, "model", m->path);
+  cJSON_AddStringToObject(o, "controller", "none (muscles silent)");
+  cJSON_AddStringToObject(o, "integrator", opt->integrator == NMS_RK4 ? "rk4" : "heun");
+  cJSON_AddNumberToObject(o, "dt_s", opt->dt_s);
+  if (opt->friction_mu > 0) cJSON_AddNumberToObject(o, "friction_mu", opt->friction_mu);
+  else cJSON_AddStringToObject(o, "friction_mu", "off (paper model: no friction limit)");
+  cJSON *pushes = cJSON_AddArrayToObject(o, "pushes");
+  for (int i = 0; i < opt->npush; i++) {
+    cJSON *p = cJSON_CreateObject();
+    cJSON_AddNumberToObject(p, "t_s", opt->push[i].t_s);
+    cJSON_AddNumberToObject(p, "dur_s", opt->push[i].dur_s);
+    cJSON_AddItemToObject(p, "f_N", cJSON_CreateDoubleArray(opt->push[i].f_N, 3));
+    cJSON_AddStringToObject(p, "body", mj_id2name(m->mj, mjOBJ_BODY, opt->push[i].body));
+    cJSON_AddItemToArray(pushes, p);
+  }
+  char *text = cJSON_Print(o);
+  cJSON_Delete(o);
+  char path[1100], tmp[1100];
+  snprintf(path, sizeof path, "%s/summary.json", dir);
+  snprintf(tmp, sizeof tmp, "%s/.summary.json.tmp", dir);
+  FILE *f = fopen(tmp, "w");
+  int ok = f && text && fputs(text, f) >= 0 && fputc('\n', f) != EOF;
+  if (f) ok &= fclose(f) == 0;
+  free(text);
+  if (!ok || rename(tmp, path) != 0) {
+    unlink(tmp);
+    nms_error_set(err, NMS_ERR_INTERNAL, "%s: writing failed", path);
+    return -1;
+  }
+  return 0;
+}
+
+/* ------------------------------------------------------------------------ the run */
+static int check_state(const nms_model *m, const double *x, const double *dx, int n, char *cause,
+                       size_t cap) {
+  for (int i = 0; i < n; i++) {
+    int bad = !isfinite(x[i]) || !isfinite(dx[i]);
+    if (!bad && i >= NMS_NQ && i < 2 * NMS_NQ) bad = fabs(x[i]) > RUNAWAY_SPEED;
+    if (bad) {
+      const char *what = i < NMS_NQ ? "position" : i < 2 * NMS_NQ ? "velocity" : "neural state";
+      const char *name = i < 2 * NMS_NQ ? m->coord[m->coord_of_qpos[i % NMS_NQ]].name : "";
+      snprintf(cause, cap, "diverged: %s of %s (state %d) is %g", what, name, i, x[i]);
+      return -1;
+    }
+  }
+  return 0;
+}
+
+static int check_fall(const nms_model *m, const nms_data *d, char *cause, size_t cap) {
+  double hp = body_xpos(d, m->pelvis_body)[2];
+  if (hp < m->fall_pelvis_height_m) {
+    snprintf(cause, cap, "pelvis below %.3f m (half its standing height)", m->fall_pelvis_height_m);
+    return 1;
+  }
+  for (int k = 0; k < m->nfallcheck; k++) {
+    int s = m->fallcheck_site[k];
+    if (body_site_pos(d, s)[2] < 0.0) {
+      snprintf(cause, cap, "%s touched the ground (site %s)",
+               mj_id2name(m->mj, mjOBJ_BODY, m->mj->site_bodyid[s]), mj_id2name(m->mj, mjOBJ_SITE, s));
+      return 1;
+    }
+  }
+  return 0;
+}
+
+static int validate_options(const nms_model *m, const nms_options *opt, nms_error *err) {
+  if (!(opt->duration_s > 0 && opt->duration_s <= 1e6)) {
+    nms_error_set(err, NMS_ERR_INPUT, "option --duration: %g s is not in (0, 1e6]", opt->duration_s);
+    return -1;
+  }
+  if (!(opt->dt_s > 0 && opt->dt_s <= 0.01)) {
+    nms_error_set(err, NMS_ERR_INPUT, "option --dt: %g s is not in (0, 0.01]", opt->dt_s);
+    return -1;
+  }
+  if (!(opt->output_dt_s >= opt->dt_s)) {
+    nms_error_set(err, NMS_ERR_INPUT, "option --output-rate: output interval %g s is below the step %g s",
+                  opt->output_dt_s, opt->dt_s);
+    return -1;
+  }
+  if (!(opt->friction_mu >= 0 && isfinite(opt->friction_mu))) {
+    nms_error_set(err, NMS_ERR_INPUT, "option --friction: %g is not >= 0", opt->friction_mu);
+    return -1;
+  }
+  for (int i = 0; i < opt->npush; i++)
+    if (opt->push[i].body <= 0 || opt->push[i].body >= m->mj->nbody) {
+      nms_error_set(err, NMS_ERR_INPUT, "push %d: field 'body': invalid segment", i + 1);
+      return -1;
+    }
+  return 0;
+}
+
+int nms_simulate(const nms_model *m, const nms_options *opt, const char *out_dir, nms_result *res,
+                 nms_error *err) {
+  memset(res, 0, sizeof *res);
+  if (validate_options(m, opt, err)) return -1;
+  if (out_dir) {
+    struct stat st;
+    if (mkdir(out_dir, 0777) != 0 && (stat(out_dir, &st) != 0 || !S_ISDIR(st.st_mode))) {
+      nms_error_set(err, NMS_ERR_INPUT, "%s: cannot create the output directory", out_dir);
+      return -1;
+    }
+  }
+  nms_data *d = nms_data_make(m, err);
+  if (!d) return -1;
+  const int n = nms_state_size(m);
+  double *x = calloc(n, sizeof *x), *k1 = calloc(n, sizeof *k1);
+  double *work = calloc(NMS_INTEGRATE_WORK(n), sizeof *work);
+  double force_prev[NMS_MAX_MUSCLE];
+  outputs out;
+  memset(&out, 0, sizeof out);
+  int rc = -1;
+  if (!x || !k1 || !work) {
+    nms_error_set(err, NMS_ERR_INTERNAL, "out of memory");
+    goto done;
+  }
+  if (out_dir && outputs_open(m, out_dir, &out, err)) goto done;
+
+  memcpy(x, m->q_stand, sizeof(double) * NMS_NQ);
+  contact_reset(d);
+  nms_system sys = {m, d, opt};
+  gait_events gait;
+  memset(&gait, 0, sizeof gait);
+  const double h = opt->dt_s;
+  const long nsteps = (long)floor(opt->duration_s / h + 0.5);
+  const long out_every = (long)floor(opt->output_dt_s / h + 0.5);
+  double energy_J = 0, tension_int = 0, x0 = 0;
+  const double basal_W = energy_basal_rate(m->mass_kg);
+  double t0_wall = now_s();
+  long step;
+  double t = 0;
+  for (step = 0;; step++) {
+    t = step * h;
+    nms_derivative(&sys, t, x, k1);
+    if (check_state(m, x, k1, n, res->fall_cause, sizeof res->fall_cause)) {
+      res->diverged = res->fell = 1;
+      res->fall_time_s = t;
+      break;
+    }
+    if (step == 0) x0 = body_xpos(d, m->pelvis_body)[0];
+    gait_update(m, d, &gait, t, step == 0);
+    if (out_dir && step % out_every == 0) outputs_row(m, d, &out, t, x);
+    if (check_fall(m, d, res->fall_cause, sizeof res->fall_cause)) {
+      res->fell = 1;
+      res->fall_time_s = t;
+      break;
+    }
+    res->distance_m = body_xpos(d, m->pelvis_body)[0] - x0;
+    if (step == nsteps) break;
+    /* eq. 2 and 3: energy and tension-rate integrals over this step */
+    energy_J += (energy_muscles_rate(m, d) + basal_W) * h;
+    if (step > 0)
+      for (int i = 0; i < m->nmuscle; i++) {
+        double r = (d->force_N[i] - force_prev[i]) / h / m->muscle[i].pcsa_m2;
+        tension_int += r * r * h;
+      }
+    for (int i = 0; i < m->nmuscle; i++) force_prev[i] = d->force_N[i];
+    contact_commit(m, d, opt->friction_mu);
+    integrate_step(opt->integrator, nms_derivative, &sys, t, h, n, x, k1, work);
+  }
+  res->wall_time_s = now_s() - t0_wall;
+  res->sim_time_s = t;
+  res->realtime_factor = res->wall_time_s > 0 ? t / res->wall_time_s : NAN;
+  res->n_eval = d->n_eval;
+  res->steps = gait.nstrike;
+  res->speed_mps = t > 0 ? res->distance_m / t : NAN;
+  res->cycle_time_s = gait.ncycle ? gait.cycle_sum / gait.ncycle : NAN;
+  res->stride_length_m = gait.ncycle ? gait.stride_sum / gait.ncycle : NAN;
+  res->step_width_m = gait.nwidth ? gait.width_sum / gait.nwidth : NAN;
+  /* S is defined for forward travel only; D needs a period; C needs omega (controller) */
+  res->specific_power = res->distance_m > 0.01 ? energy_J / (NMS_GRAVITY * m->mass_kg * res->distance_m) : NAN;
+  res->cost_of_transport = res->specific_power * NMS_GRAVITY;
+  res->tension_rate = t > 0 ? tension_int / t : NAN;
+  res->criterion = NAN;
+  if (out_dir) {
+    rc = outputs_close(&out, err);
+    if (!rc) rc = write_summary(m, opt, res, out_dir, err);
+  } else {
+    rc = 0;
+  }
+done:
+  if (rc && out_dir) outputs_abort(&out);
+  free(x);
+  free(k1);
+  free(work);
+  nms_data_free(d);
+  return rc;
+}
