@@ -4,7 +4,7 @@ CFLAGS  ?= -O2 -g
 CFLAGS  += -std=gnu11 -Wall -Wextra -Wno-unused-parameter -Isrc -fPIC
 LDLIBS   = -lmujoco -lcjson -lm -lpthread
 BUILD   := build
-ANATOMY ?= ../shared/data/anatomy
+ANATOMY ?= data/anatomy
 
 LIB_SRC := $(wildcard src/*.c src/io/*.c)
 LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/%.o)

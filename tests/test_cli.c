@@ -1,0 +1,153 @@
+/* The command line: bad input gives exit 2 and a message naming the file, line or field;
+ * a run writes complete outputs; a fall is a result (exit 0). */
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "io/sto.h"
+#include "testutil.h"
+
+static char tmpdir[64];
+
+static const char *bin(void) {
+  const char *b = getenv("NMSGAIT_BIN");
+  return b ? b : "build/nmsgait";
+}
+
+/* runs nmsgait with args; returns the exit code; stderr goes to errbuf */
+static int run(const char *args, char *errbuf, size_t cap) {
+  char cmd[2048], errfile[128];
+  snprintf(errfile, sizeof errfile, "%s/stderr.txt", tmpdir);
+  snprintf(cmd, sizeof cmd, "%s %s >/dev/null 2>%s", bin(), args, errfile);
+  int st = system(cmd);
+  FILE *f = fopen(errfile, "r");
+  size_t n = f ? fread(errbuf, 1, cap - 1, f) : 0;
+  errbuf[n] = '\0';
+  if (f) fclose(f);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+static void expect_input_error(const char *args, const char *must_contain) {
+  char err[4096];
+  int rc = run(args, err, sizeof err);
+  if (rc != 2) fail_msg("'%s': exit %d, expected 2; stderr: %s", args, rc, err);
+  if (!strstr(err, must_contain)) fail_msg("'%s': stderr does not mention '%s': %s", args, must_contain, err);
+}
+
+static void test_bad_inputs(void **st) {
+  char args[1024], path[512];
+  snprintf(args, sizeof args, "simulate --model %s/missing.xml --out %s/o", tmpdir, tmpdir);
+  expect_input_error(args, "missing.xml");
+  /* malformed MJCF: MuJoCo's parser reports the line */
+  snprintf(path, sizeof path, "%s/broken.xml", tmpdir);
+  FILE *f = fopen(path, "w");
+  fputs("<mujoco>\n  <worldbody>\n    <body name='pelvis'>\n  </worldbody>\n</mujoco>\n", f);
+  fclose(f);
+  snprintf(args, sizeof args, "simulate --model %s --out %s/o", path, tmpdir);
+  expect_input_error(args, "broken.xml");
+  /* a valid MJCF that is not this model */
+  f = fopen(path, "w");
+  fputs("<mujoco><worldbody><body name='pelvis'><freejoint/><geom size='0.1'/></body></worldbody></mujoco>\n", f);
+  fclose(f);
+  expect_input_error(args, "joints");
+  expect_input_error("simulate --frobnicate 3 --out x", "--frobnicate");
+  expect_input_error("simulate --duration abc --out x", "--duration");
+  expect_input_error("simulate --duration -1 --out x", "--duration");
+  expect_input_error("simulate --integrator euler --out x", "--integrator");
+  expect_input_error("simulate --duration 1", "--out");
+  expect_input_error("simulate --push t=1,dur=0.2,fq=3 --out x", "'fq'");
+  expect_input_error("simulate --push t=1,dur=0.2,fy=8O --out x", "'fy'");
+  expect_input_error("simulate --push dur=0.2,fy=80 --out x", "'t'");
+  expect_input_error("simulate --push t=1,dur=0,fy=80 --out x", "'dur'");
+  expect_input_error("simulate --push t=1,dur=0.2,body=tail --out x", "tail");
+  expect_input_error("bogus", "bogus");
+  /* nothing was written for the failed runs */
+  struct stat sb;
+  snprintf(path, sizeof path, "%s/o/summary.json", tmpdir);
+  assert_int_not_equal(stat(path, &sb), 0);
+}
+
+static double sto_col(const char *path, const char *col, long row) {
+  nms_error err;
+  int ncol;
+  char **names;
+  double *data;
+  long n = sto_read(path, &ncol, &names, &data, &err);
+  assert_true(n > 0);
+  if (row < 0) row += n;
+  double v = NAN;
+  for (int c = 0; c < ncol; c++)
+    if (!strcmp(names[c], col)) v = data[row * ncol + c];
+  sto_free_names(names, ncol);
+  free(data);
+  return v;
+}
+
+static void test_run_outputs(void **st) {
+  char args[1024], err[4096], path[512];
+  snprintf(args, sizeof args, "simulate --duration 0.3 --out %s/run", tmpdir);
+  assert_int_equal(run(args, err, sizeof err), 0);
+  const char *files[] = {"coordinates", "speeds", "grf", "moments", "muscles"};
+  for (int i = 0; i < 5; i++) {
+    snprintf(path, sizeof path, "%s/run/%s.sto", tmpdir, files[i]);
+    nms_error e;
+    int ncol;
+    char **names;
+    double *data;
+    long n = sto_read(path, &ncol, &names, &data, &e);
+    assert_int_equal(n, 31); /* 0 .. 0.3 s at 100 Hz */
+    for (long k = 0; k < n * ncol; k++) assert_true(isfinite(data[k]));
+    sto_free_names(names, ncol);
+    free(data);
+  }
+  /* standing on the springs: the feet carry the body weight at t = 0 (M g = 667 N) */
+  snprintf(path, sizeof path, "%s/run/grf.sto", tmpdir);
+  double fz = sto_col(path, "ground_force_r_vz", 0) + sto_col(path, "ground_force_l_vz", 0);
+  assert_close(fz, 68.0 * 9.81, 0.5);
+  snprintf(path, sizeof path, "%s/run/summary.json", tmpdir);
+  FILE *f = fopen(path, "r");
+  assert_non_null(f);
+  char buf[8192];
+  size_t n = fread(buf, 1, sizeof buf - 1, f);
+  buf[n] = 0;
+  fclose(f);
+  const char *keys[] = {"\"fell\"", "\"fall_time_s\"", "\"fall_cause\"", "\"sim_time_s\"", "\"steps\"",
+                        "\"distance_m\"", "\"speed_mps\"", "\"stride_length_m\"", "\"step_width_m\"",
+                        "\"cycle_time_s\"", "\"specific_power\"", "\"tension_rate\"", "\"criterion\"",
+                        "\"wall_time_s\"", "\"realtime_factor\""};
+  for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++)
+    if (!strstr(buf, keys[k])) fail_msg("summary.json lacks %s", keys[k]);
+  assert_null(strstr(buf, "nan"));
+}
+
+/* a push to the left moves the pelvis to the left (the exact force balance is checked in
+ * test_simulate) */
+static void test_push_direction(void **st) {
+  char args[1024], err[4096], path[512];
+  snprintf(args, sizeof args, "simulate --duration 0.1 --out %s/nopush", tmpdir);
+  assert_int_equal(run(args, err, sizeof err), 0);
+  snprintf(args, sizeof args, "simulate --duration 0.1 --push t=0.02,dur=0.05,fy=80 --out %s/push", tmpdir);
+  assert_int_equal(run(args, err, sizeof err), 0);
+  snprintf(path, sizeof path, "%s/nopush/coordinates.sto", tmpdir);
+  double y0 = sto_col(path, "pelvis_ty", -1);
+  snprintf(path, sizeof path, "%s/push/coordinates.sto", tmpdir);
+  double y1 = sto_col(path, "pelvis_ty", -1);
+  assert_true(y1 - y0 > 1e-4);
+}
+
+int main(void) {
+  strcpy(tmpdir, "/tmp/nmsgait_cli_XXXXXX");
+  if (!mkdtemp(tmpdir)) return 1;
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_bad_inputs),
+      cmocka_unit_test(test_run_outputs),
+      cmocka_unit_test(test_push_direction),
+  };
+  int rc = cmocka_run_group_tests_name("cli", tests, NULL, NULL);
+  char cmd[128];
+  snprintf(cmd, sizeof cmd, "rm -rf %s", tmpdir);
+  if (system(cmd)) rc = rc ? rc : 1;
+  return rc;
+}

@@ -1,0 +1,153 @@
+/* Ground contact (A4) and passive joint moments (A2). */
+#include <string.h>
+
+#include "body.h"
+#include "contact.h"
+#include "integrate.h"
+#include "model.h"
+#include "passive.h"
+#include "testutil.h"
+
+static nms_model *M;
+
+static int setup(void **st) {
+  nms_error err;
+  M = nms_model_load(TEST_MODEL, &err);
+  if (!M) fprintf(stderr, "%s\n", err.msg);
+  return M ? 0 : -1;
+}
+static int teardown(void **st) {
+  nms_model_free(M);
+  return 0;
+}
+
+/* The body held rigid in the standing posture and free to move vertically only: it drops
+ * from 5 mm above the ground and settles on its 8 springs at z = -M g / (8 xi1) (A4). */
+typedef struct {
+  nms_data *d;
+  double z0;
+} drop_ctx;
+
+static void drop_rhs(void *ctx, double t, const double *x, double *dx) {
+  drop_ctx *c = ctx;
+  double q[NMS_NQ] = {0}, qd[NMS_NQ] = {0}, qfrc[NMS_NQ] = {0};
+  int iz = M->coord[24].qpos;
+  q[iz] = x[0];
+  qd[iz] = x[1];
+  body_set_state(M, c->d, q, qd);
+  contact_forces(M, c->d, 0.0, qfrc);
+  dx[0] = x[1];
+  dx[1] = qfrc[iz] / M->mass_kg - NMS_GRAVITY;
+}
+
+static void test_static_deflection(void **st) {
+  nms_error err;
+  drop_ctx c = {nms_data_make(M, &err), 0};
+  contact_reset(c.d);
+  double x[2] = {0.005, 0}, k1[2], work[NMS_INTEGRATE_WORK(2)];
+  for (int step = 0; step < 20000; step++) { /* 8 s at 0.4 ms */
+    drop_rhs(&c, 0, x, k1);
+    contact_commit(M, c.d, 0.0);
+    integrate_step(NMS_HEUN, drop_rhs, &c, 0, 0.4e-3, 2, x, k1, work);
+  }
+  /* contact points are at z = 0 when q = 0, so the pelvis offset is the deflection */
+  double expect = -M->mass_kg * NMS_GRAVITY / (8 * NMS_XI1_N_PER_M);
+  printf("  settled at %.6f m, A4 predicts %.6f m\n", x[0], expect);
+  assert_close(x[0], expect, 1e-6);
+  assert_close(x[1], 0.0, 1e-6);
+  /* the standing posture of the model is on that deflection */
+  assert_close(M->q_stand[M->coord[24].qpos], expect, 1e-12);
+  nms_data_free(c.d);
+}
+
+/* The horizontal spring's rest point is where the point first touched the ground. */
+static void test_rest_point_reset(void **st) {
+  nms_error err;
+  nms_data *d = nms_data_make(M, &err);
+  contact_reset(d);
+  double q[NMS_NQ] = {0}, qd[NMS_NQ] = {0}, qfrc[NMS_NQ] = {0};
+  int ix = M->coord[22].qpos, iz = M->coord[24].qpos;
+  q[iz] = -0.01; /* all 8 points 1 cm into the ground */
+  body_set_state(M, d, q, qd);
+  contact_forces(M, d, 0.0, qfrc); /* first touch: no horizontal spring yet */
+  for (int j = 0; j < NMS_NCONTACT; j++) {
+    assert_close(d->contact_force[j][0], 0.0, 1e-12);
+    assert_close(d->contact_force[j][2], NMS_XI1_N_PER_M * 0.01, 1e-9);
+  }
+  contact_commit(M, d, 0.0);
+  /* slide 2 mm forward at 0.1 m/s while sinking at 0.05 m/s */
+  q[ix] = 0.002;
+  qd[ix] = 0.1;
+  qd[iz] = -0.05;
+  body_set_state(M, d, q, qd);
+  memset(qfrc, 0, sizeof qfrc);
+  contact_forces(M, d, 0.0, qfrc);
+  for (int j = 0; j < NMS_NCONTACT; j++) {
+    /* G_x = -xi1 (h_x - h0_x) - xi2 hdot_x = -9000 * 0.002 - 400 * 0.1 = -58 N */
+    assert_close(d->contact_force[j][0], -58.0, 1e-9);
+    /* G_z = -xi1 h_z + xi2 max(-hdot_z, 0) = 90 + 20 = 110 N */
+    assert_close(d->contact_force[j][2], 110.0, 1e-9);
+  }
+  assert_close(d->grf[0][2] + d->grf[1][2], 880.0, 1e-8);
+  /* rising: the damper does not pull the point down (max(-hdot_z, 0) = 0) */
+  qd[iz] = 0.05;
+  body_set_state(M, d, q, qd);
+  memset(qfrc, 0, sizeof qfrc);
+  contact_forces(M, d, 0.0, qfrc);
+  assert_close(d->contact_force[0][2], 90.0, 1e-9);
+  /* leaving the ground forgets the rest point; the next touchdown sets a new one */
+  q[iz] = 0.01;
+  body_set_state(M, d, q, qd);
+  contact_forces(M, d, 0.0, qfrc);
+  contact_commit(M, d, 0.0);
+  assert_int_equal(d->contact_active[0], 0);
+  q[iz] = -0.001;
+  q[ix] = 0.05;
+  qd[ix] = 0;
+  qd[iz] = 0;
+  body_set_state(M, d, q, qd);
+  contact_forces(M, d, 0.0, qfrc);
+  contact_commit(M, d, 0.0);
+  assert_close(d->contact_rest[0][0], d->contact_pos[0][0], 1e-15);
+  /* Coulomb option: |G_xy| <= mu G_z */
+  q[ix] = 0.06;
+  body_set_state(M, d, q, qd);
+  contact_forces(M, d, 0.5, qfrc);
+  for (int j = 0; j < NMS_NCONTACT; j++)
+    assert_true(hypot(d->contact_force[j][0], d->contact_force[j][1]) <= 0.5 * d->contact_force[j][2] + 1e-9);
+  nms_data_free(d);
+}
+
+/* A2: the canonical form against hand values, and its sense */
+static void test_passive(void **st) {
+  const double k[7] = {1.51, 21.88, -0.6981, 2.44, 5.05, 1.81, 0.1}; /* hip flexion */
+  /* q = 0: 1.51 e^(-21.88*0.6981) - 2.44 e^(-5.05*1.81) = 3.6e-7 - 2.6e-4 */
+  assert_close(passive_moment(k, 0, 0), 1.51 * exp(-21.88 * 0.6981) - 2.44 * exp(-5.05 * 1.81), 1e-15);
+  assert_true(fabs(passive_moment(k, 0, 0)) < 1e-3);
+  assert_true(passive_moment(k, -1.0, 0) > 10);  /* pushes back into range below C1 */
+  assert_true(passive_moment(k, 2.2, 0) < -10);  /* and above C2 */
+  assert_close(passive_moment(k, 0, 2.0) - passive_moment(k, 0, 0), -0.2, 1e-15); /* damping */
+  /* model: every anatomical DOF has a passive element, the pelvis none */
+  double q[NMS_NQ] = {0}, qd[NMS_NQ], n[NMS_NQ];
+  for (int i = 0; i < NMS_NQ; i++) qd[i] = 1.0;
+  passive_moments(M, q, qd, n);
+  for (int i = 0; i < NMS_NQ; i++) {
+    const nms_coord *c = &M->coord[i];
+    if (c->paper_index >= 4 && c->paper_index <= 22) assert_true(c->passive[6] > 0);
+    else assert_close(n[c->qpos], 0.0, 0.0);
+  }
+  /* spine flexion rows are the extension-positive rows of passive_joints.csv flipped:
+   * n_flex(q) = -n_ext(-q) */
+  const double ext[7] = {0.25, 61.08, -0.1745, 0.35, 92.16, 0.0567, 0.1};
+  const double *flex = M->coord[5].passive; /* q6 */
+  for (double a = -0.3; a <= 0.3; a += 0.05) assert_close(passive_moment(flex, a, 0), -passive_moment(ext, -a, 0), 1e-9);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_static_deflection),
+      cmocka_unit_test(test_rest_point_reset),
+      cmocka_unit_test(test_passive),
+  };
+  return cmocka_run_group_tests_name("contact_passive", tests, setup, teardown);
+}

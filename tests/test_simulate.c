@@ -1,0 +1,87 @@
+/* The whole derivative: external pushes enter as the paper's force on a segment, and a run
+ * is deterministic. */
+#include <string.h>
+
+#include "body.h"
+#include "derivative.h"
+#include "model.h"
+#include "testutil.h"
+
+static nms_model *M;
+
+static int setup(void **st) {
+  nms_error err;
+  M = nms_model_load(TEST_MODEL, &err);
+  return M ? 0 : -1;
+}
+static int teardown(void **st) {
+  nms_model_free(M);
+  return 0;
+}
+
+/* Lifted 1 m (no contact), at rest: the total linear momentum changes at the rate
+ * M_tot J_com qdd = F_push + M_tot g, whatever the muscles and passive moments do. */
+static void test_push_momentum(void **st) {
+  nms_error err;
+  nms_data *d = nms_data_make(M, &err);
+  nms_options opt;
+  nms_options_default(&opt);
+  opt.npush = 1;
+  assert_int_equal(nms_push_parse(M, "t=0.5,dur=0.2,fx=30,fy=80,fz=-20,body=thorax", "test", &opt.push[0], &err), 0);
+  nms_system sys = {M, d, &opt};
+  double x[2 * NMS_NQ] = {0}, dx[2 * NMS_NQ];
+  memcpy(x, M->q_stand, sizeof(double) * NMS_NQ);
+  x[M->coord[24].qpos] += 1.0;
+  x[M->coord[10].qpos] = 0.3; /* hip flexed: passive moments are not zero */
+  double jac[3 * NMS_NQ];
+  const double F[3] = {30, 80, -20};
+  for (int on = 0; on < 2; on++) {
+    double t = on ? 0.6 : 0.2;
+    nms_derivative(&sys, t, x, dx);
+    mj_jacSubtreeCom(M->mj, d->mj, jac, M->pelvis_body);
+    for (int k = 0; k < 3; k++) {
+      double a = 0;
+      for (int i = 0; i < NMS_NQ; i++) a += jac[k * NMS_NQ + i] * dx[NMS_NQ + i];
+      double expect = (on ? F[k] : 0.0) / M->mass_kg - (k == 2 ? NMS_GRAVITY : 0.0);
+      assert_close(a, expect, 1e-9);
+    }
+  }
+  nms_data_free(d);
+}
+
+static void test_deterministic(void **st) {
+  nms_options opt;
+  nms_options_default(&opt);
+  opt.duration_s = 0.3;
+  nms_result a, b;
+  nms_error err;
+  assert_int_equal(nms_simulate(M, &opt, NULL, &a, &err), 0);
+  assert_int_equal(nms_simulate(M, &opt, NULL, &b, &err), 0);
+  assert_true(a.distance_m == b.distance_m);
+  assert_true(a.n_eval == b.n_eval);
+}
+
+/* a non-finite state ends the run as diverged, with the time, and no NaN reaches outputs */
+static void test_divergence(void **st) {
+  nms_options opt;
+  nms_options_default(&opt);
+  opt.duration_s = 1.0;
+  opt.npush = 1;
+  nms_error err;
+  /* an absurd push sends the body to a runaway speed */
+  assert_int_equal(nms_push_parse(M, "t=0.1,dur=0.05,fx=1e9", "test", &opt.push[0], &err), 0);
+  nms_result r;
+  assert_int_equal(nms_simulate(M, &opt, NULL, &r, &err), 0);
+  assert_true(r.diverged && r.fell);
+  assert_true(r.fall_time_s >= 0.1 && r.fall_time_s < 0.2);
+  assert_non_null(strstr(r.fall_cause, "diverged"));
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_push_momentum),
+      cmocka_unit_test(test_deterministic),
+      cmocka_unit_test(test_divergence),
+  };
+  return cmocka_run_group_tests_name("simulate", tests, setup, teardown);
+}
