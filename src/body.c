@@ -27,15 +27,8 @@ void body_site_velocity(const nms_model *m, nms_data *d, int site, double v[3]) 
 }
 
 void body_com_velocity(const nms_model *m, nms_data *d, double v[3]) {
-  /* total momentum / mass: sum over bodies of m_b * v_com_b */
-  const mjModel *mm = m->mj;
-  double p[3] = {0, 0, 0};
-  for (int b = 1; b < mm->nbody; b++) {
-    double res[6];
-    mj_objectVelocity(mm, d->mj, mjOBJ_BODY, b, res, 0); /* at the body COM */
-    for (int k = 0; k < 3; k++) p[k] += mm->body_mass[b] * res[3 + k];
-  }
-  for (int k = 0; k < 3; k++) v[k] = p[k] / m->mass_kg;
+  mj_subtreeVel(m->mj, d->mj); /* linear momentum of each subtree / its mass */
+  memcpy(v, d->mj->subtree_linvel + 3 * m->pelvis_body, sizeof(double) * 3);
 }
 
 void body_point_force(const nms_model *m, nms_data *d, int body, const double f[3],

@@ -128,12 +128,35 @@ static void test_site_velocity(void **st) {
   nms_data_free(d);
 }
 
+/* centre-of-mass velocity equals the finite-difference rate of the centre of mass */
+static void test_com_velocity(void **st) {
+  nms_error err;
+  nms_data *d = nms_data_make(M, &err);
+  uint64_t seed = 11;
+  double q[NMS_NQ], qd[NMS_NQ], f[NMS_NQ], qp[NMS_NQ], qm[NMS_NQ], cp[3], cm[3], v[3];
+  random_state(&seed, q, qd, f);
+  const double h = 1e-6;
+  for (int i = 0; i < NMS_NQ; i++) {
+    qp[i] = q[i] + h * qd[i];
+    qm[i] = q[i] - h * qd[i];
+  }
+  body_set_state(M, d, qp, qd);
+  memcpy(cp, body_com(d), sizeof cp);
+  body_set_state(M, d, qm, qd);
+  memcpy(cm, body_com(d), sizeof cm);
+  body_set_state(M, d, q, qd);
+  body_com_velocity(M, d, v);
+  for (int k = 0; k < 3; k++) assert_close(v[k], (cp[k] - cm[k]) / (2 * h), 1e-7);
+  nms_data_free(d);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_accel_vs_mj_forward),
       cmocka_unit_test(test_equation_of_motion_residual),
       cmocka_unit_test(test_point_force),
       cmocka_unit_test(test_site_velocity),
+      cmocka_unit_test(test_com_velocity),
   };
   return cmocka_run_group_tests_name("dynamics", tests, setup, teardown);
 }
