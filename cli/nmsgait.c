@@ -7,6 +7,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "bench.h"
 #include "nmsgait.h"
 
 #define DEFAULT_MODEL "models/hase2002.xml"
@@ -16,6 +17,7 @@ static void usage(FILE *f) {
   fputs("usage: nmsgait simulate [--model FILE] [--params FILE] [--duration S] [--push SPEC]...\n"
         "                        [--integrator heun|rk4] [--dt S] [--friction MU]\n"
         "                        [--output-rate HZ] --out DIR\n"
+        "       nmsgait bench [--json] [--model FILE] [--params FILE] [--sim-seconds S] [--threads N]\n"
         "       nmsgait --help\n"
         "\n"
         "  --push SPEC   comma-separated key=value: t (start, s), dur (s), fx, fy, fz (N, global\n"
@@ -113,16 +115,18 @@ static int cmd_simulate(int argc, char **argv) {
   opt.output_dt_s = 1.0 / rate_hz;
   char buf[2][1100];
   if (!model_path) model_path = find_default(DEFAULT_MODEL, argv[0], buf[0], sizeof buf[0]);
-  if (params_path && access(params_path, R_OK) != 0) {
-    fprintf(stderr, "nmsgait: %s: cannot open the parameter file\n", params_path);
-    return NMS_ERR_INPUT;
-  }
-  (void)find_default(DEFAULT_PARAMS, argv[0], buf[1], sizeof buf[1]);
+  if (!params_path) params_path = find_default(DEFAULT_PARAMS, argv[0], buf[1], sizeof buf[1]);
 
   nms_error err = {0};
+  nms_controller *ctrl = nms_controller_load(params_path, &err);
+  if (!ctrl) {
+    fprintf(stderr, "nmsgait: %s\n", err.msg);
+    return err.code;
+  }
   nms_model *m = nms_model_load(model_path, &err);
   if (!m) {
     fprintf(stderr, "nmsgait: %s\n", err.msg);
+    nms_controller_free(ctrl);
     return err.code;
   }
   opt.npush = npush;
@@ -132,12 +136,14 @@ static int cmd_simulate(int argc, char **argv) {
     if (nms_push_parse(m, push_spec[i], where, &opt.push[i], &err)) {
       fprintf(stderr, "nmsgait: %s\n", err.msg);
       nms_model_free(m);
+      nms_controller_free(ctrl);
       return err.code;
     }
   }
   nms_result res;
-  int rc = nms_simulate(m, &opt, out_dir, &res, &err);
+  int rc = nms_simulate(m, ctrl, &opt, out_dir, &res, &err);
   nms_model_free(m);
+  nms_controller_free(ctrl);
   if (rc) {
     fprintf(stderr, "nmsgait: %s\n", err.msg);
     return err.code ? err.code : NMS_ERR_INTERNAL;
@@ -150,12 +156,103 @@ static int cmd_simulate(int argc, char **argv) {
   return 0;
 }
 
+static int cmd_bench(int argc, char **argv) {
+  const char *model_path = NULL, *params_path = NULL;
+  int json = 0;
+  nms_options opt;
+  nms_options_default(&opt);
+  opt.duration_s = 1e5;
+  nms_bench_options bo = {10.0, 0, 2.0, 4};
+  for (int i = 2; i < argc; i++) {
+    const char *a = argv[i];
+    if (!strcmp(a, "--json")) {
+      json = 1;
+      continue;
+    }
+    if (!strcmp(a, "--help")) {
+      puts("usage: nmsgait bench [--json] [--model FILE] [--params FILE] [--sim-seconds S]\n"
+           "                     [--threads N] [--integrator heun|rk4] [--dt S]");
+      return 0;
+    }
+    int known = !strcmp(a, "--model") || !strcmp(a, "--params") || !strcmp(a, "--sim-seconds") ||
+                !strcmp(a, "--threads") || !strcmp(a, "--integrator") || !strcmp(a, "--dt");
+    if (!known) {
+      fprintf(stderr, "nmsgait bench: unknown option '%s'\n", a);
+      return NMS_ERR_INPUT;
+    }
+    if (i + 1 >= argc) {
+      fprintf(stderr, "nmsgait bench: option %s needs a value\n", a);
+      return NMS_ERR_INPUT;
+    }
+    const char *v = argv[++i];
+    double x;
+    if (!strcmp(a, "--model")) model_path = v;
+    else if (!strcmp(a, "--params")) params_path = v;
+    else if (!strcmp(a, "--integrator")) {
+      if (!strcmp(v, "heun")) opt.integrator = NMS_HEUN;
+      else if (!strcmp(v, "rk4")) opt.integrator = NMS_RK4;
+      else return fail_input("bench: option --integrator: not heun or rk4");
+    } else {
+      if (parse_double(a, v, &x)) return NMS_ERR_INPUT;
+      if (!strcmp(a, "--sim-seconds")) {
+        if (!(x >= 1 && x <= 1e4)) return fail_input("bench: option --sim-seconds: not in [1, 1e4]");
+        bo.sim_seconds = x;
+      } else if (!strcmp(a, "--threads")) {
+        if (!(x >= 1 && x <= 256 && x == (int)x)) return fail_input("bench: option --threads: not an integer in 1..256");
+        bo.threads = (int)x;
+      } else if (!strcmp(a, "--dt")) {
+        if (!(x > 0 && x <= 0.01)) return fail_input("bench: option --dt: not in (0, 0.01]");
+        opt.dt_s = x;
+      }
+    }
+  }
+  char buf[2][1100];
+  if (!model_path) model_path = find_default(DEFAULT_MODEL, argv[0], buf[0], sizeof buf[0]);
+  if (!params_path) params_path = find_default(DEFAULT_PARAMS, argv[0], buf[1], sizeof buf[1]);
+  nms_error err = {0};
+  nms_controller *ctrl = nms_controller_load(params_path, &err);
+  nms_model *m = ctrl ? nms_model_load(model_path, &err) : NULL;
+  if (!m) {
+    fprintf(stderr, "nmsgait: %s\n", err.msg);
+    nms_controller_free(ctrl);
+    return err.code;
+  }
+  nms_bench_result r;
+  int rc = nms_bench(m, ctrl, &opt, &bo, &r, &err);
+  nms_model_free(m);
+  nms_controller_free(ctrl);
+  if (rc) {
+    fprintf(stderr, "nmsgait: %s\n", err.msg);
+    return err.code ? err.code : NMS_ERR_INTERNAL;
+  }
+  if (json) {
+    printf("{\"realtime_factor\": %.4g, \"us_per_eval\": %.4g, \"sim_seconds\": %.4g, \"episodes\": %d, "
+           "\"derivative_evaluations\": %ld, \"mujoco_realtime_factor\": %.4g, \"mujoco_us_per_eval\": %.4g, "
+           "\"ratio_vs_mujoco\": %.4g, \"threads\": %d, \"search_evals_per_s_1_thread\": %.4g, "
+           "\"search_evals_per_s\": %.4g, \"speedup\": %.4g, \"search_eval_sim_seconds\": %.4g, "
+           "\"integrator\": \"%s\", \"dt_s\": %g}\n",
+           r.realtime_factor, r.us_per_eval, r.sim_seconds, r.episodes, r.n_eval, r.mujoco_realtime_factor,
+           r.mujoco_us_per_eval, r.ratio, r.threads, r.evals_per_s_1, r.evals_per_s_all, r.speedup,
+           bo.eval_seconds, opt.integrator == NMS_RK4 ? "rk4" : "heun", opt.dt_s);
+  } else {
+    printf("project pipeline (1 core): realtime_factor %.1f, us_per_eval %.2f  (%.1f s simulated in %d runs, %ld evaluations)\n",
+           r.realtime_factor, r.us_per_eval, r.sim_seconds, r.episodes, r.n_eval);
+    printf("MuJoCo mj_forward with spatial tendons: realtime_factor %.1f, us_per_eval %.2f\n",
+           r.mujoco_realtime_factor, r.mujoco_us_per_eval);
+    printf("ratio project / MuJoCo: %.2f\n", r.ratio);
+    printf("search: %.2f evaluations/s on 1 thread, %.2f on %d threads (speed-up %.2fx; %.1f s per evaluation)\n",
+           r.evals_per_s_1, r.evals_per_s_all, r.threads, r.speedup, bo.eval_seconds);
+  }
+  return 0;
+}
+
 int main(int argc, char **argv) {
   if (argc < 2 || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help")) {
     usage(argc < 2 ? stderr : stdout);
     return argc < 2 ? NMS_ERR_INPUT : 0;
   }
   if (!strcmp(argv[1], "simulate")) return cmd_simulate(argc, argv);
+  if (!strcmp(argv[1], "bench")) return cmd_bench(argc, argv);
   fprintf(stderr, "nmsgait: unknown command '%s' (see nmsgait --help)\n", argv[1]);
   return NMS_ERR_INPUT;
 }

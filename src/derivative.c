@@ -8,10 +8,7 @@
 #include "muscle.h"
 #include "passive.h"
 
-int nms_state_size(const nms_model *m) {
-  (void)m;
-  return 2 * NMS_NQ;
-}
+int nms_state_size(const nms_controller *ctrl) { return 2 * NMS_NQ + (ctrl ? NMS_NNEURAL : 0); }
 
 void nms_derivative(void *system, double t, const double *x, double *dx) {
   nms_system *s = system;
@@ -20,16 +17,23 @@ void nms_derivative(void *system, double t, const double *x, double *dx) {
   const double *q = x, *qd = x + NMS_NQ;
   d->n_eval++;
 
+  double *n = d->gen_force;
+  memset(n, 0, sizeof(double) * NMS_NQ);
   body_set_state(m, d, q, qd);
   muscle_geometry(m, d, qd);
-  /* controller: no neural system yet, so the muscles are silent */
-  memset(d->stim, 0, sizeof d->stim);
+  contact_forces(m, d, s->opt->friction_mu, n); /* A4; the foot gates of A8 come from it */
+  if (s->ctrl) {
+    /* neural states u_1..u_32, z_1..z_32 follow q and qd; the 1-based views start one
+     * element before them */
+    const double *u = x + 2 * NMS_NQ - 1, *z = u + NMS_NOSC;
+    double *du = dx + 2 * NMS_NQ - 1, *dz = du + NMS_NOSC;
+    nms_controller_eval(m, s->ctrl, d, q, qd, u, z, du, dz);
+  } else {
+    memset(d->stim, 0, sizeof d->stim);
+  }
   muscle_forces(m, d);
   passive_moments(m, q, qd, d->moment_passive);
-
-  double *n = d->gen_force;
-  for (int i = 0; i < NMS_NQ; i++) n[i] = d->moment_muscle[i] + d->moment_passive[i]; /* A3 */
-  contact_forces(m, d, s->opt->friction_mu, n);
+  for (int i = 0; i < NMS_NQ; i++) n[i] += d->moment_muscle[i] + d->moment_passive[i]; /* A3 */
   for (int p = 0; p < s->opt->npush; p++) {
     const nms_push *pu = &s->opt->push[p];
     if (t >= pu->t_s && t < pu->t_s + pu->dur_s)

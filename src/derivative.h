@@ -5,15 +5,18 @@
 #ifndef NMS_DERIVATIVE_H
 #define NMS_DERIVATIVE_H
 
+#include "controller.h"
 #include "model.h"
 
 typedef struct {
   const nms_model *m;
   nms_data *d;
   const nms_options *opt;
+  const nms_controller *ctrl; /* NULL: no neural system, the muscles are silent */
 } nms_system;
 
-int nms_state_size(const nms_model *m);
+/* 50 body states, plus 64 neural states with a controller (2.5: 114 equations) */
+int nms_state_size(const nms_controller *ctrl);
 void nms_derivative(void *system, double t, const double *x, double *dx);
 
 #endif

@@ -9,6 +9,7 @@
 
 #include "body.h"
 #include "muscle.h"
+#include "senses.h"
 
 #define MUSCLE_RHO_KG_PER_M3 1050.0 /* A12 */
 
@@ -159,6 +160,8 @@ static int load_muscles(nms_model *m, nms_error *err) {
     }
   }
   /* groups: the DOFs their muscles cross */
+  for (int g = 0; g < NMS_NGROUP; g++)
+    for (int q = 0; q < NMS_NQ; q++) m->group[g].dof_of_qpos[q] = -1;
   for (int i = 0; i < m->nmuscle; i++) {
     nms_group *g = &m->group[m->muscle[i].group];
     if (g->nmuscle == NMS_MAX_GROUP_MUSCLE) {
@@ -176,6 +179,7 @@ static int load_muscles(nms_model *m, nms_error *err) {
                       m->muscle[i].group, NMS_MAX_GROUP_DOF);
         return -1;
       }
+      g->dof_of_qpos[q] = g->ndof;
       g->qpos[g->ndof++] = q;
     }
   }
@@ -273,6 +277,11 @@ nms_model *nms_model_load(const char *path, nms_error *err) {
     m->muscle[i].mass_kg = m->muscle[i].pcsa_m2 * m->muscle[i].rest_length_m * MUSCLE_RHO_KG_PER_M3;
   }
   nms_data_free(d);
+  /* A8: neutral angles of the standing posture */
+  nms_senses st;
+  senses_standing(m, &st);
+  memcpy(m->qbar, st.q, sizeof m->qbar);
+  memcpy(m->thetabar, st.theta, sizeof m->thetabar);
   return m;
 fail:
   mj_deleteModel(m->mj);

@@ -42,6 +42,7 @@ typedef struct {
   int qpos[NMS_MAX_GROUP_DOF];
   int nmuscle;
   int muscle[NMS_MAX_GROUP_MUSCLE];
+  int dof_of_qpos[NMS_NQ];      /* row of a DOF in this group's problem, -1 if not in it */
 } nms_group;
 
 struct nms_model {
@@ -62,6 +63,10 @@ struct nms_model {
   int nfallcheck;
   int fallcheck_site[NMS_MAX_FALLCHECK];
   double fall_pelvis_height_m;  /* the run ends as fallen below this pelvis height */
+  /* neutral angles of A8, from the standing posture: joint angles q_bar_i and absolute
+   * segment angles theta_bar_i (about X, Y, Z), by paper number 1..22 */
+  double qbar[23];
+  double thetabar[23][3];
 };
 
 /* Per-simulation mutable state.  All arrays are sized at creation; nothing is allocated in
@@ -90,6 +95,10 @@ struct nms_data {
   int contact_slipping[NMS_NCONTACT];
   double grf[2][3];                   /* per foot */
   double cop[2][2];                   /* centre of pressure per foot (x, y) */
+  /* neural system */
+  double c_joint[23];                 /* A7: combined stimuli c_i, paper joint numbers */
+  double lambda[NMS_NGROUP][NMS_MAX_GROUP_DOF]; /* A10 multipliers, warm start */
+  long infeasible[NMS_NGROUP];        /* evaluations whose group command was unreachable */
   long n_eval;
 };
 

@@ -35,6 +35,7 @@ void nms_error_set(nms_error *err, int code, const char *fmt, ...)
 
 typedef struct nms_model nms_model;
 typedef struct nms_data nms_data;
+typedef struct nms_controller nms_controller; /* the neural system with its parameters */
 
 typedef enum { NMS_HEUN = 0, NMS_RK4 = 1 } nms_integrator;
 
@@ -69,6 +70,10 @@ double nms_model_mass(const nms_model *m);
 int nms_push_parse(const nms_model *m, const char *spec, const char *where, nms_push *out,
                    nms_error *err);
 
+/* Neural controller from a parameter file (params/NAME.par, docs/parameters.md). */
+nms_controller *nms_controller_load(const char *par_path, nms_error *err);
+void nms_controller_free(nms_controller *c);
+
 /* Simulation ----------------------------------------------------------------------------- */
 typedef struct {
   int fell;                 /* 1 fell, 0 not */
@@ -89,11 +94,13 @@ typedef struct {
   double wall_time_s;
   double realtime_factor;
   long n_eval;              /* derivative evaluations */
+  long infeasible[NMS_NGROUP]; /* evaluations whose group command no stimulus could meet */
 } nms_result;
 
-/* Runs one simulation from the standing posture.  out_dir may be NULL (no files), else the
+/* Runs one simulation from the parameter file's initial state, or the standing posture.
+ * ctrl NULL: no neural system (silent muscles).  out_dir may be NULL (no files), else the
  * .sto files and summary.json are written there, each through a temporary file and a rename. */
-int nms_simulate(const nms_model *m, const nms_options *opt, const char *out_dir,
-                 nms_result *res, nms_error *err);
+int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_options *opt,
+                 const char *out_dir, nms_result *res, nms_error *err);
 
 #endif

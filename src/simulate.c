@@ -10,6 +10,7 @@
 
 #include "body.h"
 #include "contact.h"
+#include "controller.h"
 #include "derivative.h"
 #include "energy.h"
 #include "integrate.h"
@@ -34,16 +35,17 @@ static double now_s(void) {
 }
 
 /* ---------------------------------------------------------------------------- outputs */
-enum { OUT_COORD, OUT_SPEED, OUT_GRF, OUT_MOMENT, OUT_MUSCLE, OUT_N };
+enum { OUT_COORD, OUT_SPEED, OUT_GRF, OUT_MOMENT, OUT_MUSCLE, OUT_NEURAL, OUT_N };
 
 typedef struct {
   sto_writer w[OUT_N];
   int open;
 } outputs;
 
-#define MAX_COLS (3 * NMS_MAX_MUSCLE + 4)
+#define MAX_COLS (4 * NMS_MAX_MUSCLE + 4)
+_Static_assert(MAX_COLS >= 2 * NMS_NOSC + 19, "column buffer");
 
-static int outputs_open(const nms_model *m, const char *dir, outputs *o, nms_error *err) {
+static int outputs_open(const nms_model *m, int neural, const char *dir, outputs *o, nms_error *err) {
   memset(o, 0, sizeof *o);
   char names[MAX_COLS][80];
   const char *cols[MAX_COLS], *units[MAX_COLS];
@@ -88,8 +90,27 @@ static int outputs_open(const nms_model *m, const char *dir, outputs *o, nms_err
     units[n++] = "-";
     snprintf(names[n], 80, "%s_length", m->muscle[i].name);
     units[n++] = "m";
+    snprintf(names[n], 80, "%s_velocity", m->muscle[i].name);
+    units[n++] = "m/s";
   }
   if (sto_open(&o->w[OUT_MUSCLE], dir, "muscles", n, cols, units, 0, err)) goto fail;
+  /* neural system: oscillator states (A6) and combined stimuli c_i (A7) */
+  if (neural) {
+    n = 0;
+    for (int k = 1; k <= NMS_NOSC; k++) {
+      snprintf(names[n], 80, "u_%d", k);
+      units[n++] = "-";
+    }
+    for (int k = 1; k <= NMS_NOSC; k++) {
+      snprintf(names[n], 80, "z_%d", k);
+      units[n++] = "-";
+    }
+    for (int i = 4; i <= 22; i++) {
+      snprintf(names[n], 80, "c_%d_%s", i, m->coord[i - 1].label);
+      units[n++] = "Nm";
+    }
+    if (sto_open(&o->w[OUT_NEURAL], dir, "neural", n, cols, units, 0, err)) goto fail;
+  }
   o->open = 1;
   return 0;
 fail:
@@ -129,8 +150,15 @@ static void outputs_row(const nms_model *m, const nms_data *d, outputs *o, doubl
     v[n++] = d->force_N[i];
     v[n++] = d->stim[i];
     v[n++] = d->length_m[i];
+    v[n++] = d->lengthening_mps[i];
   }
   sto_row(&o->w[OUT_MUSCLE], t, v);
+  if (o->w[OUT_NEURAL].f) {
+    n = 0;
+    for (int k = 0; k < 2 * NMS_NOSC; k++) v[n++] = x[2 * NMS_NQ + k];
+    for (int i = 4; i <= 22; i++) v[n++] = d->c_joint[i];
+    sto_row(&o->w[OUT_NEURAL], t, v);
+  }
 }
 
 static int outputs_close(outputs *o, nms_error *err) {
@@ -184,8 +212,8 @@ static void json_num(cJSON *o, const char *key, double v) {
   else cJSON_AddNullToObject(o, key);
 }
 
-static int write_summary(const nms_model *m, const nms_options *opt, const nms_result *r,
-                         const char *dir, nms_error *err) {
+static int write_summary(const nms_model *m, const nms_controller *ctrl, const nms_options *opt,
+                         const nms_result *r, const char *dir, nms_error *err) {
   cJSON *o = cJSON_CreateObject();
   cJSON_AddBoolToObject(o, "fell", r->fell);
   json_num(o, "fall_time_s", r->fell ? r->fall_time_s : NAN);
@@ -207,7 +235,15 @@ static int write_summary(const nms_model *m, const nms_options *opt, const nms_r
   json_num(o, "realtime_factor", r->realtime_factor);
   cJSON_AddNumberToObject(o, "derivative_evaluations", (double)r->n_eval);
   cJSON_AddStringToObject(o, "model", m->path);
-  cJSON_AddStringToObject(o, "controller", "none (muscles silent)");
+  if (ctrl) {
+    cJSON_AddStringToObject(o, "params", ctrl->path);
+    cJSON_AddNumberToObject(o, "omega", ctrl->par.omega);
+  } else {
+    cJSON_AddStringToObject(o, "params", "none: no neural system, muscles silent");
+  }
+  cJSON *inf = cJSON_AddObjectToObject(o, "static_optimization_infeasible_evaluations");
+  static const char *gname[NMS_NGROUP] = {"right_leg", "left_leg", "trunk", "right_arm", "left_arm"};
+  for (int g = 0; g < NMS_NGROUP; g++) cJSON_AddNumberToObject(inf, gname[g], (double)r->infeasible[g]);
   cJSON_AddStringToObject(o, "integrator", opt->integrator == NMS_RK4 ? "rk4" : "heun");
   cJSON_AddNumberToObject(o, "dt_s", opt->dt_s);
   if (opt->friction_mu > 0) cJSON_AddNumberToObject(o, "friction_mu", opt->friction_mu);
@@ -297,8 +333,23 @@ static int validate_options(const nms_model *m, const nms_options *opt, nms_erro
   return 0;
 }
 
-int nms_simulate(const nms_model *m, const nms_options *opt, const char *out_dir, nms_result *res,
-                 nms_error *err) {
+/* Initial state: the parameter file's, else standing still with the default neural state. */
+static void initial_state(const nms_model *m, const nms_controller *ctrl, double *x) {
+  memcpy(x, m->q_stand, sizeof(double) * NMS_NQ);
+  memset(x + NMS_NQ, 0, sizeof(double) * NMS_NQ);
+  if (!ctrl) return;
+  const nms_params *p = &ctrl->par;
+  for (int i = 1; i <= NMS_NQ; i++) {
+    const nms_coord *c = &m->coord[i - 1];
+    if (p->init_q_set >> i & 1)
+      x[c->qpos] = p->init_q[i] - (i > 22 ? m->mj->body_pos[3 * m->pelvis_body + (i - 23)] : 0.0);
+    if (p->init_qd_set >> i & 1) x[NMS_NQ + c->qpos] = p->init_qd[i];
+  }
+  nms_controller_initial(ctrl, x + 2 * NMS_NQ - 1, x + 2 * NMS_NQ - 1 + NMS_NOSC);
+}
+
+int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_options *opt,
+                 const char *out_dir, nms_result *res, nms_error *err) {
   memset(res, 0, sizeof *res);
   if (validate_options(m, opt, err)) return -1;
   if (out_dir) {
@@ -310,7 +361,7 @@ int nms_simulate(const nms_model *m, const nms_options *opt, const char *out_dir
   }
   nms_data *d = nms_data_make(m, err);
   if (!d) return -1;
-  const int n = nms_state_size(m);
+  const int n = nms_state_size(ctrl);
   double *x = calloc(n, sizeof *x), *k1 = calloc(n, sizeof *k1);
   double *work = calloc(NMS_INTEGRATE_WORK(n), sizeof *work);
   double force_prev[NMS_MAX_MUSCLE];
@@ -321,11 +372,11 @@ int nms_simulate(const nms_model *m, const nms_options *opt, const char *out_dir
     nms_error_set(err, NMS_ERR_INTERNAL, "out of memory");
     goto done;
   }
-  if (out_dir && outputs_open(m, out_dir, &out, err)) goto done;
+  if (out_dir && outputs_open(m, ctrl != NULL, out_dir, &out, err)) goto done;
 
-  memcpy(x, m->q_stand, sizeof(double) * NMS_NQ);
+  initial_state(m, ctrl, x);
   contact_reset(d);
-  nms_system sys = {m, d, opt};
+  nms_system sys = {m, d, opt, ctrl};
   gait_events gait;
   memset(&gait, 0, sizeof gait);
   const double h = opt->dt_s;
@@ -378,10 +429,13 @@ int nms_simulate(const nms_model *m, const nms_options *opt, const char *out_dir
   res->specific_power = res->distance_m > 0.01 ? energy_J / (NMS_GRAVITY * m->mass_kg * res->distance_m) : NAN;
   res->cost_of_transport = res->specific_power * NMS_GRAVITY;
   res->tension_rate = t > 0 ? tension_int / t : NAN;
-  res->criterion = NAN;
+  res->criterion = ctrl && isfinite(res->specific_power)
+                       ? 1.0 / (res->specific_power + ctrl->par.omega * res->tension_rate)
+                       : NAN;
+  for (int g = 0; g < NMS_NGROUP; g++) res->infeasible[g] = d->infeasible[g];
   if (out_dir) {
     rc = outputs_close(&out, err);
-    if (!rc) rc = write_summary(m, opt, res, out_dir, err);
+    if (!rc) rc = write_summary(m, ctrl, opt, res, out_dir, err);
   } else {
     rc = 0;
   }

@@ -28,7 +28,7 @@ static void test_push_momentum(void **st) {
   nms_options_default(&opt);
   opt.npush = 1;
   assert_int_equal(nms_push_parse(M, "t=0.5,dur=0.2,fx=30,fy=80,fz=-20,body=thorax", "test", &opt.push[0], &err), 0);
-  nms_system sys = {M, d, &opt};
+  nms_system sys = {M, d, &opt, NULL};
   double x[2 * NMS_NQ] = {0}, dx[2 * NMS_NQ];
   memcpy(x, M->q_stand, sizeof(double) * NMS_NQ);
   x[M->coord[24].qpos] += 1.0;
@@ -55,8 +55,8 @@ static void test_deterministic(void **st) {
   opt.duration_s = 0.3;
   nms_result a, b;
   nms_error err;
-  assert_int_equal(nms_simulate(M, &opt, NULL, &a, &err), 0);
-  assert_int_equal(nms_simulate(M, &opt, NULL, &b, &err), 0);
+  assert_int_equal(nms_simulate(M, NULL, &opt, NULL, &a, &err), 0);
+  assert_int_equal(nms_simulate(M, NULL, &opt, NULL, &b, &err), 0);
   assert_true(a.distance_m == b.distance_m);
   assert_true(a.n_eval == b.n_eval);
 }
@@ -71,7 +71,7 @@ static void test_divergence(void **st) {
   /* an absurd push sends the body to a runaway speed */
   assert_int_equal(nms_push_parse(M, "t=0.1,dur=0.05,fx=1e9", "test", &opt.push[0], &err), 0);
   nms_result r;
-  assert_int_equal(nms_simulate(M, &opt, NULL, &r, &err), 0);
+  assert_int_equal(nms_simulate(M, NULL, &opt, NULL, &r, &err), 0);
   assert_true(r.diverged && r.fell);
   assert_true(r.fall_time_s >= 0.1 && r.fall_time_s < 0.2);
   assert_non_null(strstr(r.fall_cause, "diverged"));

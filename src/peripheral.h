@@ -1,0 +1,46 @@
+/* peripheral: the peripheral system (paper A.8, eq. A10), the static optimization that
+ * divides the joint moments commanded by the neural oscillators among the muscles of a
+ * group.  Method, tolerance, infeasible handling and timings: docs/peripheral.md. */
+#ifndef NMS_PERIPHERAL_H
+#define NMS_PERIPHERAL_H
+
+#include "nmsgait.h"
+
+/* Feasible means max_i |(A s - c)_i| <= PERIPHERAL_RTOL * scale, where
+ * scale = max(max_i |c_i|, max_i sum_m |A_im| s_m) is the size of the terms summed in A s.
+ * The iteration itself stops at 1e-13 * scale (rounding is ~1e-15 * scale); the looser
+ * figure only matters for degenerate groups (docs/peripheral.md). */
+#define PERIPHERAL_RTOL 1e-10
+
+typedef struct {
+  int iterations;
+  int feasible;        /* 1: constraints met to tol; 0: infeasible, s is the best effort */
+  double residual;     /* max_i |(A s - c)_i| */
+} peripheral_result;
+
+/* A10: min sum s^3  s.t.  A s = c, s >= 0.  A is row-major ndof x nmus (row i = DOF i, stride nmus).
+ * lambda: in, a warm start (zeros if none); out, the multipliers.  Returns 0 when feasible,
+ * 1 when infeasible (flagged, s finite). */
+int peripheral_solve(int ndof, int nmus, const double *A, const double *c, double *s,
+                     double *lambda, peripheral_result *res);
+
+/* Details of the contract:
+ *  - Units: A_im = r_im dF_m/ds_m in N m per unit stimulus, c in N m, s dimensionless,
+ *    lambda in 1/(N m).  The returned s is s_m = sqrt(max(0, a_m . lambda) / 3) for the
+ *    returned lambda (a_m: column m), except in the degenerate case where a muscle is held
+ *    at exactly 0 (docs/peripheral.md).
+ *  - Infeasible (no s >= 0 meets A s = c): s minimizes sum s^3 + |A s - c|^2 / (2 rho),
+ *    rho = 1e-8 max_m |a_m|^2, i.e. A s is the point of the cone of the columns nearest to
+ *    c and the cubic cost picks among the s that reach it; residual is that distance (max
+ *    norm).  lambda then holds that problem's multipliers (c - A s) / rho, which are large;
+ *    a later call detects such a warm start (its residual is worse than s = 0) and starts
+ *    cold instead.
+ *  - c = 0 gives s = 0, lambda = 0.  Zero columns get s_m = 0.
+ *  - Sizes: 0 <= ndof <= NMS_MAX_GROUP_DOF, 0 <= nmus <= NMS_MAX_GROUP_MUSCLE; other sizes
+ *    or a NULL A, c or s return -1 and touch nothing; a non-finite entry in A or c returns
+ *    -1 with s = 0 and lambda = 0.  A non-finite warm start is ignored.  lambda and res may
+ *    be NULL.  (A caller testing for nonzero counts -1 as infeasible.)
+ *  - iterations counts Newton steps; a warm start at the solution takes 0.
+ *  - No allocation, no globals: safe to call from any number of threads. */
+
+#endif
