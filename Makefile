@@ -1,17 +1,17 @@
 # nmsgait build.  `make walk` and `make test` first install what is missing (see deps).
 CC      ?= cc
 CFLAGS  ?= -O2 -g
-CFLAGS  += -std=gnu11 -Wall -Wextra -Wno-unused-parameter -Isrc -fPIC
-LDLIBS   = -lmujoco -lcjson -lm -lpthread
+CFLAGS  += -std=gnu11 -Wall -Wextra -Wno-unused-parameter -Isrc -I/usr/include/cairo -fPIC
+LDLIBS   = -lmujoco -lcjson -lcairo -lm -lpthread
 BUILD   := build
 ANATOMY ?= data/anatomy
 
-LIB_SRC := $(wildcard src/*.c src/io/*.c)
+LIB_SRC := $(wildcard src/*.c src/io/*.c src/search/*.c src/report/*.c)
 LIB_OBJ := $(LIB_SRC:%.c=$(BUILD)/%.o)
 TEST_SRC := $(wildcard tests/test_*.c)
 TEST_BIN := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 
-DEB_PKGS := libmujoco-dev libcjson-dev libcmocka-dev python3 pkg-config
+DEB_PKGS := libmujoco-dev libcjson-dev libcmocka-dev libcairo2-dev python3 pkg-config
 
 .PHONY: all deps walk test model check-model clean
 all: $(BUILD)/nmsgait $(TEST_BIN)
@@ -25,14 +25,15 @@ deps:
 	  else echo "missing packages; run: sudo apt-get install -y$$missing"; exit 1; fi; \
 	fi
 
-$(BUILD)/%.o: %.c $(wildcard src/*.h src/io/*.h)
+$(BUILD)/%.o: %.c $(wildcard src/*.h src/io/*.h src/search/*.h src/report/*.h)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) -c $< -o $@
 
 $(BUILD)/libnmsgait.a: $(LIB_OBJ)
 	ar rcs $@ $^
 
-$(BUILD)/nmsgait: $(BUILD)/cli/nmsgait.o $(BUILD)/libnmsgait.a
+CLI_OBJ := $(patsubst %.c,$(BUILD)/%.o,$(wildcard cli/*.c))
+$(BUILD)/nmsgait: $(CLI_OBJ) $(BUILD)/libnmsgait.a
 	$(CC) $(CFLAGS) $^ -o $@ $(LDLIBS)
 	@ln -sf $(BUILD)/nmsgait nmsgait
 

@@ -55,6 +55,8 @@ typedef struct {
   int npush;
   nms_push push[NMS_MAX_PUSH];
   double output_dt_s;         /* sampling of the .sto outputs */
+  int stop_after_steps;       /* end the run after this many heel strikes (0: never) */
+  int capture_right_strike;   /* keep the state at this right heel strike (0: none) */
 } nms_options;
 
 void nms_options_default(nms_options *opt);
@@ -95,6 +97,9 @@ typedef struct {
   double realtime_factor;
   long n_eval;              /* derivative evaluations */
   long infeasible[NMS_NGROUP]; /* evaluations whose group command no stimulus could meet */
+  int captured;             /* the state at the right heel strike asked for was kept */
+  double captured_t_s;
+  double captured_x[2 * NMS_NQ + NMS_MAX_NEURAL]; /* q, qd (MuJoCo order), u_1..32, z_1..32 */
 } nms_result;
 
 /* Runs one simulation from the parameter file's initial state, or the standing posture.

@@ -182,9 +182,12 @@ typedef struct {
   int ncycle;
   double width_sum;
   int nwidth;
+  int nright;
 } gait_events;
 
-static void gait_update(const nms_model *m, const nms_data *d, gait_events *g, double t, int first) {
+/* returns 1 when this call saw a right heel strike */
+static int gait_update(const nms_model *m, const nms_data *d, gait_events *g, double t, int first) {
+  int right_strike = 0;
   for (int f = 0; f < 2; f++) {
     int on = d->grf[f][2] > HEEL_STRIKE_N;
     if (!first && on && !g->on[f]) {
@@ -201,9 +204,11 @@ static void gait_update(const nms_model *m, const nms_data *d, gait_events *g, d
       g->have_last[f] = 1;
       g->last_t[f] = t;
       g->last_x[f] = p[0];
+      if (f == 0) g->nright++, right_strike = 1;
     }
     g->on[f] = on;
   }
+  return right_strike;
 }
 
 /* ------------------------------------------------------------------------ summary */
@@ -396,7 +401,11 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
       break;
     }
     if (step == 0) x0 = body_xpos(d, m->pelvis_body)[0];
-    gait_update(m, d, &gait, t, step == 0);
+    if (gait_update(m, d, &gait, t, step == 0) && gait.nright == opt->capture_right_strike) {
+      res->captured = 1;
+      res->captured_t_s = t;
+      memcpy(res->captured_x, x, sizeof(double) * n);
+    }
     if (out_dir && step % out_every == 0) outputs_row(m, d, &out, t, x);
     if (check_fall(m, d, res->fall_cause, sizeof res->fall_cause)) {
       res->fell = 1;
@@ -404,7 +413,7 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
       break;
     }
     res->distance_m = body_xpos(d, m->pelvis_body)[0] - x0;
-    if (step == nsteps) break;
+    if (step == nsteps || (opt->stop_after_steps > 0 && gait.nstrike >= opt->stop_after_steps)) break;
     /* eq. 2 and 3: energy and tension-rate integrals over this step */
     energy_J += (energy_muscles_rate(m, d) + basal_W) * h;
     if (step > 0)

@@ -1,0 +1,67 @@
+/* search/objective: one evaluation of a candidate (docs/search.md). */
+#include "search/objective.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "controller.h"
+#include "model.h"
+
+void nms_walk_options_default(nms_walk_options *o) {
+  memset(o, 0, sizeof *o);
+  o->steps = 6;
+  o->max_time_s = 6.0;
+  o->min_distance_m = 1.0;
+  nms_options_default(&o->sim);
+}
+
+int nms_walk_evaluate(const nms_model *m, const nms_params *p, const nms_walk_options *o,
+                      nms_walk_eval *ev, nms_error *err) {
+  memset(ev, 0, sizeof *ev);
+  nms_controller c;
+  if (nms_controller_make(p, &c, err)) return -1;
+  nms_options opt = o->sim;
+  opt.duration_s = o->max_time_s;
+  opt.stop_after_steps = o->steps;
+  opt.capture_right_strike = (o->steps + 1) / 4 + 1; /* about the middle of the walk */
+  nms_result r;
+  if (nms_simulate(m, &c, &opt, NULL, &r, err)) return -1;
+  ev->steps = r.steps;
+  ev->distance_m = r.distance_m;
+  ev->time_s = r.sim_time_s;
+  ev->specific_power = r.specific_power;
+  ev->tension_rate = r.tension_rate;
+  ev->criterion = r.criterion;
+  ev->walked = !r.fell && r.steps >= o->steps && r.distance_m >= o->min_distance_m &&
+               isfinite(r.criterion);
+  if (ev->walked) {
+    ev->score = NMS_WALK_SCORE + r.criterion;
+  } else {
+    double dist = isfinite(r.distance_m) ? fmin(r.distance_m, 20.0) : -20.0;
+    ev->score = dist + 0.5 * fmin(r.sim_time_s, 20.0);
+  }
+  if (r.captured) {
+    ev->has_mid_state = 1;
+    memcpy(ev->mid_state, r.captured_x, sizeof ev->mid_state);
+  }
+  return 0;
+}
+
+void nms_params_set_initial_state(const nms_model *m, nms_params *p, const double *x) {
+  p->has_init = 1;
+  for (int i = 1; i <= NMS_NQ; i++) {
+    const nms_coord *c = &m->coord[i - 1];
+    double q = x[c->qpos];
+    if (i > 22) q += m->mj->body_pos[3 * m->pelvis_body + (i - 23)];
+    if (i == 23) q = 0.0; /* start at x = 0 */
+    p->init_q[i] = q;
+    p->init_qd[i] = x[NMS_NQ + c->qpos];
+  }
+  for (int n = 1; n <= NMS_NOSC; n++) {
+    p->init_u[n] = x[2 * NMS_NQ + n - 1];
+    p->init_z[n] = x[2 * NMS_NQ + NMS_NOSC + n - 1];
+  }
+  p->init_q_set = p->init_qd_set = ((1ULL << NMS_NQ) - 1) << 1;
+  p->init_u_set = p->init_z_set = ((1ULL << NMS_NOSC) - 1) << 1;
+  p->state_file[0] = '\0';
+}

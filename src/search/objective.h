@@ -1,0 +1,45 @@
+/* search/objective: the score of one parameter set for the search (paper 2.6, 2.7).
+ *
+ * Staging (docs/search.md): the paper's criterion C = 1/(S + omega D) ranks only walks that go
+ * on.  A candidate that falls before its target number of steps scores by how far and how
+ * long it walked, below every candidate that walks:
+ *   fell:   score = min(distance_m, 20) + 0.5 min(time_s, 20)          (< 1000)
+ *   walked: score = 1000 + C                                            (>= 1000)
+ */
+#ifndef NMS_SEARCH_OBJECTIVE_H
+#define NMS_SEARCH_OBJECTIVE_H
+
+#include "io/params.h"
+#include "nmsgait.h"
+
+#define NMS_WALK_SCORE 1000.0
+
+typedef struct {
+  int steps;            /* heel strikes an evaluation asks for (the paper: six) */
+  double max_time_s;    /* an evaluation ends here even without them */
+  double min_distance_m;/* a walk must travel this far to count (no shuffling in place) */
+  nms_options sim;      /* integrator, step, friction, pushes */
+} nms_walk_options;
+
+void nms_walk_options_default(nms_walk_options *o);
+
+typedef struct {
+  double score;
+  int walked;
+  int steps;
+  double distance_m, time_s;
+  double specific_power, tension_rate, criterion;
+  int has_mid_state;    /* the state at the middle right heel strike, for the paper's
+                           initial-condition update */
+  double mid_state[2 * NMS_NQ + NMS_MAX_NEURAL];
+} nms_walk_eval;
+
+/* Evaluates the parameter set p (with its initial state) on model m. */
+int nms_walk_evaluate(const nms_model *m, const nms_params *p, const nms_walk_options *o,
+                      nms_walk_eval *ev, nms_error *err);
+
+/* The paper's initial-condition update: p's initial state becomes the state x (as kept by a
+ * run: q, qd in MuJoCo order, u, z), shifted so that the pelvis starts at x = 0. */
+void nms_params_set_initial_state(const nms_model *m, nms_params *p, const double *x);
+
+#endif
