@@ -158,7 +158,7 @@ static int cmd_simulate(int argc, char **argv) {
 
 static int cmd_bench(int argc, char **argv) {
   const char *model_path = NULL, *params_path = NULL;
-  int json = 0;
+  int json = 0, accuracy = 0;
   nms_options opt;
   nms_options_default(&opt);
   opt.duration_s = 1e5;
@@ -169,9 +169,14 @@ static int cmd_bench(int argc, char **argv) {
       json = 1;
       continue;
     }
+    if (!strcmp(a, "--accuracy")) {
+      accuracy = 1;
+      continue;
+    }
     if (!strcmp(a, "--help")) {
-      puts("usage: nmsgait bench [--json] [--model FILE] [--params FILE] [--sim-seconds S]\n"
-           "                     [--threads N] [--integrator heun|rk4] [--dt S]");
+      puts("usage: nmsgait bench [--json] [--accuracy] [--model FILE] [--params FILE]\n"
+           "                     [--sim-seconds S] [--threads N] [--integrator heun|rk4] [--dt S]\n"
+           "  --accuracy  also compare integrator choices with Heun at 0.1 ms over six steps");
       return 0;
     }
     int known = !strcmp(a, "--model") || !strcmp(a, "--params") || !strcmp(a, "--sim-seconds") ||
@@ -219,6 +224,15 @@ static int cmd_bench(int argc, char **argv) {
   }
   nms_bench_result r;
   int rc = nms_bench(m, ctrl, &opt, &bo, &r, &err);
+  nms_accuracy acc[] = {{.integrator = NMS_HEUN, .dt_s = 0.4e-3}, {.integrator = NMS_HEUN, .dt_s = 0.2e-3},
+                        {.integrator = NMS_RK4, .dt_s = 0.4e-3}, {.integrator = NMS_RK4, .dt_s = 0.8e-3}};
+  const int nacc = accuracy ? (int)(sizeof acc / sizeof acc[0]) : 0;
+  if (!rc && accuracy) {
+    nms_options ao = opt;
+    ao.duration_s = 10.0;
+    ao.stop_after_steps = 6;
+    rc = nms_bench_accuracy(m, ctrl, &ao, 0.1e-3, nacc, acc, &err);
+  }
   nms_model_free(m);
   nms_controller_free(ctrl);
   if (rc) {
@@ -230,10 +244,20 @@ static int cmd_bench(int argc, char **argv) {
            "\"derivative_evaluations\": %ld, \"mujoco_realtime_factor\": %.4g, \"mujoco_us_per_eval\": %.4g, "
            "\"ratio_vs_mujoco\": %.4g, \"threads\": %d, \"search_evals_per_s_1_thread\": %.4g, "
            "\"search_evals_per_s\": %.4g, \"speedup\": %.4g, \"search_eval_sim_seconds\": %.4g, "
-           "\"integrator\": \"%s\", \"dt_s\": %g}\n",
+           "\"integrator\": \"%s\", \"dt_s\": %g",
            r.realtime_factor, r.us_per_eval, r.sim_seconds, r.episodes, r.n_eval, r.mujoco_realtime_factor,
            r.mujoco_us_per_eval, r.ratio, r.threads, r.evals_per_s_1, r.evals_per_s_all, r.speedup,
            bo.eval_seconds, opt.integrator == NMS_RK4 ? "rk4" : "heun", opt.dt_s);
+    if (nacc) {
+      printf(", \"accuracy\": [");
+      for (int k = 0; k < nacc; k++)
+        printf("%s{\"integrator\": \"%s\", \"dt_s\": %g, \"rms_deg\": %.4g, \"max_deg\": %.4g, "
+               "\"realtime_factor\": %.4g, \"compared_s\": %.4g}",
+               k ? ", " : "", acc[k].integrator == NMS_RK4 ? "rk4" : "heun", acc[k].dt_s, acc[k].rms_deg,
+               acc[k].max_deg, acc[k].realtime_factor, acc[k].compared_s);
+      printf("]");
+    }
+    printf("}\n");
   } else {
     printf("project pipeline (1 core): realtime_factor %.1f, us_per_eval %.2f  (%.1f s simulated in %d runs, %ld evaluations)\n",
            r.realtime_factor, r.us_per_eval, r.sim_seconds, r.episodes, r.n_eval);
@@ -242,6 +266,10 @@ static int cmd_bench(int argc, char **argv) {
     printf("ratio project / MuJoCo: %.2f\n", r.ratio);
     printf("search: %.2f evaluations/s on 1 thread, %.2f on %d threads (speed-up %.2fx; %.1f s per evaluation)\n",
            r.evals_per_s_1, r.evals_per_s_all, r.threads, r.speedup, bo.eval_seconds);
+    for (int k = 0; k < nacc; k++)
+      printf("accuracy vs Heun 0.1 ms over %.2f s: %s %.1f ms: RMS %.3g deg, max %.3g deg, realtime_factor %.1f\n",
+             acc[k].compared_s, acc[k].integrator == NMS_RK4 ? "rk4" : "heun", acc[k].dt_s * 1e3,
+             acc[k].rms_deg, acc[k].max_deg, acc[k].realtime_factor);
   }
   return 0;
 }

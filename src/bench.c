@@ -112,3 +112,68 @@ int nms_bench(const nms_model *m, const nms_controller *ctrl, const nms_options 
   r->speedup = t1 / tn;
   return 0;
 }
+
+/* ---------------------------------------------------------------- integrator accuracy */
+#define ACC_MAX_SAMPLES 4096
+typedef struct {
+  int n;
+  double t[ACC_MAX_SAMPLES];
+  double q[ACC_MAX_SAMPLES][NMS_NQ];
+} trajectory;
+
+static void keep_sample(void *ctx, double t, const double *x, int n) {
+  trajectory *tr = ctx;
+  if (tr->n == ACC_MAX_SAMPLES) return;
+  tr->t[tr->n] = t;
+  memcpy(tr->q[tr->n], x, sizeof(double) * NMS_NQ);
+  tr->n++;
+}
+
+int nms_bench_accuracy(const nms_model *m, const nms_controller *ctrl, const nms_options *opt,
+                       double dt_ref, int nchoice, nms_accuracy *choice, nms_error *err) {
+  trajectory *ref = calloc(1, sizeof *ref), *run = calloc(1, sizeof *run);
+  if (!ref || !run) {
+    free(ref);
+    free(run);
+    nms_error_set(err, NMS_ERR_INTERNAL, "out of memory");
+    return -1;
+  }
+  nms_options o = *opt;
+  o.integrator = NMS_HEUN;
+  o.dt_s = dt_ref;
+  o.output_dt_s = 0.01;
+  o.on_sample = keep_sample;
+  o.on_sample_ctx = ref;
+  nms_result r;
+  int rc = nms_simulate(m, ctrl, &o, NULL, &r, err);
+  for (int c = 0; c < nchoice && !rc; c++) {
+    run->n = 0;
+    o = *opt;
+    o.integrator = choice[c].integrator;
+    o.dt_s = choice[c].dt_s;
+    o.output_dt_s = 0.01;
+    o.duration_s = fmin(opt->duration_s, ref->t[ref->n - 1]);
+    o.on_sample = keep_sample;
+    o.on_sample_ctx = run;
+    double t0 = clock_s(CLOCK_THREAD_CPUTIME_ID);
+    rc = nms_simulate(m, ctrl, &o, NULL, &r, err);
+    double cpu = clock_s(CLOCK_THREAD_CPUTIME_ID) - t0;
+    int n = run->n < ref->n ? run->n : ref->n, cnt = 0;
+    double sum = 0, mx = 0;
+    for (int k = 0; k < n; k++)
+      for (int i = 0; i < NMS_NQ; i++) {
+        if (!m->coord[m->coord_of_qpos[i]].is_angle) continue;
+        double e = (run->q[k][i] - ref->q[k][i]) * 180.0 / M_PI;
+        sum += e * e;
+        cnt++;
+        if (fabs(e) > mx) mx = fabs(e);
+      }
+    choice[c].rms_deg = cnt ? sqrt(sum / cnt) : NAN;
+    choice[c].max_deg = mx;
+    choice[c].compared_s = n ? run->t[n - 1] : 0;
+    choice[c].realtime_factor = r.sim_time_s / cpu;
+  }
+  free(ref);
+  free(run);
+  return rc;
+}

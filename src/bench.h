@@ -31,3 +31,16 @@ int nms_bench(const nms_model *m, const nms_controller *ctrl, const nms_options 
               const nms_bench_options *bo, nms_bench_result *r, nms_error *err);
 
 #endif
+
+/* Accuracy of an integrator choice: RMS and max deviation of the joint angles (deg) from a
+ * fine reference run (Heun at dt_ref), over the reference's duration, sampled every 10 ms. */
+typedef struct {
+  nms_integrator integrator;
+  double dt_s;
+  double rms_deg, max_deg;
+  double realtime_factor;
+  double compared_s;
+} nms_accuracy;
+
+int nms_bench_accuracy(const nms_model *m, const nms_controller *ctrl, const nms_options *opt,
+                       double dt_ref, int nchoice, nms_accuracy *choice, nms_error *err);

@@ -8,35 +8,42 @@
 #ifndef NMS_BODY_H
 #define NMS_BODY_H
 
+#include "fastdyn.h"
 #include "model.h"
 
 /* Positions, orientations, joint frames, COM and velocities for (q, qd). No tendons. */
 void body_set_state(const nms_model *m, nms_data *d, const double *q, const double *qd);
 
+/* The engine behind the interface: the project's tree dynamics (fastdyn.c, the default) or
+ * MuJoCo's own stages (the reference the tests compare with). */
+typedef enum { NMS_BACKEND_FAST = 0, NMS_BACKEND_MUJOCO = 1 } nms_backend;
+void body_use_backend(nms_data *d, nms_backend b);
+
 static inline const double *body_site_pos(const nms_data *d, int site) {
-  return d->mj->site_xpos + 3 * site;
+  return d->fd ? fd_site_pos(d->fd, site) : d->mj->site_xpos + 3 * site;
 }
 static inline const double *body_joint_axis(const nms_data *d, int jnt) {
-  return d->mj->xaxis + 3 * jnt;
+  return d->fd ? fd_joint_axis(d->fd, jnt) : d->mj->xaxis + 3 * jnt;
 }
 static inline const double *body_joint_anchor(const nms_data *d, int jnt) {
-  return d->mj->xanchor + 3 * jnt;
+  return d->fd ? fd_joint_anchor(d->fd, jnt) : d->mj->xanchor + 3 * jnt;
 }
 static inline const double *body_xpos(const nms_data *d, int body) {
-  return d->mj->xpos + 3 * body;
+  return d->fd ? fd_body_xpos(d->fd, body) : d->mj->xpos + 3 * body;
 }
 static inline const double *body_xmat(const nms_data *d, int body) {
-  return d->mj->xmat + 9 * body;
+  return d->fd ? fd_body_xmat(d->fd, body) : d->mj->xmat + 9 * body;
 }
 /* Centre of mass of one body (world). */
 static inline const double *body_xipos(const nms_data *d, int body) {
-  return d->mj->xipos + 3 * body;
+  return d->fd ? fd_body_xipos(d->fd, body) : d->mj->xipos + 3 * body;
 }
-/* Centre of mass of the whole body (world). */
-static inline const double *body_com(const nms_data *d) { return d->mj->subtree_com; }
 
+/* Whole-body centre of mass and its velocity (world). */
+void body_com(const nms_model *m, nms_data *d, double com[3], double vcom[3]);
+/* Angular velocity of a body (world frame). */
+void body_angular_velocity(const nms_model *m, nms_data *d, int body, double w[3]);
 void body_site_velocity(const nms_model *m, nms_data *d, int site, double v[3]);
-void body_com_velocity(const nms_model *m, nms_data *d, double v[3]);
 
 /* qfrc += J(p)^T f for a force f (world) at point p (world) on 'body'. */
 void body_point_force(const nms_model *m, nms_data *d, int body, const double f[3],

@@ -255,6 +255,12 @@ nms_model *nms_model_load(const char *path, nms_error *err) {
     goto fail;
   }
   if (load_coords(m, err) || load_muscles(m, err) || load_sites(m, err)) goto fail;
+  m->fd = fd_model_make(m->mj);
+  if (!m->fd) {
+    const char *why = fd_model_why(m->mj);
+    nms_error_set(err, NMS_ERR_INPUT, "%s: the model's tree is not supported: %s", path, why ? why : "?");
+    goto fail;
+  }
   for (int b = 0; b < m->mj->nbody; b++) m->mass_kg += m->mj->body_mass[b];
 
   /* standing posture: all angles 0, pelvis lowered onto the static deflection of the 8
@@ -284,6 +290,7 @@ nms_model *nms_model_load(const char *path, nms_error *err) {
   memcpy(m->thetabar, st.theta, sizeof m->thetabar);
   return m;
 fail:
+  fd_model_free(m->fd);
   mj_deleteModel(m->mj);
   free(m);
   return NULL;
@@ -291,6 +298,7 @@ fail:
 
 void nms_model_free(nms_model *m) {
   if (!m) return;
+  fd_model_free(m->fd);
   mj_deleteModel(m->mj);
   free(m);
 }
@@ -310,9 +318,11 @@ nms_data *nms_data_make(const nms_model *m, nms_error *err) {
   }
   d->m = m;
   d->mj = mj_makeData(m->mj);
-  if (!d->mj) {
+  d->fd_own = d->fd = m->fd ? fd_data_make(m->fd) : NULL;
+  if (!d->mj || (m->fd && !d->fd)) {
+    if (d->mj) mj_deleteData(d->mj);
     free(d);
-    nms_error_set(err, NMS_ERR_INTERNAL, "mj_makeData failed");
+    nms_error_set(err, NMS_ERR_INTERNAL, "could not allocate the simulation data");
     return NULL;
   }
   return d;
@@ -320,6 +330,7 @@ nms_data *nms_data_make(const nms_model *m, nms_error *err) {
 
 void nms_data_free(nms_data *d) {
   if (!d) return;
+  fd_data_free(d->fd_own);
   mj_deleteData(d->mj);
   free(d);
 }

@@ -4,6 +4,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include "fastdyn.h"
 #include "nmsgait.h"
 
 /* Constants of the paper, with units. */
@@ -47,6 +48,7 @@ typedef struct {
 
 struct nms_model {
   mjModel *mj;
+  fd_model *fd;                 /* the project's tree dynamics built from mj (body.c) */
   char path[512];
   double mass_kg;
   int pelvis_body;
@@ -74,6 +76,8 @@ struct nms_model {
 struct nms_data {
   const nms_model *m;
   mjData *mj;                         /* MuJoCo workspace, behind body.c */
+  fd_data *fd_own;                    /* the project's dynamics workspace */
+  fd_data *fd;                        /* = fd_own, or NULL to run MuJoCo's stages */
   /* muscle geometry and forces at the last evaluation */
   double length_m[NMS_MAX_MUSCLE];
   double lengthening_mps[NMS_MAX_MUSCLE];

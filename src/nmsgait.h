@@ -57,6 +57,10 @@ typedef struct {
   double output_dt_s;         /* sampling of the .sto outputs */
   int stop_after_steps;       /* end the run after this many heel strikes (0: never) */
   int capture_right_strike;   /* keep the state at this right heel strike (0: none) */
+  /* optional: called at every output sample (output_dt_s) with the state vector x (q, qd in
+   * MuJoCo order, then the neural states) */
+  void (*on_sample)(void *ctx, double t, const double *x, int n);
+  void *on_sample_ctx;
 } nms_options;
 
 void nms_options_default(nms_options *opt);

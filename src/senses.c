@@ -42,13 +42,12 @@ static void fill(const nms_model *m, nms_data *d, const double *q, const double 
     int b = segment_body(m, i);
     const double *R = body_xmat(d, b);
     double w[3];
-    memcpy(w, d->mj->cvel + 6 * b, sizeof w); /* angular part of cvel: world frame */
+    body_angular_velocity(m, d, b, w);
     senses_absolute_angles(R, w, s->theta[i], s->thetad[i]);
     memcpy(s->p[i], body_xpos(d, b), sizeof s->p[i]);
   }
   s->qy = q[m->coord[23].qpos] + m->mj->body_pos[3 * m->pelvis_body + 1];
-  memcpy(s->cog, body_com(d), sizeof s->cog);
-  body_com_velocity(m, d, s->cogd);
+  body_com(m, d, s->cog, s->cogd);
   for (int j = 0; j < NMS_NCONTACT; j++) {
     if (d->contact_pos[j][2] < 0.0) {
       if (m->contact_foot[j] == 0) s->gr = 1.0;

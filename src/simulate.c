@@ -406,7 +406,10 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
       res->captured_t_s = t;
       memcpy(res->captured_x, x, sizeof(double) * n);
     }
-    if (out_dir && step % out_every == 0) outputs_row(m, d, &out, t, x);
+    if (step % out_every == 0) {
+      if (out_dir) outputs_row(m, d, &out, t, x);
+      if (opt->on_sample) opt->on_sample(opt->on_sample_ctx, t, x, n);
+    }
     if (check_fall(m, d, res->fall_cause, sizeof res->fall_cause)) {
       res->fell = 1;
       res->fall_time_s = t;

@@ -28,14 +28,16 @@ static void random_state(uint64_t *seed, double *q, double *qd, double *f) {
   }
 }
 
-/* accelerations match mj_forward (which also runs MuJoCo's tendon stage) to 1e-8 */
+/* accelerations of the default backend (fastdyn.c) and of the MuJoCo-stage backend both match
+ * mj_forward (which also runs MuJoCo's tendon stage) to 1e-8 */
 static void test_accel_vs_mj_forward(void **st) {
   nms_error err;
   nms_data *d = nms_data_make(M, &err);
   mjData *ref = mj_makeData(M->mj);
   uint64_t seed = 12345;
   double worst = 0;
-  for (int trial = 0; trial < 50; trial++) {
+  for (int trial = 0; trial < 100; trial++) {
+    body_use_backend(d, trial % 2 ? NMS_BACKEND_MUJOCO : NMS_BACKEND_FAST);
     double q[NMS_NQ], qd[NMS_NQ], f[NMS_NQ], qdd[NMS_NQ];
     random_state(&seed, q, qd, f);
     body_set_state(M, d, q, qd);
@@ -94,6 +96,9 @@ static void test_point_force(void **st) {
   double qfrc[NMS_NQ] = {0};
   body_point_force(M, d, body, F, p, qfrc);
   double jacp[3 * NMS_NQ];
+  memcpy(d->mj->qpos, q, sizeof q); /* MuJoCo's own kinematics for its Jacobian */
+  mj_kinematics(M->mj, d->mj);
+  mj_comPos(M->mj, d->mj);
   mj_jac(M->mj, d->mj, jacp, NULL, p, body);
   for (int i = 0; i < NMS_NQ; i++) {
     double e = jacp[i] * F[0] + jacp[NMS_NQ + i] * F[1] + jacp[2 * NMS_NQ + i] * F[2];
@@ -140,13 +145,24 @@ static void test_com_velocity(void **st) {
     qp[i] = q[i] + h * qd[i];
     qm[i] = q[i] - h * qd[i];
   }
+  double dummy[3], c0[3];
   body_set_state(M, d, qp, qd);
-  memcpy(cp, body_com(d), sizeof cp);
+  body_com(M, d, cp, dummy);
   body_set_state(M, d, qm, qd);
-  memcpy(cm, body_com(d), sizeof cm);
+  body_com(M, d, cm, dummy);
   body_set_state(M, d, q, qd);
-  body_com_velocity(M, d, v);
+  body_com(M, d, c0, v);
   for (int k = 0; k < 3; k++) assert_close(v[k], (cp[k] - cm[k]) / (2 * h), 1e-7);
+  /* and both backends agree */
+  double c1[3], v1[3];
+  body_use_backend(d, NMS_BACKEND_MUJOCO);
+  body_set_state(M, d, q, qd);
+  body_com(M, d, c1, v1);
+  body_use_backend(d, NMS_BACKEND_FAST);
+  for (int k = 0; k < 3; k++) {
+    assert_close(c0[k], c1[k], 1e-12);
+    assert_close(v[k], v1[k], 1e-10);
+  }
   nms_data_free(d);
 }
 

@@ -92,15 +92,24 @@ static void test_senses_of_the_body(void **st) {
   /* p_10 = p_11 = right hip centre = thigh origin; p_12 the knee */
   int thigh = mj_name2id(m->mj, mjOBJ_BODY, "thigh_r"), shank = mj_name2id(m->mj, mjOBJ_BODY, "shank_r");
   for (int k = 0; k < 3; k++) {
-    assert_close(s.p[10][k], d->mj->xpos[3 * thigh + k], 0);
-    assert_close(s.p[11][k], d->mj->xpos[3 * thigh + k], 0);
-    assert_close(s.p[12][k], d->mj->xpos[3 * shank + k], 0);
+    assert_close(s.p[10][k], body_xpos(d, thigh)[k], 0);
+    assert_close(s.p[11][k], body_xpos(d, thigh)[k], 0);
+    assert_close(s.p[12][k], body_xpos(d, shank)[k], 0);
   }
   /* gates: the right foot is down, the left one lifted */
   assert_close(s.gr, 1.0, 0);
   assert_close(s.gl, 0.0, 0);
-  /* COG = MuJoCo's subtree COM of the root */
-  for (int k = 0; k < 3; k++) assert_close(s.cog[k], d->mj->subtree_com[3 * m->pelvis_body + k], 1e-15);
+  /* COG = MuJoCo's subtree COM of the root, and its velocity MuJoCo's subtree velocity */
+  memcpy(d->mj->qpos, q, sizeof q);
+  memcpy(d->mj->qvel, qd, sizeof qd);
+  mj_kinematics(m->mj, d->mj);
+  mj_comPos(m->mj, d->mj);
+  mj_comVel(m->mj, d->mj);
+  mj_subtreeVel(m->mj, d->mj);
+  for (int k = 0; k < 3; k++) {
+    assert_close(s.cog[k], d->mj->subtree_com[3 * m->pelvis_body + k], 1e-12);
+    assert_close(s.cogd[k], d->mj->subtree_linvel[3 * m->pelvis_body + k], 1e-10);
+  }
   nms_data_free(d);
   nms_model_free(m);
 }

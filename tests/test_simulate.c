@@ -38,6 +38,9 @@ static void test_push_momentum(void **st) {
   for (int on = 0; on < 2; on++) {
     double t = on ? 0.6 : 0.2;
     nms_derivative(&sys, t, x, dx);
+    memcpy(d->mj->qpos, x, sizeof(double) * NMS_NQ);
+    mj_kinematics(M->mj, d->mj);
+    mj_comPos(M->mj, d->mj);
     mj_jacSubtreeCom(M->mj, d->mj, jac, M->pelvis_body);
     for (int k = 0; k < 3; k++) {
       double a = 0;
