@@ -1,7 +1,7 @@
 # nmsgait build.  `make walk` and `make test` first install what is missing (see deps).
 CC      ?= cc
 CFLAGS  ?= -O2 -g
-CFLAGS  += -std=gnu11 -Wall -Wextra -Wno-unused-parameter -Isrc -I/usr/include/cairo -fPIC
+override CFLAGS += -std=gnu11 -Wall -Wextra -Wno-unused-parameter -Isrc -I/usr/include/cairo -fPIC $(EXTRA_CFLAGS)
 LDLIBS   = -lmujoco -lcjson -lcairo -lm -lpthread
 BUILD   := build
 ANATOMY ?= data/anatomy
@@ -55,3 +55,31 @@ model:
 
 clean:
 	rm -rf $(BUILD) out nmsgait
+
+# ---- reliability: sanitizers and fuzzing (clang, libFuzzer) -------------------------------
+ASAN_BUILD := build-asan
+FUZZ_SECONDS ?= 60
+# The whole test suite under AddressSanitizer and UndefinedBehaviorSanitizer.
+SAN_PKGS := clang libclang-rt-14-dev
+deps-san: deps
+	@missing=""; for p in $(SAN_PKGS); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" = 0 ]; then DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing >/dev/null; \
+	  else echo "missing packages; run: sudo apt-get install -y$$missing"; exit 1; fi; fi
+test-asan: deps-san
+	$(MAKE) BUILD=$(ASAN_BUILD) CC=clang CFLAGS="-O1 -g" EXTRA_CFLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" all
+	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 NMSGAIT_BIN=$(ASAN_BUILD)/nmsgait ./tests/run_tests.sh $(ASAN_BUILD)
+
+FUZZ_TARGETS := params push
+FUZZ_LIB_SRC := $(filter-out src/bench.c,$(LIB_SRC))
+fuzz: deps-san
+	@mkdir -p $(BUILD)/fuzz
+	@for t in $(FUZZ_TARGETS); do \
+	  clang -std=gnu11 -O1 -g -fsanitize=fuzzer,address,undefined -Isrc -I/usr/include/cairo tests/fuzz/fuzz_$$t.c $(FUZZ_LIB_SRC) -o $(BUILD)/fuzz/fuzz_$$t $(LDLIBS) || exit 1; \
+	  mkdir -p $(BUILD)/fuzz/corpus_$$t; \
+	  echo "fuzzing $$t for $(FUZZ_SECONDS) s"; \
+	  $(BUILD)/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 -artifact_prefix=$(BUILD)/fuzz/ \
+	    $(BUILD)/fuzz/corpus_$$t tests/fuzz/corpus/$$t > $(BUILD)/fuzz/$$t.log 2>&1 || { tail -30 $(BUILD)/fuzz/$$t.log; exit 1; }; \
+	  tail -3 $(BUILD)/fuzz/$$t.log; \
+	done
+.PHONY: test-asan fuzz deps-san

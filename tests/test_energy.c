@@ -65,9 +65,10 @@ static void test_criterion_from_outputs(void **st) {
   assert_non_null(mkdtemp(dir));
   char cmd[1024];
   /* a push forward makes the body travel, so that S is defined */
+  const char *bin = getenv("NMSGAIT_BIN") ? getenv("NMSGAIT_BIN") : "build/nmsgait";
   snprintf(cmd, sizeof cmd,
-           "build/nmsgait simulate --duration 0.3 --output-rate 2500 --push t=0,dur=0.3,fx=150 "
-           "--out %s > /dev/null", dir);
+           "%s simulate --duration 0.3 --output-rate 2500 --push t=0,dur=0.3,fx=150 "
+           "--out %s > /dev/null", bin, dir);
   assert_int_equal(system(cmd), 0);
   nms_error err;
   nms_model *m = nms_model_load(TEST_MODEL, &err);
