@@ -83,3 +83,25 @@ fuzz: deps-san
 	  tail -3 $(BUILD)/fuzz/$$t.log; \
 	done
 .PHONY: test-asan fuzz deps-san
+
+# ---- tools --------------------------------------------------------------------------------
+$(BUILD)/reference_init: tools/reference_init.c $(BUILD)/libnmsgait.a
+	$(CC) $(CFLAGS) $< $(BUILD)/libnmsgait.a -o $@ $(LDLIBS)
+all: $(BUILD)/reference_init
+
+# Optional MPI build (docs/search.md): build/nmsgait-mpi, for `mpirun -np N build/nmsgait-mpi
+# optimize ...`.  Installs libopenmpi-dev and openmpi-bin when missing; `make test` never needs it.
+MPICC   ?= mpicc
+MPI_OBJ := $(LIB_SRC:%.c=$(BUILD)/mpi/%.o) $(patsubst %.c,$(BUILD)/mpi/%.o,$(wildcard cli/*.c))
+.PHONY: mpi
+mpi: DEB_PKGS += libopenmpi-dev openmpi-bin
+mpi: deps
+	@if command -v $(MPICC) >/dev/null 2>&1; then $(MAKE) $(BUILD)/nmsgait-mpi; \
+	else echo "mpi: $(MPICC) not found; build/nmsgait-mpi not built (needs libopenmpi-dev openmpi-bin)"; fi
+
+$(BUILD)/mpi/%.o: %.c $(wildcard src/*.h src/io/*.h src/search/*.h)
+	@mkdir -p $(dir $@)
+	$(MPICC) $(CFLAGS) -DNMS_MPI -c $< -o $@
+
+$(BUILD)/nmsgait-mpi: $(MPI_OBJ)
+	$(MPICC) $(CFLAGS) $^ -o $@ $(LDLIBS)

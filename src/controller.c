@@ -71,6 +71,7 @@ void nms_controller_eval(const nms_model *m, const nms_controller *c, nms_data *
     }
     peripheral_result pr;
     int infeasible = peripheral_solve(G->ndof, G->nmuscle, A, cg, sg, d->lambda[g], &pr);
+    d->infeasible_now[g] = infeasible != 0;
     if (infeasible) d->infeasible[g]++;
     for (int k = 0; k < G->nmuscle; k++) d->stim[G->muscle[k]] = sg[k];
   }

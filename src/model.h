@@ -103,6 +103,7 @@ struct nms_data {
   double c_joint[23];                 /* A7: combined stimuli c_i, paper joint numbers */
   double lambda[NMS_NGROUP][NMS_MAX_GROUP_DOF]; /* A10 multipliers, warm start */
   long infeasible[NMS_NGROUP];        /* evaluations whose group command was unreachable */
+  int infeasible_now[NMS_NGROUP];     /* ... at the last evaluation (1/0) */
   long n_eval;
 };
 

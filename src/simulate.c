@@ -35,6 +35,8 @@ static double now_s(void) {
 }
 
 /* ---------------------------------------------------------------------------- outputs */
+static const char *const group_name[NMS_NGROUP] = {"right_leg", "left_leg", "trunk", "right_arm",
+                                                   "left_arm"};
 enum { OUT_COORD, OUT_SPEED, OUT_GRF, OUT_MOMENT, OUT_MUSCLE, OUT_NEURAL, OUT_N };
 
 typedef struct {
@@ -43,7 +45,7 @@ typedef struct {
 } outputs;
 
 #define MAX_COLS (4 * NMS_MAX_MUSCLE + 4)
-_Static_assert(MAX_COLS >= 2 * NMS_NOSC + 19, "column buffer");
+_Static_assert(MAX_COLS >= 2 * NMS_NOSC + 19 + NMS_NGROUP, "column buffer");
 
 static int outputs_open(const nms_model *m, int neural, const char *dir, outputs *o, nms_error *err) {
   memset(o, 0, sizeof *o);
@@ -109,6 +111,10 @@ static int outputs_open(const nms_model *m, int neural, const char *dir, outputs
       snprintf(names[n], 80, "c_%d_%s", i, m->coord[i - 1].label);
       units[n++] = "Nm";
     }
+    for (int g = 0; g < NMS_NGROUP; g++) {
+      snprintf(names[n], 80, "infeasible_%s", group_name[g]);
+      units[n++] = "flag";
+    }
     if (sto_open(&o->w[OUT_NEURAL], dir, "neural", n, cols, units, 0, err)) goto fail;
   }
   o->open = 1;
@@ -157,6 +163,7 @@ static void outputs_row(const nms_model *m, const nms_data *d, outputs *o, doubl
     n = 0;
     for (int k = 0; k < 2 * NMS_NOSC; k++) v[n++] = x[2 * NMS_NQ + k];
     for (int i = 4; i <= 22; i++) v[n++] = d->c_joint[i];
+    for (int g = 0; g < NMS_NGROUP; g++) v[n++] = d->infeasible_now[g];
     sto_row(&o->w[OUT_NEURAL], t, v);
   }
 }
@@ -247,8 +254,7 @@ static int write_summary(const nms_model *m, const nms_controller *ctrl, const n
     cJSON_AddStringToObject(o, "params", "none: no neural system, muscles silent");
   }
   cJSON *inf = cJSON_AddObjectToObject(o, "static_optimization_infeasible_evaluations");
-  static const char *gname[NMS_NGROUP] = {"right_leg", "left_leg", "trunk", "right_arm", "left_arm"};
-  for (int g = 0; g < NMS_NGROUP; g++) cJSON_AddNumberToObject(inf, gname[g], (double)r->infeasible[g]);
+  for (int g = 0; g < NMS_NGROUP; g++) cJSON_AddNumberToObject(inf, group_name[g], (double)r->infeasible[g]);
   cJSON_AddStringToObject(o, "integrator", opt->integrator == NMS_RK4 ? "rk4" : "heun");
   cJSON_AddNumberToObject(o, "dt_s", opt->dt_s);
   if (opt->friction_mu > 0) cJSON_AddNumberToObject(o, "friction_mu", opt->friction_mu);
