@@ -180,9 +180,16 @@ static void outputs_abort(outputs *o) {
 }
 
 /* ------------------------------------------------------------------------ gait events */
+/* A foot is on the ground while its vertical force exceeds HEEL_STRIKE_N.  A heel strike is
+ * a foot coming down after at least MIN_SWING_S in the air, so a bouncing foot does not count;
+ * a step is a heel strike of the other foot than the last one (walking alternates). */
+#define MIN_SWING_S 0.1
+
 typedef struct {
   int on[2];
-  int nstrike;
+  double off_since[2];
+  int last_foot;                /* -1 before the first step */
+  int nstrike;                  /* steps, both feet */
   double last_t[2], last_x[2];
   int have_last[2];
   double cycle_sum, stride_sum;
@@ -192,15 +199,26 @@ typedef struct {
   int nright;
 } gait_events;
 
-/* returns 1 when this call saw a right heel strike */
-static int gait_update(const nms_model *m, const nms_data *d, gait_events *g, double t, int first) {
+static void gait_start(const nms_data *d, gait_events *g) {
+  memset(g, 0, sizeof *g);
+  g->last_foot = -1;
+  for (int f = 0; f < 2; f++) {
+    g->on[f] = d->grf[f][2] > HEEL_STRIKE_N;
+    g->off_since[f] = g->on[f] ? INFINITY : -INFINITY;
+  }
+}
+
+/* returns 1 when this call saw a right heel strike that counted as a step */
+static int gait_update(const nms_model *m, const nms_data *d, gait_events *g, double t) {
   int right_strike = 0;
   for (int f = 0; f < 2; f++) {
     int on = d->grf[f][2] > HEEL_STRIKE_N;
-    if (!first && on && !g->on[f]) {
+    if (!on && g->on[f]) g->off_since[f] = t;
+    if (on && !g->on[f] && t - g->off_since[f] >= MIN_SWING_S && f != g->last_foot) {
       const double *p = body_xpos(d, m->foot_body[f]);
       const double *p_other = body_xpos(d, m->foot_body[1 - f]);
       g->nstrike++;
+      g->last_foot = f;
       g->width_sum += fabs(p[1] - p_other[1]);
       g->nwidth++;
       if (g->have_last[f] && f == 0) {
@@ -389,7 +407,6 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
   contact_reset(d);
   nms_system sys = {m, d, opt, ctrl};
   gait_events gait;
-  memset(&gait, 0, sizeof gait);
   const double h = opt->dt_s;
   const long nsteps = (long)floor(opt->duration_s / h + 0.5);
   const long out_every = (long)floor(opt->output_dt_s / h + 0.5);
@@ -407,7 +424,8 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
       break;
     }
     if (step == 0) x0 = body_xpos(d, m->pelvis_body)[0];
-    if (gait_update(m, d, &gait, t, step == 0) && gait.nright == opt->capture_right_strike) {
+    if (step == 0) gait_start(d, &gait);
+    if (gait_update(m, d, &gait, t) && gait.nright == opt->capture_right_strike) {
       res->captured = 1;
       res->captured_t_s = t;
       memcpy(res->captured_x, x, sizeof(double) * n);

@@ -11,7 +11,8 @@ void nms_walk_options_default(nms_walk_options *o) {
   memset(o, 0, sizeof *o);
   o->steps = 6;
   o->max_time_s = 6.0;
-  o->min_distance_m = 1.0;
+  o->min_distance_m = 0.25 * o->steps; /* a quarter of a metre a step at least */
+  o->min_time_s = 0.3 * o->steps;       /* and 0.3 s a step: no shuffling, no bouncing */
   nms_options_default(&o->sim);
 }
 
@@ -33,12 +34,12 @@ int nms_walk_evaluate(const nms_model *m, const nms_params *p, const nms_walk_op
   ev->tension_rate = r.tension_rate;
   ev->criterion = r.criterion;
   ev->walked = !r.fell && r.steps >= o->steps && r.distance_m >= o->min_distance_m &&
-               isfinite(r.criterion);
+               r.sim_time_s >= o->min_time_s && isfinite(r.criterion);
   if (ev->walked) {
     ev->score = NMS_WALK_SCORE + r.criterion;
   } else {
     double dist = isfinite(r.distance_m) ? fmin(r.distance_m, 20.0) : -20.0;
-    ev->score = dist + 0.5 * fmin(r.sim_time_s, 20.0);
+    ev->score = dist + 0.5 * fmin(r.sim_time_s, 20.0) + 0.1 * r.steps;
   }
   if (r.captured) {
     ev->has_mid_state = 1;

@@ -3,8 +3,10 @@
  * Staging (docs/search.md): the paper's criterion C = 1/(S + omega D) ranks only walks that go
  * on.  A candidate that falls before its target number of steps scores by how far and how
  * long it walked, below every candidate that walks:
- *   fell:   score = min(distance_m, 20) + 0.5 min(time_s, 20)          (< 1000)
- *   walked: score = 1000 + C                                            (>= 1000)
+ *   fell or not a walk yet: score = min(distance_m, 20) + 0.5 min(time_s, 20) + 0.1 steps
+ *                                                                        (< 1000)
+ *   walked (steps reached, >= 0.25 m and >= 0.3 s a step, no fall):
+ *           score = 1000 + C                                            (>= 1000)
  */
 #ifndef NMS_SEARCH_OBJECTIVE_H
 #define NMS_SEARCH_OBJECTIVE_H
@@ -18,6 +20,8 @@ typedef struct {
   int steps;            /* heel strikes an evaluation asks for (the paper: six) */
   double max_time_s;    /* an evaluation ends here even without them */
   double min_distance_m;/* a walk must travel this far to count (no shuffling in place) */
+  double min_time_s;    /* and take this long (steps come from alternating heel strikes after
+                           a swing, simulate.c) */
   nms_options sim;      /* integrator, step, friction, pushes */
 } nms_walk_options;
 
