@@ -13,7 +13,7 @@ TEST_BIN := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 
 DEB_PKGS := libmujoco-dev libcjson-dev libcmocka-dev libcairo2-dev python3 pkg-config
 
-.PHONY: all deps walk test model check-model clean
+.PHONY: all deps deps-test walk test model check-model clean
 all: $(BUILD)/nmsgait $(TEST_BIN)
 
 # Install the Debian packages that are missing (as root), or print the command to run.
@@ -45,7 +45,15 @@ walk: deps
 	$(MAKE) $(BUILD)/nmsgait
 	./$(BUILD)/nmsgait simulate --duration 10 --out out
 
-test: deps
+# The browser test of the 3-D playback needs Chromium (it is skipped, and says so, without it).
+TEST_PKGS := chromium
+deps-test: deps
+	@missing=""; for p in $(TEST_PKGS); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then \
+	  if [ "$$(id -u)" = 0 ]; then echo "installing:$$missing"; DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing >/dev/null; \
+	  else echo "missing packages (the browser test will be skipped); run: sudo apt-get install -y$$missing"; fi; fi
+
+test: deps-test
 	$(MAKE) all
 	@./tests/run_tests.sh $(BUILD)
 

@@ -10,14 +10,18 @@
 #include "bench.h"
 #include "nmsgait.h"
 
+int cmd_optimize(int argc, char **argv); /* cli/optimize.c */
+int cmd_report(int argc, char **argv);   /* cli/report.c */
 #define DEFAULT_MODEL "models/hase2002.xml"
 #define DEFAULT_PARAMS "params/default.par"
 
 static void usage(FILE *f) {
   fputs("usage: nmsgait simulate [--model FILE] [--params FILE] [--duration S] [--push SPEC]...\n"
         "                        [--integrator heun|rk4] [--dt S] [--friction MU]\n"
-        "                        [--output-rate HZ] --out DIR\n"
-        "       nmsgait bench [--json] [--model FILE] [--params FILE] [--sim-seconds S] [--threads N]\n"
+        "                        [--output-rate HZ] [--report] --out DIR\n"
+        "       nmsgait bench [--json] [--accuracy] [--model FILE] [--params FILE] [--sim-seconds S]\n"
+        "       nmsgait optimize [--params START.par] [--algorithm cmaes|ga] ... --out DIR  (optimize --help)\n"
+        "       nmsgait report RUN_DIR   (figures, gait table, 3-D playback of a run)\n"
         "       nmsgait --help\n"
         "\n"
         "  --push SPEC   comma-separated key=value: t (start, s), dur (s), fx, fy, fz (N, global\n"
@@ -63,6 +67,7 @@ static const char *find_default(const char *rel, const char *argv0, char *buf, s
 
 static int cmd_simulate(int argc, char **argv) {
   const char *model_path = NULL, *params_path = NULL, *out_dir = NULL;
+  int want_report = 0;
   const char *push_spec[NMS_MAX_PUSH];
   int npush = 0;
   nms_options opt;
@@ -73,6 +78,10 @@ static int cmd_simulate(int argc, char **argv) {
     if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
       usage(stdout);
       return 0;
+    }
+    if (!strcmp(a, "--report")) {
+      want_report = 1;
+      continue;
     }
     int known = !strcmp(a, "--model") || !strcmp(a, "--params") || !strcmp(a, "--duration") ||
                 !strcmp(a, "--push") || !strcmp(a, "--out") || !strcmp(a, "--integrator") ||
@@ -153,6 +162,10 @@ static int cmd_simulate(int argc, char **argv) {
   if (res.fell) printf("fell at %.3f s: %s\n", res.fall_time_s, res.fall_cause);
   else printf("did not fall\n");
   printf("outputs in %s/ (summary.json, *.sto)\n", out_dir);
+  if (want_report) {
+    char *rargv[] = {argv[0], "report", (char *)out_dir, NULL};
+    return cmd_report(3, rargv);
+  }
   return 0;
 }
 
@@ -281,6 +294,8 @@ int main(int argc, char **argv) {
   }
   if (!strcmp(argv[1], "simulate")) return cmd_simulate(argc, argv);
   if (!strcmp(argv[1], "bench")) return cmd_bench(argc, argv);
+  if (!strcmp(argv[1], "report")) return cmd_report(argc, argv);
+  if (!strcmp(argv[1], "optimize")) return cmd_optimize(argc, argv);
   fprintf(stderr, "nmsgait: unknown command '%s' (see nmsgait --help)\n", argv[1]);
   return NMS_ERR_INPUT;
 }
