@@ -13,7 +13,7 @@ TEST_BIN := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
 
 DEB_PKGS := libmujoco-dev libcjson-dev libcmocka-dev libcairo2-dev python3 pkg-config
 
-.PHONY: all deps deps-test walk test model check-model clean
+.PHONY: all deps deps-test walk acquire test model check-model clean
 all: $(BUILD)/nmsgait $(TEST_BIN)
 
 # Install the Debian packages that are missing (as root), or print the command to run.
@@ -43,7 +43,12 @@ $(BUILD)/tests/%: tests/%.c tests/testutil.h $(BUILD)/libnmsgait.a
 
 walk: deps
 	$(MAKE) $(BUILD)/nmsgait
-	./$(BUILD)/nmsgait simulate --duration 10 --out out
+	./$(BUILD)/nmsgait simulate --duration 10 --report --out out
+
+# The acquisition of walking from scratch (tools/acquire.sh; resumable).
+acquire: deps
+	$(MAKE) all
+	./tools/acquire.sh
 
 # The browser test of the 3-D playback needs Chromium (it is skipped, and says so, without it).
 TEST_PKGS := chromium
