@@ -50,8 +50,9 @@ acquire: deps
 	$(MAKE) all
 	./tools/acquire.sh
 
-# The browser test of the 3-D playback needs Chromium (it is skipped, and says so, without it).
-TEST_PKGS := chromium
+# The browser test of the 3-D playback needs Chromium, and the MPI equality test OpenMPI (each
+# is skipped, and says so, without them).
+TEST_PKGS := chromium libopenmpi-dev openmpi-bin
 deps-test: deps
 	@missing=""; for p in $(TEST_PKGS); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
 	if [ -n "$$missing" ]; then \
@@ -60,6 +61,7 @@ deps-test: deps
 
 test: deps-test
 	$(MAKE) all
+	$(MAKE) mpi
 	@./tests/run_tests.sh $(BUILD)
 
 # Regenerate the model from the anatomy data; check-model verifies the committed file.
@@ -112,7 +114,7 @@ mpi: deps
 	@if command -v $(MPICC) >/dev/null 2>&1; then $(MAKE) $(BUILD)/nmsgait-mpi; \
 	else echo "mpi: $(MPICC) not found; build/nmsgait-mpi not built (needs libopenmpi-dev openmpi-bin)"; fi
 
-$(BUILD)/mpi/%.o: %.c $(wildcard src/*.h src/io/*.h src/search/*.h)
+$(BUILD)/mpi/%.o: %.c $(wildcard src/*.h src/io/*.h src/search/*.h src/report/*.h)
 	@mkdir -p $(dir $@)
 	$(MPICC) $(CFLAGS) -DNMS_MPI -c $< -o $@
 

@@ -215,7 +215,7 @@ int nms_jacobi_eigen(int n, const double A[][NMS_CMA_MAXN], double V[][NMS_CMA_M
       diag += a[p][p] * a[p][p];
       for (int q = p + 1; q < n; q++) off += a[p][q] * a[p][q];
     }
-    if (off == 0.0 || off <= 1e-36 * diag) {
+    if (off == 0.0 || off <= 1e-30 * diag) {
       converged = 1;
       break;
     }
@@ -255,6 +255,140 @@ int nms_jacobi_eigen(int n, const double A[][NMS_CMA_MAXN], double V[][NMS_CMA_M
   for (int i = 0; i < n; i++) d[i] = a[i][i];
   free(a);
   return converged ? sweep : -1;
+}
+
+/* Householder tridiagonalization and the implicit QL method (tred2 / tql2 of EISPACK, in the
+ * 0-based form of JAMA's EigenvalueDecomposition). */
+int nms_sym_eigen(int n, const double A[][NMS_CMA_MAXN], double V[][NMS_CMA_MAXN], double *d) {
+  double e[NMS_CMA_MAXN];
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) {
+      double a = 0.5 * (A[i][j] + A[j][i]);
+      if (!isfinite(a)) return -1;
+      V[i][j] = a;
+    }
+  /* tred2 */
+  for (int j = 0; j < n; j++) d[j] = V[n - 1][j];
+  for (int i = n - 1; i > 0; i--) {
+    double scale = 0.0, h = 0.0;
+    for (int k = 0; k < i; k++) scale += fabs(d[k]);
+    if (scale == 0.0) {
+      e[i] = d[i - 1];
+      for (int j = 0; j < i; j++) {
+        d[j] = V[i - 1][j];
+        V[i][j] = 0.0;
+        V[j][i] = 0.0;
+      }
+    } else {
+      for (int k = 0; k < i; k++) {
+        d[k] /= scale;
+        h += d[k] * d[k];
+      }
+      double f = d[i - 1], g = sqrt(h);
+      if (f > 0) g = -g;
+      e[i] = scale * g;
+      h -= f * g;
+      d[i - 1] = f - g;
+      for (int j = 0; j < i; j++) e[j] = 0.0;
+      for (int j = 0; j < i; j++) {
+        f = d[j];
+        V[j][i] = f;
+        g = e[j] + V[j][j] * f;
+        for (int k = j + 1; k <= i - 1; k++) {
+          g += V[k][j] * d[k];
+          e[k] += V[k][j] * f;
+        }
+        e[j] = g;
+      }
+      f = 0.0;
+      for (int j = 0; j < i; j++) {
+        e[j] /= h;
+        f += e[j] * d[j];
+      }
+      double hh = f / (h + h);
+      for (int j = 0; j < i; j++) e[j] -= hh * d[j];
+      for (int j = 0; j < i; j++) {
+        f = d[j];
+        g = e[j];
+        for (int k = j; k <= i - 1; k++) V[k][j] -= (f * e[k] + g * d[k]);
+        d[j] = V[i - 1][j];
+        V[i][j] = 0.0;
+      }
+    }
+    d[i] = h;
+  }
+  for (int i = 0; i < n - 1; i++) {
+    V[n - 1][i] = V[i][i];
+    V[i][i] = 1.0;
+    double h = d[i + 1];
+    if (h != 0.0) {
+      for (int k = 0; k <= i; k++) d[k] = V[k][i + 1] / h;
+      for (int j = 0; j <= i; j++) {
+        double g = 0.0;
+        for (int k = 0; k <= i; k++) g += V[k][i + 1] * V[k][j];
+        for (int k = 0; k <= i; k++) V[k][j] -= g * d[k];
+      }
+    }
+    for (int k = 0; k <= i; k++) V[k][i + 1] = 0.0;
+  }
+  for (int j = 0; j < n; j++) {
+    d[j] = V[n - 1][j];
+    V[n - 1][j] = 0.0;
+  }
+  V[n - 1][n - 1] = 1.0;
+  e[0] = 0.0;
+  /* tql2 */
+  for (int i = 1; i < n; i++) e[i - 1] = e[i];
+  e[n - 1] = 0.0;
+  double f = 0.0, tst1 = 0.0;
+  const double eps = 0x1.0p-52;
+  int total_iter = 0;
+  for (int l = 0; l < n; l++) {
+    tst1 = fmax(tst1, fabs(d[l]) + fabs(e[l]));
+    int m = l;
+    while (m < n - 1 && !(fabs(e[m]) <= eps * tst1)) m++;
+    if (m > l) {
+      do {
+        if (++total_iter > 60 * n) return -1;
+        double g = d[l];
+        double p = (d[l + 1] - g) / (2.0 * e[l]);
+        double r = hypot(p, 1.0);
+        if (p < 0) r = -r;
+        d[l] = e[l] / (p + r);
+        d[l + 1] = e[l] * (p + r);
+        double dl1 = d[l + 1];
+        double h = g - d[l];
+        for (int i = l + 2; i < n; i++) d[i] -= h;
+        f += h;
+        p = d[m];
+        double c = 1.0, c2 = c, c3 = c, el1 = e[l + 1], s = 0.0, s2 = 0.0;
+        for (int i = m - 1; i >= l; i--) {
+          c3 = c2;
+          c2 = c;
+          s2 = s;
+          g = c * e[i];
+          h = c * p;
+          r = hypot(p, e[i]);
+          e[i + 1] = s * r;
+          s = e[i] / r;
+          c = p / r;
+          p = c * d[i] - s * g;
+          d[i + 1] = h + s * (c * g + s * d[i]);
+          for (int k = 0; k < n; k++) {
+            h = V[k][i + 1];
+            V[k][i + 1] = s * V[k][i] + c * h;
+            V[k][i] = c * V[k][i] - s * h;
+          }
+        }
+        p = -s * s2 * c3 * el1 * e[l] / dl1;
+        e[l] = s * p;
+        d[l] = c * p;
+      } while (fabs(e[l]) > eps * tst1);
+    }
+    d[l] += f;
+    e[l] = 0.0;
+  }
+  return 0;
 }
 
 /* CMA-ES ---------------------------------------------------------------------------------- */
@@ -336,8 +470,11 @@ int nms_cmaes_ask(nms_cmaes *es, double *X) {
 static void update_eigen(nms_cmaes *es) {
   int n = es->n;
   double d[NMS_CMA_MAXN];
-  /* symmetric by construction (upper triangle mirrored in tell) */
-  nms_jacobi_eigen(n, (const double(*)[NMS_CMA_MAXN])es->C, es->B, d);
+  /* C is symmetric by construction (upper triangle mirrored in tell) */
+  if (nms_sym_eigen(n, (const double(*)[NMS_CMA_MAXN])es->C, es->B, d) < 0) {
+    /* not finite or no convergence: keep the last B, D (the guard below handles d) */
+    for (int i = 0; i < n; i++) d[i] = es->D[i] * es->D[i];
+  }
   double dmax = 0;
   for (int i = 0; i < n; i++) dmax = fmax(dmax, d[i]);
   if (!(dmax > 0)) dmax = 1.0;

@@ -132,10 +132,15 @@ double nms_cmaes_axis_ratio(const nms_cmaes *es);
 void nms_cmaes_save(const nms_cmaes *es, nms_wbuf *b);
 int nms_cmaes_load(nms_cmaes *es, nms_rbuf *b, char *why, size_t cap);
 
-/* Eigendecomposition of the symmetric n x n matrix A (row stride NMS_CMA_MAXN): cyclic
- * Jacobi rotations until the off-diagonal part vanishes to rounding.  V gets the
- * eigenvectors in its columns, d the eigenvalues (unsorted).  Returns the number of sweeps,
- * -1 if it did not converge in 100 sweeps (the result is then the last iterate). */
+/* Eigendecomposition of the symmetric n x n matrix A (row stride NMS_CMA_MAXN) by Householder
+ * tridiagonalization and the implicit QL method (EISPACK tred2/tql2), the one CMA-ES uses:
+ * V gets the eigenvectors in its columns, d the eigenvalues (unsorted).  Returns 0, -1 when A
+ * is not finite or the iteration did not converge. */
+int nms_sym_eigen(int n, const double A[][NMS_CMA_MAXN], double V[][NMS_CMA_MAXN], double *d);
+
+/* The same by cyclic Jacobi rotations until the off-diagonal part vanishes to rounding
+ * (slower; a cross-check in the tests).  Returns the number of sweeps, -1 if it did not
+ * converge in 100 sweeps (the result is then the last iterate). */
 int nms_jacobi_eigen(int n, const double A[][NMS_CMA_MAXN], double V[][NMS_CMA_MAXN],
                      double *d);
 

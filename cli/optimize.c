@@ -1,0 +1,346 @@
+/* nmsgait optimize: the parameter search (docs/search.md).  Exit codes as the rest of the
+ * tool: 0 the search ran, 2 bad input (options, files, a damaged checkpoint), 1 internal. */
+#include <errno.h>
+#include <limits.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "io/params.h"
+#include "nmsgait.h"
+#include "search/optimize.h"
+
+#ifdef NMS_MPI
+#include <mpi.h>
+#endif
+
+#define DEFAULT_MODEL "models/hase2002.xml"
+#define DEFAULT_PARAMS "params/default.par"
+
+static void optimize_usage(FILE *f) {
+  fputs("usage: nmsgait optimize [--model FILE] [--params START.par] [--algorithm cmaes|ga]\n"
+        "                        [--generations N] [--population N] [--threads N] [--seed N]\n"
+        "                        [--steps N] [--max-time S] [--sigma S] --out DIR\n"
+        "       nmsgait optimize --resume DIR [--generations N] [--threads N]\n"
+        "\n"
+        "  --algorithm    cmaes (default) or ga\n"
+        "  --generations  generations in all (default: the paper's 10000 evaluations / population)\n"
+        "  --population   candidates per generation (default: CMA-ES 4 + floor(3 ln n), GA 40)\n"
+        "  --threads      evaluation threads (default 0: all cores)\n"
+        "  --seed         random seed (default 1); a run is reproducible from it\n"
+        "  --steps        heel strikes an evaluation asks for (default 6, the paper's)\n"
+        "  --max-time     simulated seconds an evaluation may take (default 6)\n"
+        "  --sigma        initial step (CMA-ES), or spread and mutation step (GA), in normalized\n"
+        "                 units (default 0.01)\n"
+        "  --out DIR      writes DIR/best.par, DIR/history.csv, DIR/checkpoint every generation\n"
+        "  --resume DIR   continues the run in DIR from its last completed generation\n",
+        f);
+}
+
+static int opt_fail(const char *opt, const char *v, const char *what) {
+  fprintf(stderr, "nmsgait optimize: option %s: '%s' %s\n", opt, v, what);
+  return NMS_ERR_INPUT;
+}
+
+static int parse_long(const char *opt, const char *v, long lo, long hi, long *out) {
+  char *end;
+  errno = 0;
+  long x = strtol(v, &end, 10);
+  if (end == v || *end || errno == ERANGE || x < lo || x > hi) {
+    fprintf(stderr, "nmsgait optimize: option %s: '%s' is not an integer in %ld..%ld\n", opt, v,
+            lo, hi);
+    return -1;
+  }
+  *out = x;
+  return 0;
+}
+
+static int parse_pos(const char *opt, const char *v, double hi, double *out) {
+  char *end;
+  errno = 0;
+  double x = strtod(v, &end);
+  if (end == v || *end || errno == ERANGE || !isfinite(x) || !(x > 0) || x > hi) {
+    fprintf(stderr, "nmsgait optimize: option %s: '%s' is not a number in (0, %g]\n", opt, v, hi);
+    return -1;
+  }
+  *out = x;
+  return 0;
+}
+
+static const char *find_default(const char *rel, char *buf, size_t cap) {
+  if (access(rel, R_OK) == 0) return rel;
+  char exe[1024];
+  ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+  if (n > 0) {
+    exe[n] = '\0';
+    char *slash = strrchr(exe, '/');
+    if (slash) {
+      *slash = '\0';
+      snprintf(buf, cap, "%s/../%s", exe, rel);
+      if (access(buf, R_OK) == 0) return buf;
+    }
+  }
+  return rel;
+}
+
+/* absolute path when it resolves, else the path as given */
+static void store_path(char *dst, size_t cap, const char *path) {
+  char abs[PATH_MAX];
+  const char *s = realpath(path, abs) && strlen(abs) < cap ? abs : path;
+  size_t n = strlen(s) < cap ? strlen(s) : cap - 1;
+  memcpy(dst, s, n);
+  dst[n] = '\0';
+}
+
+typedef struct {
+  int released; /* MPI: the worker ranks were told to go (or to quit) */
+} cli_ctx;
+
+#ifdef NMS_MPI
+/* rank 0 -> workers: go (with the model path and threads) or quit */
+static void mpi_release(cli_ctx *c, int go, const char *model_path, int threads) {
+  if (c->released) return;
+  c->released = 1;
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  if (size <= 1) return;
+  int info[2] = {go, threads};
+  char path[1024] = "";
+  if (go) snprintf(path, sizeof path, "%s", model_path);
+  MPI_Bcast(info, 2, MPI_INT, 0, MPI_COMM_WORLD);
+  MPI_Bcast(path, sizeof path, MPI_CHAR, 0, MPI_COMM_WORLD);
+}
+
+static int mpi_worker_main(void) {
+  int info[2];
+  char path[1024];
+  MPI_Bcast(info, 2, MPI_INT, 0, MPI_COMM_WORLD);
+  MPI_Bcast(path, sizeof path, MPI_CHAR, 0, MPI_COMM_WORLD);
+  if (!info[0]) return 0;
+  nms_error err = {0};
+  nms_model *m = nms_model_load(path, &err);
+  if (!m) {
+    int rank;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    fprintf(stderr, "nmsgait optimize (rank %d): %s\n", rank, err.msg);
+    MPI_Abort(MPI_COMM_WORLD, NMS_ERR_INPUT);
+    return NMS_ERR_INPUT;
+  }
+  int rc = nms_optimize_mpi_worker(m, info[1], &err);
+  nms_model_free(m);
+  return rc ? NMS_ERR_INTERNAL : 0;
+}
+#else
+static void mpi_release(cli_ctx *c, int go, const char *model_path, int threads) {
+  (void)go, (void)model_path, (void)threads;
+  c->released = 1;
+}
+#endif
+
+static void report(const nms_optimize_result *r, const char *dir) {
+  printf("optimize: %d generations (%d new), %ld evaluations of %d parameters, population %d, "
+         "%.2f evaluations/s\n",
+         r->generations, r->generations - r->resumed_from, r->evaluations, r->dimension,
+         r->population, r->evals_per_s);
+  if (r->best.walked)
+    printf("best score %.10g: walks %d steps, %.2f m in %.2f s; S %.4g, D %.4g, C %.4g\n",
+           r->best_score, r->best.steps, r->best.distance_m, r->best.time_s,
+           r->best.specific_power, r->best.tension_rate, r->best.criterion);
+  else
+    printf("best score %.10g: falls after %d steps, %.2f m in %.2f s (no candidate walked yet)\n",
+           r->best_score, r->best.steps, r->best.distance_m, r->best.time_s);
+  if (r->failed_evaluations)
+    printf("%ld evaluations failed (scored -inf; see the messages above)\n", r->failed_evaluations);
+  printf("outputs in %s/ (best.par, history.csv, checkpoint)\n", dir);
+}
+
+static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
+  const char *model_path = NULL, *params_path = NULL, *out_dir = NULL, *resume_dir = NULL;
+  nms_optimize_options o;
+  nms_optimize_options_default(&o);
+  int given_run_opt = 0;          /* an option that --resume takes from the checkpoint */
+  const char *run_opt_name = NULL;
+  long generations = 0, threads = 0;
+  for (int i = 2; i < argc; i++) {
+    const char *a = argv[i];
+    if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+      optimize_usage(stdout);
+      return 0;
+    }
+    static const char *const known[] = {"--model", "--params", "--algorithm", "--generations",
+                                        "--population", "--threads", "--seed", "--steps",
+                                        "--max-time", "--sigma", "--out", "--resume"};
+    int ok = 0;
+    for (size_t k = 0; k < sizeof known / sizeof *known; k++) ok |= !strcmp(a, known[k]);
+    if (!ok) {
+      fprintf(stderr, "nmsgait optimize: unknown option '%s' (see nmsgait optimize --help)\n", a);
+      return NMS_ERR_INPUT;
+    }
+    if (i + 1 >= argc) {
+      fprintf(stderr, "nmsgait optimize: option %s needs a value\n", a);
+      return NMS_ERR_INPUT;
+    }
+    const char *v = argv[++i];
+    long x;
+    double d;
+    if (strcmp(a, "--generations") && strcmp(a, "--threads") && strcmp(a, "--resume")) {
+      given_run_opt = 1;
+      run_opt_name = a;
+    }
+    if (!strcmp(a, "--model")) model_path = v;
+    else if (!strcmp(a, "--params")) params_path = v;
+    else if (!strcmp(a, "--out")) out_dir = v;
+    else if (!strcmp(a, "--resume")) resume_dir = v;
+    else if (!strcmp(a, "--algorithm")) {
+      if (!strcmp(v, "cmaes")) o.algorithm = NMS_ALG_CMAES;
+      else if (!strcmp(v, "ga")) o.algorithm = NMS_ALG_GA;
+      else return opt_fail(a, v, "is not cmaes or ga");
+    } else if (!strcmp(a, "--generations")) {
+      if (parse_long(a, v, 1, NMS_OPT_MAX_GENERATIONS, &generations)) return NMS_ERR_INPUT;
+    } else if (!strcmp(a, "--population")) {
+      if (parse_long(a, v, 4, 512, &x)) return NMS_ERR_INPUT;
+      o.population = (int)x;
+    } else if (!strcmp(a, "--threads")) {
+      if (parse_long(a, v, 0, 256, &threads)) return NMS_ERR_INPUT;
+    } else if (!strcmp(a, "--seed")) {
+      char *end;
+      errno = 0;
+      unsigned long long s = strtoull(v, &end, 10);
+      if (end == v || *end || errno == ERANGE || v[0] == '-')
+        return opt_fail(a, v, "is not an unsigned integer");
+      o.seed = (uint64_t)s;
+    } else if (!strcmp(a, "--steps")) {
+      if (parse_long(a, v, 1, 1000, &x)) return NMS_ERR_INPUT;
+      o.walk.steps = (int)x;
+    } else if (!strcmp(a, "--max-time")) {
+      if (parse_pos(a, v, 1e5, &d)) return NMS_ERR_INPUT;
+      o.walk.max_time_s = d;
+    } else if (!strcmp(a, "--sigma")) {
+      if (parse_pos(a, v, 10, &d)) return NMS_ERR_INPUT;
+      o.sigma0 = d;
+    }
+  }
+  o.threads = (int)threads;
+  {
+    /* a walk's minimum distance and duration scale with the steps asked for, at the default
+     * per-step values of nms_walk_options_default */
+    nms_walk_options def;
+    nms_walk_options_default(&def);
+    o.walk.min_distance_m = def.min_distance_m / def.steps * o.walk.steps;
+    o.walk.min_time_s = def.min_time_s / def.steps * o.walk.steps;
+  }
+  nms_error err = {0};
+  nms_optimize_result res;
+
+  if (resume_dir) {
+    if (given_run_opt) {
+      fprintf(stderr, "nmsgait optimize: option %s cannot be combined with --resume (the run's "
+                      "options are stored in the checkpoint; only --generations and --threads "
+                      "may be given)\n", run_opt_name);
+      return NMS_ERR_INPUT;
+    }
+    nms_optimize_options stored;
+    int done = 0;
+    if (nms_optimize_peek(resume_dir, &stored, &done, &err)) {
+      fprintf(stderr, "nmsgait optimize: --resume %s: %s\n", resume_dir, err.msg);
+      return err.code ? err.code : NMS_ERR_INPUT;
+    }
+    if (generations && generations < done) {
+      fprintf(stderr, "nmsgait optimize: option --generations: %ld is below the %d generations "
+                      "already done in %s\n", generations, done, resume_dir);
+      return NMS_ERR_INPUT;
+    }
+    nms_model *m = nms_model_load(stored.model_path, &err);
+    if (!m) {
+      fprintf(stderr, "nmsgait optimize: model of the run in %s: %s\n", resume_dir, err.msg);
+      return err.code ? err.code : NMS_ERR_INPUT;
+    }
+    mpi_release(ctx, 1, stored.model_path, o.threads);
+    int rc = nms_optimize_resume(m, resume_dir, (int)generations, &o, &res, &err);
+    nms_model_free(m);
+    if (rc) {
+      fprintf(stderr, "nmsgait optimize: %s\n", err.msg);
+      return err.code ? err.code : NMS_ERR_INTERNAL;
+    }
+    report(&res, resume_dir);
+    return 0;
+  }
+
+  if (!out_dir) {
+    fprintf(stderr, "nmsgait optimize: --out DIR is required (or --resume DIR)\n");
+    return NMS_ERR_INPUT;
+  }
+  char ck[2100];
+  struct stat sb;
+  snprintf(ck, sizeof ck, "%s/checkpoint", out_dir);
+  if (stat(ck, &sb) == 0) {
+    fprintf(stderr, "nmsgait optimize: option --out: %s already holds a run (%s); continue it "
+                    "with --resume %s or choose another directory\n", out_dir, ck, out_dir);
+    return NMS_ERR_INPUT;
+  }
+  o.generations = (int)generations;
+  char buf[2][1100];
+  if (!model_path) model_path = find_default(DEFAULT_MODEL, buf[0], sizeof buf[0]);
+  if (!params_path) params_path = find_default(DEFAULT_PARAMS, buf[1], sizeof buf[1]);
+  nms_params *start = malloc(sizeof *start);
+  if (!start) return NMS_ERR_INTERNAL;
+  if (nms_params_read(params_path, start, &err)) {
+    fprintf(stderr, "nmsgait optimize: %s\n", err.msg);
+    free(start);
+    return err.code ? err.code : NMS_ERR_INPUT;
+  }
+  int n = 0;
+  for (int k = 0; k < NMS_NSEARCH; k++) n += start->searched[k] != 0;
+  if (!n) {
+    fprintf(stderr, "nmsgait optimize: %s: every parameter is fixed; nothing to search\n",
+            params_path);
+    free(start);
+    return NMS_ERR_INPUT;
+  }
+  nms_model *m = nms_model_load(model_path, &err);
+  if (!m) {
+    fprintf(stderr, "nmsgait optimize: %s\n", err.msg);
+    free(start);
+    return err.code ? err.code : NMS_ERR_INPUT;
+  }
+  store_path(o.model_path, sizeof o.model_path, model_path);
+  store_path(o.params_path, sizeof o.params_path, params_path);
+  mpi_release(ctx, 1, o.model_path, o.threads);
+  int rc = nms_optimize(m, start, &o, out_dir, &res, &err);
+  nms_model_free(m);
+  free(start);
+  if (rc) {
+    fprintf(stderr, "nmsgait optimize: %s\n", err.msg);
+    return err.code ? err.code : NMS_ERR_INTERNAL;
+  }
+  report(&res, out_dir);
+  return 0;
+}
+
+int cmd_optimize(int argc, char **argv) {
+  cli_ctx ctx = {0};
+#ifdef NMS_MPI
+  int init = 0, rank = 0;
+  MPI_Initialized(&init);
+  if (!init) MPI_Init(&argc, &argv);
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank != 0) {
+    int rc = mpi_worker_main();
+    MPI_Finalize();
+    return rc;
+  }
+#endif
+  int rc = optimize_main(argc, argv, &ctx);
+#ifdef NMS_MPI
+  if (!ctx.released) mpi_release(&ctx, 0, NULL, 0);
+  else nms_optimize_mpi_stop();
+  MPI_Finalize();
+#else
+  (void)ctx;
+#endif
+  return rc;
+}

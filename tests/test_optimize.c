@@ -1,0 +1,616 @@
+/* The search driver (search/optimize) and `nmsgait optimize`: results that do not depend on
+ * the number of threads, resume after a stop or a SIGKILL at a random moment ending in the
+ * same files as an uninterrupted run, the paper's initial-condition update, damaged
+ * checkpoints refused with the file and the reason, one short real run of the command line,
+ * and (when build/nmsgait-mpi exists) MPI equal to threads.  A cheap objective stands in for
+ * the walking simulation except in the command-line runs. */
+#include <fcntl.h>
+#include <signal.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "io/params.h"
+#include "nmsgait.h"
+#include "search/objective.h"
+#include "search/optimize.h"
+#include "testutil.h"
+
+#define STATE_LEN (2 * NMS_NQ + NMS_MAX_NEURAL)
+#define NSEARCHED 20
+
+static nms_model *model;
+static char tmpdir[64];
+static double target[NMS_NSEARCH];
+
+/* The cheap objective: a sphere in the normalized searched coordinates around target[k] (the
+ * default value shifted by 0.06 ((k mod 5) - 2)), "walking" within distance^2 < 0.05, a score that also depends on
+ * the initial state (init_u_1), and a mid state that depends on the candidate. */
+typedef struct {
+  long spin;      /* busy work per evaluation */
+  int record;     /* threads = 1 only: keep what every call saw */
+  int ncall;
+  double init_u1[4096], mid_u1[4096], score[4096];
+  int has_init[4096], walked[4096];
+} cheap_cfg;
+
+static int cheap(const nms_model *m, const nms_params *p, const nms_walk_options *o,
+                 nms_walk_eval *ev, nms_error *err, void *user) {
+  (void)m, (void)o, (void)err;
+  cheap_cfg *c = user;
+  memset(ev, 0, sizeof *ev);
+  double v[NMS_NSEARCH], d = 0;
+  nms_params_to_vector(p, v);
+  for (int k = 0; k < NMS_NSEARCH; k++) {
+    if (!p->searched[k]) continue;
+    double x = (v[k] - p->lo[k]) / (p->hi[k] - p->lo[k]);
+    d += (x - target[k]) * (x - target[k]);
+  }
+  double init = p->has_init ? p->init_u[1] : 0.0;
+  ev->walked = d < 0.05;
+  ev->distance_m = 10 / (1 + d);
+  ev->time_s = 5 / (1 + d);
+  ev->steps = ev->walked ? 6 : 2;
+  ev->specific_power = d;
+  ev->tension_rate = 2 * d;
+  ev->criterion = 1 / (0.01 + d);
+  ev->score = (ev->walked ? NMS_WALK_SCORE + ev->criterion : ev->distance_m + 0.5 * ev->time_s) +
+              1e-3 * init;
+  ev->has_mid_state = 1;
+  for (int j = 0; j < STATE_LEN; j++) ev->mid_state[j] = 0.1 * sin(13.0 * j + 7.0 * d);
+  volatile double sink = 0;
+  for (long i = 0; c && i < c->spin; i++) sink += sqrt((double)i);
+  if (c && c->record && c->ncall < 4096) {
+    int i = c->ncall++;
+    c->init_u1[i] = init;
+    c->has_init[i] = p->has_init;
+    c->mid_u1[i] = ev->mid_state[2 * NMS_NQ];
+    c->score[i] = ev->score;
+    c->walked[i] = ev->walked;
+  }
+  return 0;
+}
+
+/* defaults with only NSEARCHED parameters searched (spread over the families) */
+static void start_params(nms_params *p) {
+  nms_params_default(p);
+  for (int k = 0; k < NMS_NSEARCH; k++) p->searched[k] = (k % 6 == 0) && k / 6 < NSEARCHED;
+}
+
+static void options(nms_optimize_options *o, nms_algorithm a, int gens, int threads,
+                    cheap_cfg *c) {
+  nms_optimize_options_default(o);
+  o->algorithm = a;
+  o->generations = gens;
+  o->seed = 9;
+  o->threads = threads;
+  o->progress = 0;
+  o->sigma0 = 0.1;
+  o->objective = cheap;
+  o->objective_user = c;
+  if (a == NMS_ALG_GA) o->population = 16;
+}
+
+static void dir(char *buf, size_t cap, const char *name) {
+  snprintf(buf, cap, "%s/%s", tmpdir, name);
+}
+
+static char *slurp(const char *path, size_t *len) {
+  FILE *f = fopen(path, "rb");
+  if (!f) fail_msg("cannot open %s", path);
+  fseek(f, 0, SEEK_END);
+  long n = ftell(f);
+  fseek(f, 0, SEEK_SET);
+  char *s = malloc((size_t)n + 1);
+  assert_int_equal(fread(s, 1, (size_t)n, f), (size_t)n);
+  s[n] = '\0';
+  fclose(f);
+  if (len) *len = (size_t)n;
+  return s;
+}
+
+/* history.csv without its last column (wall_s) */
+static char *history_sans_wall(const char *d) {
+  char path[256];
+  snprintf(path, sizeof path, "%s/history.csv", d);
+  char *s = slurp(path, NULL), *out = malloc(strlen(s) + 1), *o = out;
+  for (char *line = strtok(s, "\n"); line; line = strtok(NULL, "\n")) {
+    char *comma = strrchr(line, ',');
+    if (comma) *comma = '\0';
+    o += sprintf(o, "%s\n", line);
+  }
+  free(s);
+  return out;
+}
+
+static int count_lines(const char *s) {
+  int n = 0;
+  for (; *s; s++) n += *s == '\n';
+  return n;
+}
+
+/* best.par bytes and history rows (but wall_s) of two run directories are equal */
+static void same_result(const char *a, const char *b) {
+  char pa[256], pb[256];
+  snprintf(pa, sizeof pa, "%s/best.par", a);
+  snprintf(pb, sizeof pb, "%s/best.par", b);
+  size_t la, lb;
+  char *x = slurp(pa, &la), *y = slurp(pb, &lb);
+  if (la != lb || memcmp(x, y, la)) fail_msg("%s and %s differ", pa, pb);
+  free(x), free(y);
+  x = history_sans_wall(a);
+  y = history_sans_wall(b);
+  if (strcmp(x, y)) fail_msg("history of %s and %s differ:\n%s\n---\n%s", a, b, x, y);
+  free(x), free(y);
+}
+
+static void run_ok(const nms_params *start, const nms_optimize_options *o, const char *d,
+                   nms_optimize_result *res) {
+  nms_error err = {0};
+  if (nms_optimize(model, start, o, d, res, &err)) fail_msg("nms_optimize %s: %s", d, err.msg);
+}
+
+static void resume_ok(const char *d, int gens, const nms_optimize_options *ses,
+                      nms_optimize_result *res) {
+  nms_error err = {0};
+  if (nms_optimize_resume(model, d, gens, ses, res, &err)) fail_msg("resume %s: %s", d, err.msg);
+}
+
+/* 1, 2 and 3 threads give the same files, for both algorithms */
+static void test_threads(void **st) {
+  nms_params start;
+  start_params(&start);
+  for (int a = 0; a < 2; a++) {
+    char d1[128], d2[128], d3[128];
+    snprintf(d1, sizeof d1, "%s/thr%d_1", tmpdir, a);
+    snprintf(d2, sizeof d2, "%s/thr%d_2", tmpdir, a);
+    snprintf(d3, sizeof d3, "%s/thr%d_3", tmpdir, a);
+    nms_optimize_options o;
+    nms_optimize_result r1, r2, r3;
+    options(&o, (nms_algorithm)a, 25, 1, NULL);
+    run_ok(&start, &o, d1, &r1);
+    o.threads = 2;
+    run_ok(&start, &o, d2, &r2);
+    o.threads = 3;
+    run_ok(&start, &o, d3, &r3);
+    same_result(d1, d2);
+    same_result(d1, d3);
+    assert_int_equal(r1.generations, 25);
+    assert_int_equal(r1.dimension, NSEARCHED);
+    assert_int_equal(r1.population, a ? 16 : 4 + (int)floor(3 * log(NSEARCHED)));
+    assert_int_equal(r1.evaluations, 25L * r1.population);
+    /* the optimum region ("walking", distance^2 < 0.05 from about 0.14 at the start) is found */
+    assert_true(r1.best.walked);
+    assert_true(r1.best_score > NMS_WALK_SCORE);
+    /* fixed parameters keep their values in best.par; searched ones lie in their bounds */
+    char path[256];
+    snprintf(path, sizeof path, "%s/best.par", d1);
+    nms_params best, def;
+    nms_error err = {0};
+    if (nms_params_read(path, &best, &err)) fail_msg("%s", err.msg);
+    nms_params_default(&def);
+    double vb[NMS_NSEARCH], vd[NMS_NSEARCH];
+    nms_params_to_vector(&best, vb);
+    nms_params_to_vector(&def, vd);
+    int moved = 0;
+    for (int k = 0; k < NMS_NSEARCH; k++) {
+      if (!start.searched[k]) assert_true(vb[k] == vd[k]);
+      else moved += vb[k] != vd[k];
+      assert_true(vb[k] >= best.lo[k] && vb[k] <= best.hi[k]);
+    }
+    /* CMA-ES moves every coordinate; the GA's children may inherit genes of x0 unchanged */
+    if (a == NMS_ALG_CMAES) assert_int_equal(moved, NSEARCHED);
+    else assert_true(moved >= NSEARCHED / 2);
+    assert_true(best.has_init); /* candidates walked: the initial-condition update ran */
+  }
+}
+
+/* a run stopped after 7 generations and resumed equals one that ran through; a finished run
+ * extended by --generations equals one that had the larger target from the start */
+static void test_stop_resume(void **st) {
+  nms_params start;
+  start_params(&start);
+  for (int a = 0; a < 2; a++) {
+    char du[128], dr[128], de[128];
+    snprintf(du, sizeof du, "%s/sr%d_u", tmpdir, a);
+    snprintf(dr, sizeof dr, "%s/sr%d_r", tmpdir, a);
+    snprintf(de, sizeof de, "%s/sr%d_e", tmpdir, a);
+    nms_optimize_options o;
+    nms_optimize_result r;
+    options(&o, (nms_algorithm)a, 20, 2, NULL);
+    run_ok(&start, &o, du, &r);
+    o.stop_after = 7;
+    run_ok(&start, &o, dr, &r);
+    assert_int_equal(r.generations, 7);
+    nms_optimize_options ses = o;
+    ses.stop_after = 0;
+    ses.threads = 1; /* another thread count on resume */
+    resume_ok(dr, 0, &ses, &r);
+    assert_int_equal(r.resumed_from, 7);
+    assert_int_equal(r.generations, 20);
+    same_result(du, dr);
+    /* extension: 12 generations, then resume to 20 */
+    o.stop_after = 0;
+    o.generations = 12;
+    run_ok(&start, &o, de, &r);
+    resume_ok(de, 20, &ses, &r);
+    same_result(du, de);
+    /* resuming a finished run changes nothing */
+    resume_ok(de, 0, &ses, &r);
+    assert_int_equal(r.generations, 20);
+    same_result(du, de);
+    nms_optimize_options peek;
+    int done = 0;
+    nms_error err = {0};
+    assert_int_equal(nms_optimize_peek(de, &peek, &done, &err), 0);
+    assert_int_equal(done, 20);
+    assert_int_equal(peek.generations, 20);
+    assert_int_equal((int)peek.algorithm, a);
+    assert_true(peek.seed == 9);
+    assert_true(peek.objective == NULL);
+    /* a target below the generations done is refused */
+    assert_int_equal(nms_optimize_resume(model, de, 5, &ses, &r, &err), -1);
+    assert_int_equal(err.code, NMS_ERR_INPUT);
+  }
+}
+
+static double now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* A child runs the driver and is killed with SIGKILL at a random moment, four times; then
+ * the run is resumed to its end.  The files equal those of an uninterrupted run. */
+static void test_kill_resume(void **st) {
+  nms_params start;
+  start_params(&start);
+  cheap_cfg cfg = {.spin = 200000};
+  for (int a = 0; a < 2; a++) {
+    char du[128], dk[128], ck[160];
+    snprintf(du, sizeof du, "%s/kill%d_u", tmpdir, a);
+    snprintf(dk, sizeof dk, "%s/kill%d_k", tmpdir, a);
+    snprintf(ck, sizeof ck, "%s/checkpoint", dk);
+    nms_optimize_options o;
+    nms_optimize_result r;
+    options(&o, (nms_algorithm)a, 60, 2, &cfg);
+    double t0 = now();
+    run_ok(&start, &o, du, &r);
+    double T = now() - t0;
+    uint64_t seed = (uint64_t)time(NULL) ^ ((uint64_t)getpid() << 20);
+    int killed = 0;
+    char log[512] = "";
+    for (int round = 0; round < 4; round++) {
+      double delay = test_rand(&seed, 0.05, 0.4) * T;
+      pid_t pid = fork();
+      assert_true(pid >= 0);
+      if (pid == 0) {
+        nms_error err = {0};
+        struct stat sb;
+        int rc = stat(ck, &sb) == 0 ? nms_optimize_resume(model, dk, 0, &o, NULL, &err)
+                                    : nms_optimize(model, &start, &o, dk, NULL, &err);
+        _exit(rc ? 3 : 0);
+      }
+      struct timespec ts = {(time_t)delay, (long)((delay - (time_t)delay) * 1e9)};
+      nanosleep(&ts, NULL);
+      kill(pid, SIGKILL);
+      int status;
+      waitpid(pid, &status, 0);
+      int done = -1;
+      nms_optimize_options peek;
+      nms_error err = {0};
+      struct stat sb;
+      if (stat(ck, &sb) == 0 && nms_optimize_peek(dk, &peek, &done, &err))
+        fail_msg("after a kill: %s", err.msg);
+      if (WIFEXITED(status)) assert_int_equal(WEXITSTATUS(status), 0);
+      killed += WIFSIGNALED(status);
+      size_t l = strlen(log);
+      snprintf(log + l, sizeof log - l, " %.3fs:%s@%d", delay,
+               WIFSIGNALED(status) ? "killed" : "done", done);
+    }
+    printf("%s: uninterrupted %.2f s; kills (delay:outcome@generations in checkpoint):%s\n",
+           a ? "ga" : "cmaes", T, log);
+    assert_true(killed >= 1);
+    struct stat sb;
+    if (stat(ck, &sb) == 0) resume_ok(dk, 0, &o, &r);
+    else run_ok(&start, &o, dk, &r);
+    assert_int_equal(r.generations, 60);
+    same_result(du, dk);
+  }
+}
+
+/* The initial state of every candidate of generation g >= 1 is the mid state of the best
+ * candidate of the generation before when it walked, else the one before (threads = 1, so
+ * the calls come in candidate order). */
+static void test_initial_condition_update(void **st) {
+  nms_params start;
+  start_params(&start);
+  static cheap_cfg cfg;
+  memset(&cfg, 0, sizeof cfg);
+  cfg.record = 1;
+  char d[128];
+  dir(d, sizeof d, "icu");
+  nms_optimize_options o;
+  nms_optimize_result r;
+  options(&o, NMS_ALG_CMAES, 30, 1, &cfg);
+  run_ok(&start, &o, d, &r);
+  int L = r.population;
+  assert_int_equal(cfg.ncall, 30 * L);
+  int has = 0, updates = 0, walked_gens = 0;
+  double init = 0;
+  for (int g = 0; g < 30; g++) {
+    int best = g * L;
+    for (int k = 0; k < L; k++) {
+      int i = g * L + k;
+      assert_int_equal(cfg.has_init[i], has);
+      if (has) assert_true(cfg.init_u1[i] == init);
+      if (cfg.score[i] > cfg.score[best]) best = i;
+    }
+    if (cfg.walked[best]) {
+      walked_gens++;
+      updates += !has || init != cfg.mid_u1[best];
+      has = 1;
+      init = cfg.mid_u1[best];
+    }
+  }
+  assert_true(walked_gens >= 10);
+  assert_true(updates >= 5);
+  /* best.par carries the initial state its candidate was evaluated from */
+  char path[256];
+  snprintf(path, sizeof path, "%s/best.par", d);
+  nms_params best;
+  nms_error err = {0};
+  if (nms_params_read(path, &best, &err)) fail_msg("%s", err.msg);
+  assert_true(best.has_init);
+  int found = 0;
+  for (int i = 0; i < cfg.ncall; i++) found |= cfg.has_init[i] && cfg.init_u1[i] == best.init_u[1];
+  assert_true(found);
+}
+
+static void expect_bad_checkpoint(const char *d, const char *must) {
+  nms_error err = {0};
+  nms_optimize_result r;
+  int rc = nms_optimize_resume(model, d, 0, NULL, &r, &err);
+  if (rc != -1 || err.code != NMS_ERR_INPUT) fail_msg("resume %s: rc %d code %d (%s)", d, rc, err.code, err.msg);
+  if (!strstr(err.msg, "checkpoint") || !strstr(err.msg, must))
+    fail_msg("message '%s' does not name the file and '%s'", err.msg, must);
+}
+
+static void write_bytes(const char *path, const char *p, size_t n) {
+  FILE *f = fopen(path, "wb");
+  assert_non_null(f);
+  assert_int_equal(fwrite(p, 1, n, f), n);
+  fclose(f);
+}
+
+static void test_bad_checkpoint(void **st) {
+  nms_params start;
+  start_params(&start);
+  char d[128], ck[160];
+  dir(d, sizeof d, "bad");
+  snprintf(ck, sizeof ck, "%s/checkpoint", d);
+  nms_optimize_options o;
+  nms_optimize_result r;
+  options(&o, NMS_ALG_CMAES, 3, 1, NULL);
+  run_ok(&start, &o, d, &r);
+  size_t n;
+  char *good = slurp(ck, &n), *bad = malloc(n);
+  memcpy(bad, good, n);
+  bad[n / 2] ^= 0x10;
+  write_bytes(ck, bad, n);
+  expect_bad_checkpoint(d, "checksum");
+  write_bytes(ck, good, n - 9);
+  expect_bad_checkpoint(d, "truncated");
+  memcpy(bad, good, n);
+  bad[0] = 'X';
+  write_bytes(ck, bad, n);
+  expect_bad_checkpoint(d, "magic");
+  memcpy(bad, good, n);
+  bad[8] = 7;
+  write_bytes(ck, bad, n);
+  expect_bad_checkpoint(d, "version");
+  write_bytes(ck, good, 5);
+  expect_bad_checkpoint(d, "magic");
+  unlink(ck);
+  expect_bad_checkpoint(d, "cannot open");
+  write_bytes(ck, good, n);
+  /* a directory that another run holds is refused */
+  char lk[160];
+  snprintf(lk, sizeof lk, "%s/lock", d);
+  pid_t pid = fork();
+  if (pid == 0) {
+    int fd = open(lk, O_RDWR);
+    flock(fd, LOCK_EX);
+    sleep(30);
+    _exit(0);
+  }
+  int locked = 0;
+  for (int i = 0; i < 200 && !locked; i++) { /* until the child holds it */
+    int fd = open(lk, O_RDWR);
+    locked = flock(fd, LOCK_EX | LOCK_NB) != 0;
+    close(fd);
+    if (!locked) usleep(10000);
+  }
+  assert_true(locked);
+  nms_error err = {0};
+  assert_int_equal(nms_optimize_resume(model, d, 4, &o, &r, &err), -1);
+  assert_non_null(strstr(err.msg, "another nmsgait optimize is running"));
+  kill(pid, SIGKILL);
+  waitpid(pid, NULL, 0);
+  resume_ok(d, 4, &o, &r);
+  assert_int_equal(r.generations, 4);
+  free(good);
+  free(bad);
+}
+
+/* Command line --------------------------------------------------------------------------- */
+
+static const char *bin(void) {
+  const char *b = getenv("NMSGAIT_BIN");
+  return b ? b : "build/nmsgait";
+}
+
+static int sh(const char *cmd, char *errbuf, size_t cap) {
+  char full[4096], errfile[128];
+  snprintf(errfile, sizeof errfile, "%s/stderr.txt", tmpdir);
+  snprintf(full, sizeof full, "%s >/dev/null 2>%s", cmd, errfile);
+  int st = system(full);
+  FILE *f = fopen(errfile, "r");
+  size_t k = f ? fread(errbuf, 1, cap - 1, f) : 0;
+  errbuf[k] = '\0';
+  if (f) fclose(f);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+static void expect_exit2(const char *args, const char *must) {
+  char cmd[2048], err[4096];
+  snprintf(cmd, sizeof cmd, "%s optimize %s", bin(), args);
+  int rc = sh(cmd, err, sizeof err);
+  if (rc != 2) fail_msg("'%s': exit %d, expected 2; stderr: %s", args, rc, err);
+  if (!strstr(err, must)) fail_msg("'%s': stderr does not name '%s': %s", args, must, err);
+}
+
+/* 2 generations of 4 real walking evaluations (--max-time 0.5) */
+static void test_cli_run(void **st) {
+  char d[128], cmd[1024], err[4096], path[256];
+  dir(d, sizeof d, "cli");
+  double t0 = now();
+  snprintf(cmd, sizeof cmd, "%s optimize --generations 2 --population 4 --max-time 0.5 --threads 2 --out %s",
+           bin(), d);
+  int rc = sh(cmd, err, sizeof err);
+  if (rc) fail_msg("exit %d: %s", rc, err);
+  double wall = now() - t0;
+  printf("nmsgait optimize, 2 generations x 4 evaluations: %.2f s\n", wall);
+  assert_true(wall < 30);
+  snprintf(path, sizeof path, "%s/best.par", d);
+  nms_params p;
+  nms_error e = {0};
+  if (nms_params_read(path, &p, &e)) fail_msg("%s", e.msg);
+  char *h = history_sans_wall(d);
+  assert_int_equal(count_lines(h), 3);
+  assert_non_null(strstr(h, "generation,evaluations,best_score,mean_score,gen_best_score,walked_count,"
+                            "best_distance_m,best_time_s,best_S,best_D,best_C,sigma"));
+  assert_non_null(strstr(h, "\n2,8,"));
+  free(h);
+  nms_optimize_options o;
+  int done = 0;
+  if (nms_optimize_peek(d, &o, &done, &e)) fail_msg("%s", e.msg);
+  assert_int_equal(done, 2);
+  assert_int_equal(o.population, 4);
+  assert_int_equal(o.walk.steps, 6);
+  assert_close(o.walk.max_time_s, 0.5, 0);
+  assert_non_null(strstr(o.model_path, "hase2002.xml"));
+  /* resume to 3 generations */
+  snprintf(cmd, sizeof cmd, "%s optimize --resume %s --generations 3", bin(), d);
+  rc = sh(cmd, err, sizeof err);
+  if (rc) fail_msg("resume: exit %d: %s", rc, err);
+  h = history_sans_wall(d);
+  assert_int_equal(count_lines(h), 4);
+  free(h);
+
+  /* bad input: exit 2 naming the option or the file */
+  char args[512];
+  expect_exit2("--algorithm simplex --out x", "--algorithm");
+  expect_exit2("--population 1 --out x", "--population");
+  expect_exit2("--population many --out x", "--population");
+  expect_exit2("--generations 0 --out x", "--generations");
+  expect_exit2("--threads -1 --out x", "--threads");
+  expect_exit2("--seed -3 --out x", "--seed");
+  expect_exit2("--steps 0 --out x", "--steps");
+  expect_exit2("--max-time 0 --out x", "--max-time");
+  expect_exit2("--sigma abc --out x", "--sigma");
+  expect_exit2("--frobnicate 1 --out x", "--frobnicate");
+  expect_exit2("--generations 2", "--out");
+  expect_exit2("--out", "--out");
+  snprintf(args, sizeof args, "--params %s/missing.par --out %s/m", tmpdir, tmpdir);
+  expect_exit2(args, "missing.par");
+  snprintf(args, sizeof args, "--out %s", d);
+  expect_exit2(args, "--resume");
+  snprintf(args, sizeof args, "--resume %s --seed 4", d);
+  expect_exit2(args, "--seed");
+  snprintf(args, sizeof args, "--resume %s --generations 2", d);
+  expect_exit2(args, "--generations");
+  snprintf(args, sizeof args, "--resume %s/nothing", tmpdir);
+  expect_exit2(args, "nothing/checkpoint");
+  /* a damaged checkpoint: exit 2 naming the file and what is wrong */
+  snprintf(path, sizeof path, "%s/checkpoint", d);
+  size_t n;
+  char *ck = slurp(path, &n);
+  ck[n - 100] ^= 1;
+  write_bytes(path, ck, n);
+  free(ck);
+  snprintf(args, sizeof args, "--resume %s", d);
+  expect_exit2(args, "checkpoint: checksum mismatch");
+}
+
+/* MPI: equal to the threaded run, when the MPI build exists */
+static void test_mpi(void **st) {
+  if (access("build/nmsgait-mpi", X_OK) != 0 || system("command -v mpirun >/dev/null 2>&1") != 0) {
+    printf("SKIP: MPI equality test (build/nmsgait-mpi or mpirun not found; `make mpi` builds it)\n");
+    return;
+  }
+  struct stat sm, sl;
+  if (stat("build/nmsgait-mpi", &sm) == 0 && stat("build/libnmsgait.a", &sl) == 0 &&
+      sm.st_mtime < sl.st_mtime)
+    printf("note: build/nmsgait-mpi is older than build/libnmsgait.a (rebuild it: make mpi)\n");
+  char da[128], db[128], cmd[2048], err[4096];
+  dir(da, sizeof da, "mpi_np2");
+  dir(db, sizeof db, "mpi_threads");
+  const char *args = "optimize --generations 2 --population 6 --max-time 0.5 --seed 5 --sigma 0.01";
+  snprintf(cmd, sizeof cmd,
+           "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 "
+           "build/nmsgait-mpi %s --threads 1 --out %s", args, da);
+  int rc = sh(cmd, err, sizeof err);
+  if (rc) fail_msg("mpirun: exit %d: %s", rc, err);
+  snprintf(cmd, sizeof cmd, "%s %s --threads 2 --out %s", bin(), args, db);
+  rc = sh(cmd, err, sizeof err);
+  if (rc) fail_msg("threads: exit %d: %s", rc, err);
+  same_result(da, db);
+  printf("MPI (2 ranks) and 2 threads: same best.par and history\n");
+}
+
+static int setup(void **st) {
+  snprintf(tmpdir, sizeof tmpdir, "/tmp/nms_test_optimize_XXXXXX");
+  if (!mkdtemp(tmpdir)) return -1;
+  nms_error err = {0};
+  nms_params def;
+  double v[NMS_NSEARCH];
+  nms_params_default(&def);
+  nms_params_to_vector(&def, v);
+  for (int k = 0; k < NMS_NSEARCH; k++)
+    target[k] = (v[k] - def.lo[k]) / (def.hi[k] - def.lo[k]) + 0.06 * ((k % 5) - 2);
+  model = nms_model_load(TEST_MODEL, &err);
+  if (!model) {
+    fprintf(stderr, "%s\n", err.msg);
+    return -1;
+  }
+  return 0;
+}
+
+static int teardown(void **st) {
+  nms_model_free(model);
+  if (getenv("NMS_TEST_KEEP")) {
+    printf("kept %s\n", tmpdir);
+    return 0;
+  }
+  char cmd[128];
+  snprintf(cmd, sizeof cmd, "rm -rf %s", tmpdir);
+  return system(cmd) ? -1 : 0;
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_threads),
+      cmocka_unit_test(test_stop_resume),
+      cmocka_unit_test(test_kill_resume),
+      cmocka_unit_test(test_initial_condition_update),
+      cmocka_unit_test(test_bad_checkpoint),
+      cmocka_unit_test(test_cli_run),
+      cmocka_unit_test(test_mpi),
+  };
+  return cmocka_run_group_tests(tests, setup, teardown);
+}
