@@ -85,7 +85,7 @@ test-asan: deps-san
 	$(MAKE) BUILD=$(ASAN_BUILD) CC=clang CFLAGS="-O1 -g" EXTRA_CFLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" all
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 NMSGAIT_BIN=$(ASAN_BUILD)/nmsgait ./tests/run_tests.sh $(ASAN_BUILD)
 
-FUZZ_TARGETS := params push
+FUZZ_TARGETS := params push checkpoint
 FUZZ_LIB_SRC := $(filter-out src/bench.c,$(LIB_SRC))
 fuzz: deps-san
 	@mkdir -p $(BUILD)/fuzz
