@@ -2,7 +2,8 @@
 # The acquisition of walking from scratch (docs/search.md): one command, `make acquire`.
 #   1. start parameters: params/default.par with an initial state from measured walking
 #      (tools/reference_init.c: the reference's joint angles and rates at right heel strike,
-#      the pelvis moving forward at 1.2 m/s);
+#      the pelvis moving forward at 1.2 m/s; the oscillators settled alone in antiphase, at the
+#      right hip extensor's peak);
 #   2. CMA-ES over all 125 parameters with the staged score (falls rank by distance and time,
 #      walks by the paper's criterion C), the paper's initial-condition update once it walks.
 # Resumable: run it again and it continues from runs/acquire/checkpoint.
@@ -18,7 +19,7 @@ start=$(date +%s)
 if [ -f "$OUT/checkpoint" ]; then
   ./build/nmsgait optimize --resume "$OUT" --generations "$GENERATIONS" --threads "$THREADS"
 else
-  { cat params/default.par; ./build/reference_init --phase 0 --speed 1.2; } > "$OUT.start.par"
+  { cat params/default.par; ./build/reference_init --phase 0 --speed 1.2 --params params/default.par; } > "$OUT.start.par"
   ./build/nmsgait optimize --params "$OUT.start.par" --algorithm cmaes --sigma 0.01 \
     --seed "$SEED" --generations "$GENERATIONS" --threads "$THREADS" --out "$OUT"
 fi

@@ -4,7 +4,13 @@
  * springs.  Prints init_* lines for a .par file.
  *
  *   reference_init [--model FILE] [--kinematics CSV] [--phase PCT] [--speed M_S]
- *                  [--cycle-time S]
+ *                  [--cycle-time S] [--params FILE]
+ *
+ * With --params, also the oscillator states: the rhythm generator of that file run alone (no
+ * feedback) for 30 s from a start that favours the right flexor and the left extensor
+ * neurons, so that the two legs' pairs settle in antiphase; the state printed is the one
+ * where the right hip extensor neuron's output peaks (the right leg in stance, as at right
+ * heel strike).
  *
  * Signs (data/gait-reference/SOURCES.md -> docs/model.md): pelvis_tilt + = posterior, ours
  * q3 + = anterior, so q3 = -tilt; list and rotation and lumbar bending/rotation keep their
@@ -16,6 +22,8 @@
 #include <string.h>
 
 #include "body.h"
+#include "controller.h"
+#include "cpg.h"
 #include "model.h"
 
 #define MAXROW 128
@@ -47,6 +55,7 @@ static int read_csv(const char *path, char names[MAXCOL][48], int *ncol, double 
 
 int main(int argc, char **argv) {
   const char *model = "models/hase2002.xml", *kin = "data/gait-reference/kinematics.csv";
+  const char *params = NULL;
   double phase = 0, speed = 1.2, cycle = 1.234;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!strcmp(argv[i], "--model")) model = argv[i + 1];
@@ -54,6 +63,7 @@ int main(int argc, char **argv) {
     else if (!strcmp(argv[i], "--phase")) phase = atof(argv[i + 1]);
     else if (!strcmp(argv[i], "--speed")) speed = atof(argv[i + 1]);
     else if (!strcmp(argv[i], "--cycle-time")) cycle = atof(argv[i + 1]);
+    else if (!strcmp(argv[i], "--params")) params = argv[i + 1];
     else {
       fprintf(stderr, "reference_init: unknown option '%s'\n", argv[i]);
       return 2;
@@ -112,6 +122,35 @@ int main(int argc, char **argv) {
     printf("init_q_%d %.17g\n", i, v);
   }
   for (int i = 1; i <= NMS_NQ; i++) printf("init_qd_%d %.17g\n", i, qd[m->coord[i - 1].qpos]);
+  if (params) {
+    nms_controller *c = nms_controller_load(params, &err);
+    if (!c) {
+      fprintf(stderr, "reference_init: %s\n", err.msg);
+      return 2;
+    }
+    double u[NMS_NOSC + 1] = {0}, z[NMS_NOSC + 1] = {0}, du[NMS_NOSC + 1], dz[NMS_NOSC + 1];
+    for (int n = 1; n <= NMS_NOSC; n++) {
+      int leg_left = (n >= 17 && n <= 22) || n == 25 || n == 26 || n == 29 || n == 30;
+      u[n] = (n % 2 == 1) != leg_left ? 0.5 : 0.0; /* right: flexor side; left: extensor */
+    }
+    const double h = 0.4e-3;
+    double best = -1, ub[NMS_NOSC + 1], zb[NMS_NOSC + 1];
+    for (long k = 0; k < (long)(30.0 / h); k++) {
+      cpg_derivative(&c->cpg, u, z, NULL, du, dz);
+      for (int n = 1; n <= NMS_NOSC; n++) u[n] += h * du[n], z[n] += h * dz[n];
+      double y12 = u[12] > 0 ? u[12] : 0; /* right hip extensor output */
+      if (k * h > 25.0 && y12 > best) {
+        best = y12;
+        memcpy(ub, u, sizeof u);
+        memcpy(zb, z, sizeof z);
+      }
+    }
+    printf("# oscillator states: %s's rhythm generator alone, settled 25 s, at the peak of the right hip extensor\n",
+           params);
+    for (int n = 1; n <= NMS_NOSC; n++) printf("init_u_%d %.17g\n", n, ub[n]);
+    for (int n = 1; n <= NMS_NOSC; n++) printf("init_z_%d %.17g\n", n, zb[n]);
+    nms_controller_free(c);
+  }
   nms_data_free(d);
   nms_model_free(m);
   return 0;
