@@ -103,12 +103,14 @@
           <site name="T04R_p3" pos="-0.05608 -0.05467 0.03032" size="0.004" group="3"/>
           <site name="T05R_p3" pos="-0.04088 -0.01653 0.02514" size="0.004" group="3"/>
           <site name="T07R_p1" pos="-0.0495213 -0.00383686 0.00805435" size="0.004" group="3"/>
+          <site name="T07R_p2" pos="-0.0736 -0.0150382 0.0733" size="0.004" group="3"/>
           <site name="T01L_p3" pos="0.07515 0.02579 0.04415" size="0.004" group="3"/>
           <site name="T02L_p3" pos="0.0603 0.09955 0.04415" size="0.004" group="3"/>
           <site name="T03L_p3" pos="0.06054 0.06001 0.04415" size="0.004" group="3"/>
           <site name="T04L_p3" pos="-0.05608 0.05467 0.03032" size="0.004" group="3"/>
           <site name="T05L_p3" pos="-0.04088 0.01653 0.02514" size="0.004" group="3"/>
           <site name="T07L_p1" pos="-0.0495213 0.00383686 0.00805435" size="0.004" group="3"/>
+          <site name="T07L_p2" pos="-0.0736 0.0150382 0.0733" size="0.004" group="3"/>
           <body name="thorax" pos="-0.0236 0 0.0883">
             <joint name="q8_thorax_flexion" type="hinge" axis="0 1 0" user="8 0.35 92.16 -0.0567 0.25 61.08 0.1745 0.1"/>
             <inertial pos="0.0483 0 0.21448" mass="21.954" diaginertia="0.71353 0.59203 0.22351"/>
@@ -127,7 +129,7 @@
             <site name="T02R_p4" pos="0.0833 -0.11 -0.0175" size="0.004" group="3"/>
             <site name="T03R_p4" pos="0.0883 -0.015 0.0325" size="0.004" group="3"/>
             <site name="T04R_p4" pos="-0.04563 -0.04262 0.06737" size="0.004" group="3"/>
-            <site name="T07R_p2" pos="-0.0318521 -0.0262396 0.26153" size="0.004" group="3"/>
+            <site name="T07R_p3" pos="-0.0318521 -0.0262396 0.26153" size="0.004" group="3"/>
             <site name="A01L_p1" pos="0.03133 0.10567 0.26899" size="0.004" group="3"/>
             <site name="A01L_p2" pos="0.07447 0.16595 0.24598" size="0.004" group="3"/>
             <site name="A02L_p1" pos="-0.05721 0.10356 0.20788" size="0.004" group="3"/>
@@ -139,7 +141,7 @@
             <site name="T02L_p4" pos="0.0833 0.11 -0.0175" size="0.004" group="3"/>
             <site name="T03L_p4" pos="0.0883 0.015 0.0325" size="0.004" group="3"/>
             <site name="T04L_p4" pos="-0.04563 0.04262 0.06737" size="0.004" group="3"/>
-            <site name="T07L_p2" pos="-0.0318521 0.0262396 0.26153" size="0.004" group="3"/>
+            <site name="T07L_p3" pos="-0.0318521 0.0262396 0.26153" size="0.004" group="3"/>
             <body name="upper_arm_r" pos="0.0215 -0.17 0.244">
               <joint name="q19_shoulder_flexion_r" type="hinge" axis="0 -1 0" user="19 5 19.34 -0.8727 5 19.34 1.508 0.1"/>
               <inertial pos="0.00352092 0.00709956 -0.167619" mass="1.843" diaginertia="0.012 0.01069 0.00369"/>
@@ -484,6 +486,7 @@
     <spatial name="T07R_thoracolumbar_extensors" user="0.00012244 2">
       <site site="T07R_p1"/>
       <site site="T07R_p2"/>
+      <site site="T07R_p3"/>
     </spatial>
     <spatial name="A01L_anterior_deltoid" user="0.002104 4">
       <site site="A01L_p1"/>
@@ -645,6 +648,7 @@
     <spatial name="T07L_thoracolumbar_extensors" user="0.00012244 2">
       <site site="T07L_p1"/>
       <site site="T07L_p2"/>
+      <site site="T07L_p3"/>
     </spatial>
   </tendon>
 </mujoco>

@@ -1,6 +1,7 @@
 /* controller: A6-A10 wired together. */
 #include "controller.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -70,7 +71,13 @@ void nms_controller_eval(const nms_model *m, const nms_controller *c, nms_data *
         A[G->dof_of_qpos[mu->cross_qpos[cc]] * G->nmuscle + k] = d->arm_m[mi][cc] * d->gain_N[mi];
     }
     peripheral_result pr;
-    int infeasible = peripheral_solve(G->ndof, G->nmuscle, A, cg, sg, d->lambda[g], &pr);
+    int rc = peripheral_solve(G->ndof, G->nmuscle, A, cg, sg, d->lambda[g], &pr);
+    /* The solver flags a solve it could not bring to 1e-10 of the scale; in degenerate
+     * directions (one or two active muscles) it may stop at 1e-7 N m.  A command counts as
+     * out of reach when the moments miss it by more than 1e-6 relative (and 1e-6 N m). */
+    double cmax = 0;
+    for (int i = 0; i < G->ndof; i++) cmax = fmax(cmax, fabs(cg[i]));
+    int infeasible = rc < 0 || (rc > 0 && pr.residual > 1e-6 * (1.0 + cmax));
     d->infeasible_now[g] = infeasible != 0;
     if (infeasible) d->infeasible[g]++;
     for (int k = 0; k < G->nmuscle; k++) d->stim[G->muscle[k]] = sg[k];

@@ -182,8 +182,16 @@ def build_muscles(anat):
             o, fm = source_centroid(anat, members, 0, side)
             i, _ = source_centroid(anat, members, -1, side)
             oc = (0.0, 0.0, 0.0) if org_centre is None else org_centre
-            pts = [(body_name(org_seg, side), conv(sub(o, oc))),
-                   (body_name(ins_seg, side), conv(sub(i, ins_centre)))]
+            pts = [(body_name(org_seg, side), conv(sub(o, oc)))]
+            if tid == "T07":
+                # Our via point: the straight centroid line passes 1.7 cm behind T12/L1 and its
+                # moment arm changes sign within a few degrees of flexion, so that pure
+                # thoracolumbar extension was out of reach near standing (docs/model.md).  The
+                # fascicles run along the back of the spine: a via point 5 cm behind and 1.5 cm
+                # below the joint centre, on the upper lumbar segment, keeps them there.
+                via = (T12L1[0] - 0.05, T12L1[1] - 0.015, (o[2] + i[2]) / 2)
+                pts.append((body_name(org_seg, side), conv(sub(via, oc))))
+            pts.append((body_name(ins_seg, side), conv(sub(i, ins_centre))))
             out.append((tid + side, name, side, 2, fm / ETA, pts))
     return out
 
