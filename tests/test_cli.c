@@ -87,7 +87,7 @@ static double sto_col(const char *path, const char *col, long row) {
 
 static void test_run_outputs(void **st) {
   char args[1024], err[4096], path[512];
-  snprintf(args, sizeof args, "simulate --duration 0.3 --out %s/run", tmpdir);
+  snprintf(args, sizeof args, "simulate --params params/taga.par --duration 0.3 --out %s/run", tmpdir);
   assert_int_equal(run(args, err, sizeof err), 0);
   const char *files[] = {"coordinates", "speeds", "grf", "moments", "muscles"};
   for (int i = 0; i < 5; i++) {
@@ -126,9 +126,9 @@ static void test_run_outputs(void **st) {
  * test_simulate) */
 static void test_push_direction(void **st) {
   char args[1024], err[4096], path[512];
-  snprintf(args, sizeof args, "simulate --duration 0.1 --out %s/nopush", tmpdir);
+  snprintf(args, sizeof args, "simulate --params params/taga.par --duration 0.1 --out %s/nopush", tmpdir);
   assert_int_equal(run(args, err, sizeof err), 0);
-  snprintf(args, sizeof args, "simulate --duration 0.1 --push t=0.02,dur=0.05,fy=80 --out %s/push", tmpdir);
+  snprintf(args, sizeof args, "simulate --params params/taga.par --duration 0.1 --push t=0.02,dur=0.05,fy=80 --out %s/push", tmpdir);
   assert_int_equal(run(args, err, sizeof err), 0);
   snprintf(path, sizeof path, "%s/nopush/coordinates.sto", tmpdir);
   double y0 = sto_col(path, "pelvis_ty", -1);

@@ -67,7 +67,7 @@ static void test_criterion_from_outputs(void **st) {
   /* a push forward makes the body travel, so that S is defined */
   const char *bin = getenv("NMSGAIT_BIN") ? getenv("NMSGAIT_BIN") : "build/nmsgait";
   snprintf(cmd, sizeof cmd,
-           "%s simulate --duration 0.3 --output-rate 2500 --push t=0,dur=0.3,fx=150 "
+           "%s simulate --params params/taga.par --duration 0.3 --output-rate 2500 --push t=0,dur=0.3,fx=150 "
            "--out %s > /dev/null", bin, dir);
   assert_int_equal(system(cmd), 0);
   nms_error err;

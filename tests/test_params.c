@@ -1,5 +1,5 @@
 /* Tests of io/params: defaults, search vector, reader errors, writer round trip, state files,
- * and that params/default.par and docs/parameters.md match the program.
+ * and that params/taga.par and docs/parameters.md match the program.
  *   test_params              runs the tests (from the repository root, as make test does)
  *   test_params --markdown   prints the generated section of docs/parameters.md */
 #define _GNU_SOURCE
@@ -625,25 +625,25 @@ static void test_state_file(void **state) {
 
 static void test_default_par(void **state) {
   (void)state;
-  if (access("params/default.par", R_OK)) skip();
+  if (access("params/taga.par", R_OK)) skip();
   nms_params p, d;
   nms_error err = {0};
-  if (nms_params_read("params/default.par", &p, &err)) fail_msg("%s", err.msg);
+  if (nms_params_read("params/taga.par", &p, &err)) fail_msg("%s", err.msg);
   nms_params_default(&d);
   assert_params_equal(&p, &d);
   /* it lists every search parameter and the default delta entries */
-  char *t = slurp("params/default.par");
+  char *t = slurp("params/taga.par");
   char line[64];
   for (int k = 0; k < NMS_NSEARCH; k++) {
     char nm[32];
     snprintf(line, sizeof line, "\n%s ", nms_param_name(k, nm, sizeof nm));
-    if (!strstr(t, line)) fail_msg("params/default.par lacks %s", nm);
+    if (!strstr(t, line)) fail_msg("params/taga.par lacks %s", nm);
   }
   for (int n = 1; n <= NMS_NOSC; n++)
     for (int m = 1; m <= NMS_NOSC; m++)
       if (d.delta[n][m] != 0) {
         snprintf(line, sizeof line, "\ndelta_%d_%d ", n, m);
-        if (!strstr(t, line)) fail_msg("params/default.par lacks delta_%d_%d", n, m);
+        if (!strstr(t, line)) fail_msg("params/taga.par lacks delta_%d_%d", n, m);
       }
   free(t);
 }

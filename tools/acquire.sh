@@ -1,6 +1,6 @@
 #!/bin/sh
 # The acquisition of walking from scratch (docs/search.md): one command, `make acquire`.
-#   1. start parameters: params/default.par with an initial state from measured walking
+#   1. start parameters: params/taga.par with an initial state from measured walking
 #      (tools/reference_init.c: the reference's joint angles and rates at right heel strike,
 #      the pelvis moving forward at 1.2 m/s; the oscillators settled alone in antiphase, at the
 #      right hip extensor's peak);
@@ -19,7 +19,7 @@ start=$(date +%s)
 if [ -f "$OUT/checkpoint" ]; then
   ./build/nmsgait optimize --resume "$OUT" --generations "$GENERATIONS" --threads "$THREADS"
 else
-  { cat params/default.par; ./build/reference_init --phase 0 --speed 1.2 --params params/default.par; } > "$OUT.start.par"
+  { cat params/taga.par; ./build/reference_init --phase 0 --speed 1.2 --params params/taga.par; } > "$OUT.start.par"
   ./build/nmsgait optimize --params "$OUT.start.par" --algorithm cmaes --sigma 0.01 \
     --seed "$SEED" --generations "$GENERATIONS" --threads "$THREADS" --out "$OUT"
 fi
