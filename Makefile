@@ -25,7 +25,7 @@ deps:
 	  else echo "missing packages; run: sudo apt-get install -y$$missing"; exit 1; fi; \
 	fi
 
-$(BUILD)/%.o: %.c $(wildcard src/*.h src/io/*.h src/search/*.h src/report/*.h)
+$(BUILD)/%.o: %.c $(wildcard src/*.h src/io/*.h src/search/*.h src/report/*.h cli/*.h)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) -c $< -o $@
 

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "bench.h"
+#include "common.h"
 #include "nmsgait.h"
 
 int cmd_optimize(int argc, char **argv); /* cli/optimize.c */
@@ -47,23 +48,6 @@ static int parse_double(const char *opt, const char *s, double *out) {
   return 0;
 }
 
-/* A default path is looked up in the working directory, then beside the executable. */
-static const char *find_default(const char *rel, const char *argv0, char *buf, size_t cap) {
-  if (access(rel, R_OK) == 0) return rel;
-  char exe[1024];
-  ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-  if (n > 0) {
-    exe[n] = '\0';
-    char *slash = strrchr(exe, '/');
-    if (slash) {
-      *slash = '\0';
-      snprintf(buf, cap, "%s/../%s", exe, rel);
-      if (access(buf, R_OK) == 0) return buf;
-    }
-  }
-  (void)argv0;
-  return rel;
-}
 
 static int cmd_simulate(int argc, char **argv) {
   const char *model_path = NULL, *params_path = NULL, *out_dir = NULL;
@@ -123,8 +107,8 @@ static int cmd_simulate(int argc, char **argv) {
   if (!out_dir) return fail_input("simulate: --out DIR is required");
   opt.output_dt_s = 1.0 / rate_hz;
   char buf[2][1100];
-  if (!model_path) model_path = find_default(DEFAULT_MODEL, argv[0], buf[0], sizeof buf[0]);
-  if (!params_path) params_path = find_default(DEFAULT_PARAMS, argv[0], buf[1], sizeof buf[1]);
+  if (!model_path) model_path = cli_find_default(DEFAULT_MODEL, buf[0], sizeof buf[0]);
+  if (!params_path) params_path = cli_find_default(DEFAULT_PARAMS, buf[1], sizeof buf[1]);
 
   nms_error err = {0};
   nms_controller *ctrl = nms_controller_load(params_path, &err);
@@ -225,8 +209,8 @@ static int cmd_bench(int argc, char **argv) {
     }
   }
   char buf[2][1100];
-  if (!model_path) model_path = find_default(DEFAULT_MODEL, argv[0], buf[0], sizeof buf[0]);
-  if (!params_path) params_path = find_default(DEFAULT_PARAMS, argv[0], buf[1], sizeof buf[1]);
+  if (!model_path) model_path = cli_find_default(DEFAULT_MODEL, buf[0], sizeof buf[0]);
+  if (!params_path) params_path = cli_find_default(DEFAULT_PARAMS, buf[1], sizeof buf[1]);
   nms_error err = {0};
   nms_controller *ctrl = nms_controller_load(params_path, &err);
   nms_model *m = ctrl ? nms_model_load(model_path, &err) : NULL;

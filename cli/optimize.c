@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "io/params.h"
+#include "common.h"
 #include "nmsgait.h"
 #include "search/optimize.h"
 
@@ -71,21 +72,6 @@ static int parse_pos(const char *opt, const char *v, double hi, double *out) {
   return 0;
 }
 
-static const char *find_default(const char *rel, char *buf, size_t cap) {
-  if (access(rel, R_OK) == 0) return rel;
-  char exe[1024];
-  ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-  if (n > 0) {
-    exe[n] = '\0';
-    char *slash = strrchr(exe, '/');
-    if (slash) {
-      *slash = '\0';
-      snprintf(buf, cap, "%s/../%s", exe, rel);
-      if (access(buf, R_OK) == 0) return buf;
-    }
-  }
-  return rel;
-}
 
 /* absolute path when it resolves, else the path as given */
 static void store_path(char *dst, size_t cap, const char *path) {
@@ -284,8 +270,8 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
   }
   o.generations = (int)generations;
   char buf[2][1100];
-  if (!model_path) model_path = find_default(DEFAULT_MODEL, buf[0], sizeof buf[0]);
-  if (!params_path) params_path = find_default(DEFAULT_PARAMS, buf[1], sizeof buf[1]);
+  if (!model_path) model_path = cli_find_default(DEFAULT_MODEL, buf[0], sizeof buf[0]);
+  if (!params_path) params_path = cli_find_default(DEFAULT_PARAMS, buf[1], sizeof buf[1]);
   nms_params *start = malloc(sizeof *start);
   if (!start) return NMS_ERR_INTERNAL;
   if (nms_params_read(params_path, start, &err)) {

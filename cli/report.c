@@ -6,6 +6,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "common.h"
 #include "report/report.h"
 
 int cmd_report(int argc, char **argv);
@@ -30,24 +31,6 @@ static void report_usage(FILE *f) {
         f);
 }
 
-/* A default path: in the working directory, else beside the executable (../rel). */
-static const char *report_default(const char *rel, char *buf, size_t cap) {
-  if (access(rel, R_OK) == 0) return rel;
-  char exe[1024];
-  ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-  if (n > 0) {
-    exe[n] = '\0';
-    char *slash = strrchr(exe, '/');
-    if (slash) {
-      *slash = '\0';
-      snprintf(buf, cap, "%s/../%s", exe, rel);
-      if (access(buf, R_OK) == 0) return buf;
-      snprintf(buf, cap, "%s/../../%s", exe, rel);
-      if (access(buf, R_OK) == 0) return buf;
-    }
-  }
-  return rel;
-}
 
 static const char *fmt(char *buf, size_t cap, double v, const char *f) {
   if (isfinite(v)) snprintf(buf, cap, f, v);
@@ -109,10 +92,10 @@ int cmd_report(int argc, char **argv) {
     return NMS_ERR_INPUT;
   }
   char buf[3][1100];
-  if (!opt.reference_dir) opt.reference_dir = report_default("data/gait-reference", buf[0], sizeof buf[0]);
-  if (!opt.web_dir) opt.web_dir = report_default("web", buf[1], sizeof buf[1]);
+  if (!opt.reference_dir) opt.reference_dir = cli_find_default("data/gait-reference", buf[0], sizeof buf[0]);
+  if (!opt.web_dir) opt.web_dir = cli_find_default("web", buf[1], sizeof buf[1]);
   /* --model, else summary.json's model, else this one */
-  opt.default_model_path = report_default("models/hase2002.xml", buf[2], sizeof buf[2]);
+  opt.default_model_path = cli_find_default("models/hase2002.xml", buf[2], sizeof buf[2]);
   nms_report_result r;
   nms_error err = {0};
   int rc = nms_report(dir, &opt, &r, &err);
