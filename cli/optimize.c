@@ -35,6 +35,7 @@ static void optimize_usage(FILE *f) {
         "  --seed         random seed (default 1); a run is reproducible from it\n"
         "  --steps        heel strikes an evaluation asks for (default 6, the paper's)\n"
         "  --max-time     simulated seconds an evaluation may take (default 6)\n"
+        "  --dt S, --integrator heun|rk4   the evaluations' integration (default Heun 0.4 ms)\n"
         "  --sigma        initial step (CMA-ES), or spread and mutation step (GA), in normalized\n"
         "                 units (default 0.01)\n"
         "  --out DIR      writes DIR/best.par, DIR/history.csv, DIR/checkpoint every generation\n"
@@ -159,7 +160,8 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     }
     static const char *const known[] = {"--model", "--params", "--algorithm", "--generations",
                                         "--population", "--threads", "--seed", "--steps",
-                                        "--max-time", "--sigma", "--out", "--resume"};
+                                        "--max-time", "--sigma", "--out", "--resume",
+                                        "--dt", "--integrator"};
     int ok = 0;
     for (size_t k = 0; k < sizeof known / sizeof *known; k++) ok |= !strcmp(a, known[k]);
     if (!ok) {
@@ -208,6 +210,13 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     } else if (!strcmp(a, "--sigma")) {
       if (parse_pos(a, v, 10, &d)) return NMS_ERR_INPUT;
       o.sigma0 = d;
+    } else if (!strcmp(a, "--dt")) {
+      if (parse_pos(a, v, 0.01, &d)) return NMS_ERR_INPUT;
+      o.walk.sim.dt_s = d;
+    } else if (!strcmp(a, "--integrator")) {
+      if (!strcmp(v, "heun")) o.walk.sim.integrator = NMS_HEUN;
+      else if (!strcmp(v, "rk4")) o.walk.sim.integrator = NMS_RK4;
+      else return opt_fail(a, v, "is not heun or rk4");
     }
   }
   o.threads = (int)threads;

@@ -6,6 +6,8 @@
 #      right hip extensor's peak);
 #   2. CMA-ES over all 125 parameters with the staged score (falls rank by distance and time,
 #      walks by the paper's criterion C), the paper's initial-condition update once it walks.
+#      The evaluations integrate with Heun at 0.2 ms: at the paper's 0.4 ms the stiff per-joint
+#      spine limits make many falling candidates diverge numerically (docs/acquisition.md).
 # Resumable: run it again and it continues from runs/acquire/checkpoint.
 # Environment: GENERATIONS (default 3000), SEED (1), THREADS (0 = all cores), OUT (runs/acquire).
 set -e
@@ -20,7 +22,7 @@ if [ -f "$OUT/checkpoint" ]; then
   ./build/nmsgait optimize --resume "$OUT" --generations "$GENERATIONS" --threads "$THREADS"
 else
   { cat params/taga.par; ./build/reference_init --phase 0 --speed 1.2 --params params/taga.par; } > "$OUT.start.par"
-  ./build/nmsgait optimize --params "$OUT.start.par" --algorithm cmaes --sigma 0.01 \
+  ./build/nmsgait optimize --params "$OUT.start.par" --algorithm cmaes --sigma 0.01 --dt 0.0002 \
     --seed "$SEED" --generations "$GENERATIONS" --threads "$THREADS" --out "$OUT"
 fi
 end=$(date +%s)
