@@ -19,7 +19,7 @@ int cmd_report(int argc, char **argv);   /* cli/report.c */
 static void usage(FILE *f) {
   fputs("usage: nmsgait simulate [--model FILE] [--params FILE] [--duration S] [--push SPEC]...\n"
         "                        [--integrator heun|rk4] [--dt S] [--friction MU]\n"
-        "                        [--output-rate HZ] [--report] --out DIR\n"
+        "                        [--output-rate HZ] [--hold sagittal] [--report] --out DIR\n"
         "       nmsgait bench [--json] [--accuracy] [--model FILE] [--params FILE] [--sim-seconds S]\n"
         "       nmsgait optimize [--params START.par] [--algorithm cmaes|ga] ... --out DIR  (optimize --help)\n"
         "       nmsgait report RUN_DIR   (figures, gait table, 3-D playback of a run)\n"
@@ -27,7 +27,8 @@ static void usage(FILE *f) {
         "\n"
         "  --push SPEC   comma-separated key=value: t (start, s), dur (s), fx, fy, fz (N, global\n"
         "                frame), body (segment, default pelvis); e.g. \"t=10,dur=0.2,fy=80\"\n"
-        "  --friction MU Coulomb limit on the ground springs (default off, as in the paper)\n",
+        "  --friction MU Coulomb limit on the ground springs (default off, as in the paper)\n"
+        "  --hold sagittal  hold the frontal and transverse DOF (the search's sagittal stage)\n",
         f);
 }
 
@@ -69,7 +70,8 @@ static int cmd_simulate(int argc, char **argv) {
     }
     int known = !strcmp(a, "--model") || !strcmp(a, "--params") || !strcmp(a, "--duration") ||
                 !strcmp(a, "--push") || !strcmp(a, "--out") || !strcmp(a, "--integrator") ||
-                !strcmp(a, "--dt") || !strcmp(a, "--friction") || !strcmp(a, "--output-rate");
+                !strcmp(a, "--dt") || !strcmp(a, "--friction") || !strcmp(a, "--output-rate") ||
+                !strcmp(a, "--hold");
     if (!known) {
       fprintf(stderr, "nmsgait simulate: unknown option '%s' (see nmsgait --help)\n", a);
       return NMS_ERR_INPUT;
@@ -82,7 +84,14 @@ static int cmd_simulate(int argc, char **argv) {
     if (!strcmp(a, "--model")) model_path = v;
     else if (!strcmp(a, "--params")) params_path = v;
     else if (!strcmp(a, "--out")) out_dir = v;
-    else if (!strcmp(a, "--push")) {
+    else if (!strcmp(a, "--hold")) {
+      if (!strcmp(v, "sagittal")) opt.locked = NMS_LOCK_SAGITTAL;
+      else if (!strcmp(v, "none")) opt.locked = 0;
+      else {
+        fprintf(stderr, "nmsgait simulate: option --hold: '%s' is not sagittal or none\n", v);
+        return NMS_ERR_INPUT;
+      }
+    } else if (!strcmp(a, "--push")) {
       if (npush == NMS_MAX_PUSH) return fail_input("option --push: at most 16 pushes");
       push_spec[npush++] = v;
     } else if (!strcmp(a, "--integrator")) {

@@ -36,6 +36,8 @@ static void optimize_usage(FILE *f) {
         "  --steps        heel strikes an evaluation asks for (default 6, the paper's)\n"
         "  --max-time     simulated seconds an evaluation may take (default 6)\n"
         "  --dt S, --integrator heun|rk4   the evaluations' integration (default Heun 0.4 ms)\n"
+        "  --stage sagittal|3d  hold the frontal and transverse DOF (a first stage) or not (3d,\n"
+        "                 default)\n"
         "  --sigma        initial step (CMA-ES), or spread and mutation step (GA), in normalized\n"
         "                 units (default 0.01)\n"
         "  --out DIR      writes DIR/best.par, DIR/history.csv, DIR/checkpoint every generation\n"
@@ -161,7 +163,7 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     static const char *const known[] = {"--model", "--params", "--algorithm", "--generations",
                                         "--population", "--threads", "--seed", "--steps",
                                         "--max-time", "--sigma", "--out", "--resume",
-                                        "--dt", "--integrator"};
+                                        "--dt", "--integrator", "--stage"};
     int ok = 0;
     for (size_t k = 0; k < sizeof known / sizeof *known; k++) ok |= !strcmp(a, known[k]);
     if (!ok) {
@@ -213,6 +215,10 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     } else if (!strcmp(a, "--dt")) {
       if (parse_pos(a, v, 0.01, &d)) return NMS_ERR_INPUT;
       o.walk.sim.dt_s = d;
+    } else if (!strcmp(a, "--stage")) {
+      if (!strcmp(v, "sagittal")) o.walk.sim.locked = NMS_LOCK_SAGITTAL;
+      else if (!strcmp(v, "3d")) o.walk.sim.locked = 0;
+      else return opt_fail(a, v, "is not sagittal or 3d");
     } else if (!strcmp(a, "--integrator")) {
       if (!strcmp(v, "heun")) o.walk.sim.integrator = NMS_HEUN;
       else if (!strcmp(v, "rk4")) o.walk.sim.integrator = NMS_RK4;

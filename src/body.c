@@ -94,3 +94,37 @@ double body_energy(const nms_model *m, nms_data *d) {
   for (int b = 1; b < mm->nbody; b++) V += mm->body_mass[b] * NMS_GRAVITY * md->xipos[3 * b + 2];
   return T + V;
 }
+
+void body_accelerations_locked(const nms_model *m, nms_data *d, const double *qfrc,
+                               const int *locked, int n, double *qdd) {
+  /* qdd(f) = M^-1 (f - h) is affine in f: the response to a unit moment on DOF j is
+   * qdd(f + e_j) - qdd(f) = column j of M^-1.  Solve G tau = -qdd_l with G = (M^-1)_ll. */
+  double f[NMS_NQ], a0[NMS_NQ], col[NMS_NQ][NMS_NQ], G[NMS_NQ][NMS_NQ + 1];
+  body_accelerations(m, d, qfrc, a0);
+  for (int j = 0; j < n; j++) {
+    memcpy(f, qfrc, sizeof f);
+    f[locked[j]] += 1.0;
+    body_accelerations(m, d, f, col[j]);
+    for (int i = 0; i < NMS_NQ; i++) col[j][i] -= a0[i];
+  }
+  for (int i = 0; i < n; i++) {
+    for (int j = 0; j < n; j++) G[i][j] = col[j][locked[i]];
+    G[i][n] = -a0[locked[i]];
+  }
+  for (int k = 0; k < n; k++) { /* Gaussian elimination, G is symmetric positive definite */
+    for (int i = k + 1; i < n; i++) {
+      double r = G[i][k] / G[k][k];
+      for (int j = k; j <= n; j++) G[i][j] -= r * G[k][j];
+    }
+  }
+  double tau[NMS_NQ];
+  for (int i = n - 1; i >= 0; i--) {
+    double v = G[i][n];
+    for (int j = i + 1; j < n; j++) v -= G[i][j] * tau[j];
+    tau[i] = v / G[i][i];
+  }
+  memcpy(qdd, a0, sizeof a0);
+  for (int j = 0; j < n; j++)
+    for (int i = 0; i < NMS_NQ; i++) qdd[i] += tau[j] * col[j][i];
+  for (int j = 0; j < n; j++) qdd[locked[j]] = 0.0; /* exactly, not to rounding */
+}

@@ -52,6 +52,11 @@ void body_point_force(const nms_model *m, nms_data *d, int body, const double f[
 /* qdd = M^-1 (qfrc - h).  Uses the kinematics of the last body_set_state. */
 void body_accelerations(const nms_model *m, nms_data *d, const double *qfrc, double *qdd);
 
+/* The same with the DOF of 'locked' (qpos indices, n of them) held: the constraint moments
+ * on them are solved so that their accelerations are zero (an exact constrained system). */
+void body_accelerations_locked(const nms_model *m, nms_data *d, const double *qfrc,
+                               const int *locked, int n, double *qdd);
+
 /* Kinetic + gravitational potential energy at the last body_set_state (for tests). */
 double body_energy(const nms_model *m, nms_data *d);
 

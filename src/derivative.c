@@ -40,5 +40,13 @@ void nms_derivative(void *system, double t, const double *x, double *dx) {
       body_point_force(m, d, pu->body, pu->f_N, body_xipos(d, pu->body), n);
   }
   memcpy(dx, qd, sizeof(double) * NMS_NQ);
-  body_accelerations(m, d, n, dx + NMS_NQ);
+  if (s->opt->locked) {
+    int lk[NMS_NQ], nl = 0;
+    for (int i = 1; i <= NMS_NQ; i++)
+      if (s->opt->locked >> i & 1) lk[nl++] = m->coord[i - 1].qpos;
+    body_accelerations_locked(m, d, n, lk, nl, dx + NMS_NQ);
+    for (int k = 0; k < nl; k++) dx[lk[k]] = 0.0;
+  } else {
+    body_accelerations(m, d, n, dx + NMS_NQ);
+  }
 }

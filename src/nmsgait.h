@@ -46,6 +46,12 @@ typedef struct {
   int body;        /* MuJoCo body id */
 } nms_push;
 
+/* q1, q2 (pelvis yaw, roll), q4, q5 (lumbar bending, rotation), q9, q10, q14, q15 (hip
+ * rotation, ab/adduction), qy (paper index 24): held in the sagittal stage */
+#define NMS_LOCK_SAGITTAL                                                                     \
+  ((1UL << 1) | (1UL << 2) | (1UL << 4) | (1UL << 5) | (1UL << 9) | (1UL << 10) | (1UL << 14) | \
+   (1UL << 15) | (1UL << 24))
+
 /* Options of one simulation: everything a run needs besides the model. */
 typedef struct {
   double duration_s;
@@ -57,6 +63,10 @@ typedef struct {
   double output_dt_s;         /* sampling of the .sto outputs */
   int stop_after_steps;       /* end the run after this many heel strikes (0: never) */
   int capture_right_strike;   /* keep the state at this right heel strike (0: none) */
+  /* DOF held at their standing value (bit i = paper coordinate q_i, 1..25): the sagittal
+   * stage of the search holds the frontal and transverse DOF (NMS_LOCK_SAGITTAL); 0: none,
+   * the paper's model */
+  unsigned long locked;
   /* optional: called at every output sample (output_dt_s) with the state vector x (q, qd in
    * MuJoCo order, then the neural states) */
   void (*on_sample)(void *ctx, double t, const double *x, int n);

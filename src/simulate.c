@@ -275,6 +275,8 @@ static int write_summary(const nms_model *m, const nms_controller *ctrl, const n
   for (int g = 0; g < NMS_NGROUP; g++) cJSON_AddNumberToObject(inf, group_name[g], (double)r->infeasible[g]);
   cJSON_AddStringToObject(o, "integrator", opt->integrator == NMS_RK4 ? "rk4" : "heun");
   cJSON_AddNumberToObject(o, "dt_s", opt->dt_s);
+  if (opt->locked) cJSON_AddStringToObject(o, "held_dof", opt->locked == NMS_LOCK_SAGITTAL ? "sagittal stage: frontal and transverse DOF held" : "some DOF held");
+  else cJSON_AddStringToObject(o, "held_dof", "none (full 3-D model)");
   if (opt->friction_mu > 0) cJSON_AddNumberToObject(o, "friction_mu", opt->friction_mu);
   else cJSON_AddStringToObject(o, "friction_mu", "off (paper model: no friction limit)");
   cJSON *pushes = cJSON_AddArrayToObject(o, "pushes");
@@ -377,6 +379,16 @@ static void initial_state(const nms_model *m, const nms_controller *ctrl, double
   nms_controller_initial(ctrl, x + 2 * NMS_NQ - 1, x + 2 * NMS_NQ - 1 + NMS_NOSC);
 }
 
+/* held DOF start at their standing value, at rest */
+static void hold_locked(const nms_model *m, unsigned long locked, double *x) {
+  for (int i = 1; i <= NMS_NQ; i++)
+    if (locked >> i & 1) {
+      int q = m->coord[i - 1].qpos;
+      x[q] = m->q_stand[q];
+      x[NMS_NQ + q] = 0.0;
+    }
+}
+
 int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_options *opt,
                  const char *out_dir, nms_result *res, nms_error *err) {
   memset(res, 0, sizeof *res);
@@ -404,6 +416,7 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
   if (out_dir && outputs_open(m, ctrl != NULL, out_dir, &out, err)) goto done;
 
   initial_state(m, ctrl, x);
+  hold_locked(m, opt->locked, x);
   contact_reset(d);
   nms_system sys = {m, d, opt, ctrl};
   gait_events gait;

@@ -166,6 +166,40 @@ static void test_com_velocity(void **st) {
   nms_data_free(d);
 }
 
+/* held DOF: zero acceleration there, and M qdd + h = n on every other DOF (inverse dynamics by
+ * MuJoCo's rne); the held DOF take whatever constraint moment that needs */
+static void test_locked_accelerations(void **st) {
+  nms_error err;
+  nms_data *d = nms_data_make(M, &err);
+  mjData *ref = mj_makeData(M->mj);
+  uint64_t seed = 31;
+  int lk[NMS_NQ], nl = 0;
+  for (int i = 1; i <= NMS_NQ; i++)
+    if (NMS_LOCK_SAGITTAL >> i & 1) lk[nl++] = M->coord[i - 1].qpos;
+  assert_int_equal(nl, 9);
+  for (int trial = 0; trial < 20; trial++) {
+    double q[NMS_NQ], qd[NMS_NQ], f[NMS_NQ], qdd[NMS_NQ], tau[NMS_NQ];
+    random_state(&seed, q, qd, f);
+    body_set_state(M, d, q, qd);
+    body_accelerations_locked(M, d, f, lk, nl, qdd);
+    memcpy(ref->qpos, q, sizeof q);
+    memcpy(ref->qvel, qd, sizeof qd);
+    memcpy(ref->qacc, qdd, sizeof qdd);
+    mj_kinematics(M->mj, ref);
+    mj_comPos(M->mj, ref);
+    mj_comVel(M->mj, ref);
+    mj_rne(M->mj, ref, 1, tau);
+    for (int i = 0; i < NMS_NQ; i++) {
+      int held = 0;
+      for (int k = 0; k < nl; k++) held |= lk[k] == i;
+      if (held) assert_close(qdd[i], 0.0, 0.0);
+      else assert_close(tau[i], f[i], 1e-8 * (1 + fabs(f[i])));
+    }
+  }
+  mj_deleteData(ref);
+  nms_data_free(d);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_accel_vs_mj_forward),
@@ -173,6 +207,7 @@ int main(void) {
       cmocka_unit_test(test_point_force),
       cmocka_unit_test(test_site_velocity),
       cmocka_unit_test(test_com_velocity),
+      cmocka_unit_test(test_locked_accelerations),
   };
   return cmocka_run_group_tests_name("dynamics", tests, setup, teardown);
 }
