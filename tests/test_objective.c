@@ -1,0 +1,66 @@
+/* The search's staged score (src/search/objective.h): a run that falls scores by distance,
+ * time and steps, below every walk; the initial-condition update copies a state exactly. */
+#include <string.h>
+
+#include "model.h"
+#include "search/objective.h"
+#include "testutil.h"
+
+static void test_fall_score(void **st) {
+  nms_error err;
+  nms_model *m = nms_model_load(TEST_MODEL, &err);
+  assert_non_null(m);
+  nms_params p;
+  assert_int_equal(nms_params_read("params/taga.par", &p, &err), 0);
+  nms_walk_options o;
+  nms_walk_options_default(&o);
+  nms_walk_eval ev;
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &ev, &err), 0);
+  /* the built-in start falls from standing within a second */
+  assert_false(ev.walked);
+  assert_true(ev.time_s < 1.0);
+  assert_close(ev.score, fmin(ev.distance_m, 20.0) + 0.5 * fmin(ev.time_s, 20.0) + 0.1 * ev.steps, 1e-12);
+  assert_true(ev.score < NMS_WALK_SCORE);
+  /* the same evaluation through nms_simulate gives the same figures */
+  nms_controller *c = nms_controller_load("params/taga.par", &err);
+  nms_options so = o.sim;
+  so.duration_s = o.max_time_s;
+  so.stop_after_steps = o.steps;
+  nms_result r;
+  assert_int_equal(nms_simulate(m, c, &so, NULL, &r, &err), 0);
+  assert_true(r.sim_time_s == ev.time_s && r.distance_m == ev.distance_m && r.steps == ev.steps);
+  nms_controller_free(c);
+  nms_model_free(m);
+}
+
+/* the initial-condition update: the kept state becomes the parameters' initial state, which
+ * a run then starts from (pelvis moved to x = 0) */
+static void test_initial_state_update(void **st) {
+  nms_error err;
+  nms_model *m = nms_model_load(TEST_MODEL, &err);
+  nms_params p;
+  assert_int_equal(nms_params_read("params/taga.par", &p, &err), 0);
+  double x[2 * NMS_NQ + NMS_MAX_NEURAL];
+  uint64_t seed = 3;
+  for (int i = 0; i < 2 * NMS_NQ + NMS_MAX_NEURAL; i++) x[i] = test_rand(&seed, -0.2, 0.2);
+  nms_params_set_initial_state(m, &p, x);
+  for (int i = 1; i <= NMS_NQ; i++) {
+    const nms_coord *c = &m->coord[i - 1];
+    double expect = i == 23 ? 0.0 : x[c->qpos] + (i > 22 ? m->mj->body_pos[3 * m->pelvis_body + i - 23] : 0.0);
+    assert_close(p.init_q[i], expect, 0.0);
+    assert_close(p.init_qd[i], x[NMS_NQ + c->qpos], 0.0);
+  }
+  for (int n = 1; n <= NMS_NOSC; n++) {
+    assert_close(p.init_u[n], x[2 * NMS_NQ + n - 1], 0.0);
+    assert_close(p.init_z[n], x[2 * NMS_NQ + NMS_NOSC + n - 1], 0.0);
+  }
+  nms_model_free(m);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_fall_score),
+      cmocka_unit_test(test_initial_state_update),
+  };
+  return cmocka_run_group_tests_name("objective", tests, NULL, NULL);
+}
