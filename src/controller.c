@@ -48,7 +48,7 @@ void nms_controller_initial(const nms_controller *c, double *u, double *z) {
 
 void nms_controller_eval(const nms_model *m, const nms_controller *c, nms_data *d,
                          const double *q, const double *qd, const double *u, const double *z,
-                         double *du, double *dz) {
+                         double *du, double *dz, unsigned long held) {
   nms_senses s;
   double feed[NMS_NOSC + 1], fe_r, fe_l;
   senses_compute(m, d, q, qd, &s);
@@ -60,23 +60,32 @@ void nms_controller_eval(const nms_model *m, const nms_controller *c, nms_data *
     const nms_group *G = &m->group[g];
     double A[NMS_MAX_GROUP_DOF * NMS_MAX_GROUP_MUSCLE], cg[NMS_MAX_GROUP_DOF];
     double sg[NMS_MAX_GROUP_MUSCLE];
+    /* rows: the group's DOF, less those held by a constraint (the sagittal stage), whose
+     * moments the constraint supplies */
+    int row[NMS_MAX_GROUP_DOF], nrow = 0;
     for (int i = 0; i < G->ndof; i++) {
-      cg[i] = d->c_joint[m->coord[m->coord_of_qpos[G->qpos[i]]].paper_index];
-      for (int k = 0; k < G->nmuscle; k++) A[i * G->nmuscle + k] = 0.0;
+      int paper = m->coord[m->coord_of_qpos[G->qpos[i]]].paper_index;
+      row[i] = (held >> paper & 1) ? -1 : nrow;
+      if (row[i] < 0) continue;
+      cg[nrow] = d->c_joint[paper];
+      for (int k = 0; k < G->nmuscle; k++) A[nrow * G->nmuscle + k] = 0.0;
+      nrow++;
     }
     for (int k = 0; k < G->nmuscle; k++) {
       int mi = G->muscle[k];
       const nms_muscle *mu = &m->muscle[mi];
-      for (int cc = 0; cc < mu->ncross; cc++)
-        A[G->dof_of_qpos[mu->cross_qpos[cc]] * G->nmuscle + k] = d->arm_m[mi][cc] * d->gain_N[mi];
+      for (int cc = 0; cc < mu->ncross; cc++) {
+        int r = row[G->dof_of_qpos[mu->cross_qpos[cc]]];
+        if (r >= 0) A[r * G->nmuscle + k] = d->arm_m[mi][cc] * d->gain_N[mi];
+      }
     }
     peripheral_result pr;
-    int rc = peripheral_solve(G->ndof, G->nmuscle, A, cg, sg, d->lambda[g], &pr);
+    int rc = peripheral_solve(nrow, G->nmuscle, A, cg, sg, d->lambda[g], &pr);
     /* The solver flags a solve it could not bring to 1e-10 of the scale; in degenerate
      * directions (one or two active muscles) it may stop at 1e-7 N m.  A command counts as
      * out of reach when the moments miss it by more than 1e-6 relative (and 1e-6 N m). */
     double cmax = 0;
-    for (int i = 0; i < G->ndof; i++) cmax = fmax(cmax, fabs(cg[i]));
+    for (int i = 0; i < nrow; i++) cmax = fmax(cmax, fabs(cg[i]));
     int infeasible = rc < 0 || (rc > 0 && pr.residual > 1e-6 * (1.0 + cmax));
     d->infeasible_now[g] = infeasible != 0;
     if (infeasible) d->infeasible[g]++;

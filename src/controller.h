@@ -25,9 +25,10 @@ int nms_controller_make(const nms_params *p, nms_controller *c, nms_error *err);
 void nms_controller_initial(const nms_controller *c, double *u, double *z);
 
 /* The neural part of one derivative evaluation, after body_set_state, muscle_geometry and
- * contact_forces: sets d->stim, d->c_joint and the neural derivatives du, dz (1-based). */
+ * contact_forces: sets d->stim, d->c_joint and the neural derivatives du, dz (1-based).
+ * held: DOF held by a constraint (nms_options.locked), left out of the static optimization. */
 void nms_controller_eval(const nms_model *m, const nms_controller *c, nms_data *d,
                          const double *q, const double *qd, const double *u, const double *z,
-                         double *du, double *dz);
+                         double *du, double *dz, unsigned long held);
 
 #endif
