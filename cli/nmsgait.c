@@ -19,7 +19,8 @@ int cmd_report(int argc, char **argv);   /* cli/report.c */
 static void usage(FILE *f) {
   fputs("usage: nmsgait simulate [--model FILE] [--params FILE] [--duration S] [--push SPEC]...\n"
         "                        [--integrator heun|rk4] [--dt S] [--friction MU]\n"
-        "                        [--output-rate HZ] [--hold sagittal] [--report] --out DIR\n"
+        "                        [--output-rate HZ] [--hold sagittal] [--so-per-step] [--report]\n"
+        "                        --out DIR\n"
         "       nmsgait bench [--json] [--accuracy] [--model FILE] [--params FILE] [--sim-seconds S]\n"
         "       nmsgait optimize [--params START.par] [--algorithm cmaes|ga] ... --out DIR  (optimize --help)\n"
         "       nmsgait report RUN_DIR   (figures, gait table, 3-D playback of a run)\n"
@@ -28,7 +29,9 @@ static void usage(FILE *f) {
         "  --push SPEC   comma-separated key=value: t (start, s), dur (s), fx, fy, fz (N, global\n"
         "                frame), body (segment, default pelvis); e.g. \"t=10,dur=0.2,fy=80\"\n"
         "  --friction MU Coulomb limit on the ground springs (default off, as in the paper)\n"
-        "  --hold sagittal  hold the frontal and transverse DOF (the search's sagittal stage)\n",
+        "  --hold sagittal  hold the frontal and transverse DOF (the search's sagittal stage)\n"
+        "  --so-per-step  static optimization once per step, as the paper (default: every\n"
+        "                evaluation)\n",
         f);
 }
 
@@ -66,6 +69,10 @@ static int cmd_simulate(int argc, char **argv) {
     }
     if (!strcmp(a, "--report")) {
       want_report = 1;
+      continue;
+    }
+    if (!strcmp(a, "--so-per-step")) {
+      opt.so_per_step = 1;
       continue;
     }
     int known = !strcmp(a, "--model") || !strcmp(a, "--params") || !strcmp(a, "--duration") ||
@@ -179,9 +186,14 @@ static int cmd_bench(int argc, char **argv) {
       accuracy = 1;
       continue;
     }
+    if (!strcmp(a, "--so-per-step")) {
+      opt.so_per_step = 1;
+      continue;
+    }
     if (!strcmp(a, "--help")) {
       puts("usage: nmsgait bench [--json] [--accuracy] [--model FILE] [--params FILE]\n"
            "                     [--sim-seconds S] [--threads N] [--integrator heun|rk4] [--dt S]\n"
+           "                     [--so-per-step]\n"
            "  --accuracy  also compare integrator choices with Heun at 0.1 ms over six steps");
       return 0;
     }

@@ -48,13 +48,14 @@ void nms_controller_initial(const nms_controller *c, double *u, double *z) {
 
 void nms_controller_eval(const nms_model *m, const nms_controller *c, nms_data *d,
                          const double *q, const double *qd, const double *u, const double *z,
-                         double *du, double *dz, unsigned long held) {
+                         double *du, double *dz, unsigned long held, int solve) {
   nms_senses s;
   double feed[NMS_NOSC + 1], fe_r, fe_l;
   senses_compute(m, d, q, qd, &s);
   feedback_compute(c->par.p.alpha, &s, feed, &fe_r, &fe_l); /* A8 */
   cpg_derivative(&c->cpg, u, z, feed, du, dz);               /* A6 */
   cpg_output(&c->cpg, u, fe_r, fe_l, d->c_joint);           /* A7 */
+  if (!solve) return;
   /* A10, one group at a time: A_im = r_im dF_m/ds_m, c_i from the oscillators */
   for (int g = 0; g < NMS_NGROUP; g++) {
     const nms_group *G = &m->group[g];

@@ -26,9 +26,10 @@ void nms_controller_initial(const nms_controller *c, double *u, double *z);
 
 /* The neural part of one derivative evaluation, after body_set_state, muscle_geometry and
  * contact_forces: sets d->stim, d->c_joint and the neural derivatives du, dz (1-based).
- * held: DOF held by a constraint (nms_options.locked), left out of the static optimization. */
+ * held: DOF held by a constraint (nms_options.locked), left out of the static optimization.
+ * solve 0: keep the stimuli of the last solve (nms_options.so_per_step). */
 void nms_controller_eval(const nms_model *m, const nms_controller *c, nms_data *d,
                          const double *q, const double *qd, const double *u, const double *z,
-                         double *du, double *dz, unsigned long held);
+                         double *du, double *dz, unsigned long held, int solve);
 
 #endif

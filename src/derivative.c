@@ -27,7 +27,9 @@ void nms_derivative(void *system, double t, const double *x, double *dx) {
      * element before them */
     const double *u = x + 2 * NMS_NQ - 1, *z = u + NMS_NOSC;
     double *du = dx + 2 * NMS_NQ - 1, *dz = du + NMS_NOSC;
-    nms_controller_eval(m, s->ctrl, d, q, qd, u, z, du, dz, s->opt->locked);
+    nms_controller_eval(m, s->ctrl, d, q, qd, u, z, du, dz, s->opt->locked,
+                        !s->opt->so_per_step || s->step_start);
+    s->step_start = 0;
   } else {
     memset(d->stim, 0, sizeof d->stim);
   }

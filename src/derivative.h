@@ -13,6 +13,7 @@ typedef struct {
   nms_data *d;
   const nms_options *opt;
   const nms_controller *ctrl; /* NULL: no neural system, the muscles are silent */
+  int step_start;             /* set by the run loop before a step's first evaluation */
 } nms_system;
 
 /* 50 body states, plus 64 neural states with a controller (2.5: 114 equations) */

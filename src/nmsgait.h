@@ -67,6 +67,9 @@ typedef struct {
    * stage of the search holds the frontal and transverse DOF (NMS_LOCK_SAGITTAL); 0: none,
    * the paper's model */
   unsigned long locked;
+  /* 1: the static optimization once per integration step (the paper's "at each time interval",
+   * 2.4; the later evaluations of a step keep its stimuli); 0: at every derivative evaluation */
+  int so_per_step;
   /* optional: called at every output sample (output_dt_s) with the state vector x (q, qd in
    * MuJoCo order, then the neural states) */
   void (*on_sample)(void *ctx, double t, const double *x, int n);

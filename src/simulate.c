@@ -275,6 +275,7 @@ static int write_summary(const nms_model *m, const nms_controller *ctrl, const n
   for (int g = 0; g < NMS_NGROUP; g++) cJSON_AddNumberToObject(inf, group_name[g], (double)r->infeasible[g]);
   cJSON_AddStringToObject(o, "integrator", opt->integrator == NMS_RK4 ? "rk4" : "heun");
   cJSON_AddNumberToObject(o, "dt_s", opt->dt_s);
+  cJSON_AddStringToObject(o, "static_optimization", opt->so_per_step ? "once per step (paper 2.4)" : "every derivative evaluation");
   if (opt->locked) cJSON_AddStringToObject(o, "held_dof", opt->locked == NMS_LOCK_SAGITTAL ? "sagittal stage: frontal and transverse DOF held" : "some DOF held");
   else cJSON_AddStringToObject(o, "held_dof", "none (full 3-D model)");
   if (opt->friction_mu > 0) cJSON_AddNumberToObject(o, "friction_mu", opt->friction_mu);
@@ -418,7 +419,7 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
   initial_state(m, ctrl, x);
   hold_locked(m, opt->locked, x);
   contact_reset(d);
-  nms_system sys = {m, d, opt, ctrl};
+  nms_system sys = {m, d, opt, ctrl, 1};
   gait_events gait;
   const double h = opt->dt_s;
   const long nsteps = (long)floor(opt->duration_s / h + 0.5);
@@ -430,6 +431,7 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
   double t = 0;
   for (step = 0;; step++) {
     t = step * h;
+    sys.step_start = 1;
     nms_derivative(&sys, t, x, k1);
     if (check_state(m, x, k1, n, res->fall_cause, sizeof res->fall_cause)) {
       res->diverged = res->fell = 1;

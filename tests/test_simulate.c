@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "body.h"
+#include "controller.h"
 #include "derivative.h"
 #include "model.h"
 #include "testutil.h"
@@ -28,7 +29,7 @@ static void test_push_momentum(void **st) {
   nms_options_default(&opt);
   opt.npush = 1;
   assert_int_equal(nms_push_parse(M, "t=0.5,dur=0.2,fx=30,fy=80,fz=-20,body=thorax", "test", &opt.push[0], &err), 0);
-  nms_system sys = {M, d, &opt, NULL};
+  nms_system sys = {M, d, &opt, NULL, 1};
   double x[2 * NMS_NQ] = {0}, dx[2 * NMS_NQ];
   memcpy(x, M->q_stand, sizeof(double) * NMS_NQ);
   x[M->coord[24].qpos] += 1.0;
@@ -80,11 +81,40 @@ static void test_divergence(void **st) {
   assert_non_null(strstr(r.fall_cause, "diverged"));
 }
 
+/* --so-per-step: the step's later evaluations keep the stimuli of its first (paper 2.4) */
+static void test_so_per_step(void **st) {
+  nms_error err;
+  nms_controller *c = nms_controller_load("params/taga.par", &err);
+  assert_non_null(c);
+  nms_data *d = nms_data_make(M, &err);
+  nms_options opt;
+  nms_options_default(&opt);
+  double x[2 * NMS_NQ + NMS_NNEURAL] = {0}, dx[2 * NMS_NQ + NMS_NNEURAL], x2[2 * NMS_NQ + NMS_NNEURAL];
+  memcpy(x, M->q_stand, sizeof(double) * NMS_NQ);
+  nms_controller_initial(c, x + 2 * NMS_NQ - 1, x + 2 * NMS_NQ - 1 + NMS_NOSC);
+  memcpy(x2, x, sizeof x);
+  x2[M->coord[10].qpos] += 0.05; /* another posture */
+  for (int k = 0; k < 2 * NMS_NOSC; k++) x2[2 * NMS_NQ + k] += 0.5;
+  for (int per_step = 0; per_step < 2; per_step++) {
+    opt.so_per_step = per_step;
+    nms_system sys = {M, d, &opt, c, 1};
+    nms_derivative(&sys, 0, x, dx);
+    double s1[NMS_MAX_MUSCLE];
+    memcpy(s1, d->stim, sizeof s1);
+    nms_derivative(&sys, 0, x2, dx); /* step_start is now 0 */
+    int same = !memcmp(s1, d->stim, sizeof s1);
+    assert_int_equal(same, per_step);
+  }
+  nms_data_free(d);
+  nms_controller_free(c);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_push_momentum),
       cmocka_unit_test(test_deterministic),
       cmocka_unit_test(test_divergence),
+      cmocka_unit_test(test_so_per_step),
   };
   return cmocka_run_group_tests_name("simulate", tests, setup, teardown);
 }
