@@ -8,18 +8,7 @@
 #include "passive.h"
 #include "testutil.h"
 
-static nms_model *M;
-
-static int setup(void **st) {
-  nms_error err;
-  M = nms_model_load(TEST_MODEL, &err);
-  if (!M) fprintf(stderr, "%s\n", err.msg);
-  return M ? 0 : -1;
-}
-static int teardown(void **st) {
-  nms_model_free(M);
-  return 0;
-}
+NMS_TEST_MODEL_FIXTURE
 
 /* The body held rigid in the standing posture and free to move vertically only: it drops
  * from 5 mm above the ground and settles on its 8 springs at z = -M g / (8 xi1) (A4). */

@@ -7,18 +7,7 @@
 #include "model.h"
 #include "testutil.h"
 
-static nms_model *M;
-
-static int setup(void **st) {
-  nms_error err;
-  M = nms_model_load(TEST_MODEL, &err);
-  if (!M) fprintf(stderr, "%s\n", err.msg);
-  return M ? 0 : -1;
-}
-static int teardown(void **st) {
-  nms_model_free(M);
-  return 0;
-}
+NMS_TEST_MODEL_FIXTURE
 
 static void random_state(uint64_t *seed, double *q, double *qd, double *f) {
   for (int i = 0; i < NMS_NQ; i++) {
@@ -57,6 +46,18 @@ static void test_accel_vs_mj_forward(void **st) {
   nms_data_free(d);
 }
 
+/* MuJoCo's inverse dynamics: tau = M(q) qdd + h(q, qd) */
+static void inverse_dynamics(mjData *ref, const double *q, const double *qd, const double *qdd,
+                             double *tau) {
+  memcpy(ref->qpos, q, sizeof(double) * NMS_NQ);
+  memcpy(ref->qvel, qd, sizeof(double) * NMS_NQ);
+  memcpy(ref->qacc, qdd, sizeof(double) * NMS_NQ);
+  mj_kinematics(M->mj, ref);
+  mj_comPos(M->mj, ref);
+  mj_comVel(M->mj, ref);
+  mj_rne(M->mj, ref, 1, tau);
+}
+
 /* residual of A1: M(q) qdd + h(q, qd) = n, with M and h from separate MuJoCo calls */
 static void test_equation_of_motion_residual(void **st) {
   nms_error err;
@@ -69,14 +70,8 @@ static void test_equation_of_motion_residual(void **st) {
     body_set_state(M, d, q, qd);
     body_accelerations(M, d, f, qdd);
     /* inverse dynamics with the same accelerations: rne with flg_acc = 1 gives M qdd + h */
-    memcpy(ref->qpos, q, sizeof q);
-    memcpy(ref->qvel, qd, sizeof qd);
-    memcpy(ref->qacc, qdd, sizeof qdd);
-    mj_kinematics(M->mj, ref);
-    mj_comPos(M->mj, ref);
-    mj_comVel(M->mj, ref);
     double tau[NMS_NQ];
-    mj_rne(M->mj, ref, 1, tau);
+    inverse_dynamics(ref, q, qd, qdd, tau);
     for (int i = 0; i < NMS_NQ; i++) assert_close(tau[i], f[i], 1e-8 * (1 + fabs(f[i])));
   }
   mj_deleteData(ref);
@@ -182,13 +177,7 @@ static void test_locked_accelerations(void **st) {
     random_state(&seed, q, qd, f);
     body_set_state(M, d, q, qd);
     body_accelerations_locked(M, d, f, lk, nl, qdd);
-    memcpy(ref->qpos, q, sizeof q);
-    memcpy(ref->qvel, qd, sizeof qd);
-    memcpy(ref->qacc, qdd, sizeof qdd);
-    mj_kinematics(M->mj, ref);
-    mj_comPos(M->mj, ref);
-    mj_comVel(M->mj, ref);
-    mj_rne(M->mj, ref, 1, tau);
+    inverse_dynamics(ref, q, qd, qdd, tau);
     for (int i = 0; i < NMS_NQ; i++) {
       int held = 0;
       for (int k = 0; k < nl; k++) held |= lk[k] == i;

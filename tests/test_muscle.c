@@ -8,18 +8,7 @@
 #include "muscle.h"
 #include "testutil.h"
 
-static nms_model *M;
-
-static int setup(void **st) {
-  nms_error err;
-  M = nms_model_load(TEST_MODEL, &err);
-  if (!M) fprintf(stderr, "%s\n", err.msg);
-  return M ? 0 : -1;
-}
-static int teardown(void **st) {
-  nms_model_free(M);
-  return 0;
-}
+NMS_TEST_MODEL_FIXTURE
 
 static void random_posture(uint64_t *seed, double *q) {
   for (int i = 0; i < NMS_NQ; i++) q[i] = test_rand(seed, -0.5, 0.5);

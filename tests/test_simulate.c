@@ -8,17 +8,7 @@
 #include "model.h"
 #include "testutil.h"
 
-static nms_model *M;
-
-static int setup(void **st) {
-  nms_error err;
-  M = nms_model_load(TEST_MODEL, &err);
-  return M ? 0 : -1;
-}
-static int teardown(void **st) {
-  nms_model_free(M);
-  return 0;
-}
+NMS_TEST_MODEL_FIXTURE
 
 /* Lifted 1 m (no contact), at rest: the total linear momentum changes at the rate
  * M_tot J_com qdd = F_push + M_tot g, whatever the muscles and passive moments do. */

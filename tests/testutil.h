@@ -22,6 +22,23 @@
 /* The model used by the tests; make test runs from the repository root. */
 #define TEST_MODEL "models/hase2002.xml"
 
+/* A group fixture that loads TEST_MODEL into a file-scope M once for all tests of a program:
+ * NMS_TEST_MODEL_FIXTURE; ... cmocka_run_group_tests_name(name, tests, setup, teardown). */
+#define NMS_TEST_MODEL_FIXTURE                                                              \
+  static nms_model *M;                                                                      \
+  static int setup(void **st) {                                                             \
+    (void)st;                                                                               \
+    nms_error err;                                                                          \
+    M = nms_model_load(TEST_MODEL, &err);                                                   \
+    if (!M) fprintf(stderr, "%s\n", err.msg);                                              \
+    return M ? 0 : -1;                                                                      \
+  }                                                                                         \
+  static int teardown(void **st) {                                                          \
+    (void)st;                                                                               \
+    nms_model_free(M);                                                                      \
+    return 0;                                                                               \
+  }
+
 /* Deterministic pseudo-random numbers in [lo, hi) (xorshift64*). */
 static inline double test_rand(uint64_t *s, double lo, double hi) {
   *s ^= *s >> 12;
