@@ -1,31 +1,47 @@
 #!/bin/sh
-# The acquisition of walking from scratch (docs/search.md): one command, `make acquire`.
-#   1. start parameters: params/taga.par with an initial state from measured walking
-#      (tools/reference_init.c: the reference's joint angles and rates at right heel strike,
-#      the pelvis moving forward at 1.2 m/s; the oscillators settled alone in antiphase, at the
-#      right hip extensor's peak);
-#   2. CMA-ES over all 125 parameters with the staged score (falls rank by distance and time,
-#      walks by the paper's criterion C), the paper's initial-condition update once it walks.
-#      The evaluations integrate with Heun at 0.2 ms: at the paper's 0.4 ms the stiff per-joint
-#      spine limits make many falling candidates diverge numerically (docs/acquisition.md).
-# Resumable: run it again and it continues from runs/acquire/checkpoint.
-# Environment: GENERATIONS (default 3000), SEED (1), THREADS (0 = all cores), OUT (runs/acquire).
+# The acquisition of walking from scratch (docs/acquisition.md, docs/search.md): `make acquire`.
+#   1. Start: params/taga.par (Taga-like oscillator constants) with an initial state from
+#      measured walking (tools/reference_init.c: the reference's joint angles and rates at
+#      right heel strike, the pelvis moving forward at 1.2 m/s; the oscillators settled alone
+#      in antiphase, at the right hip extensor's peak), and omega = 4e-22 (omega D = S for the
+#      first walker the search found, docs/acquisition.md).
+#   2. Sagittal stage: CMA-ES over all 125 parameters with the frontal and transverse DOF held
+#      (--stage sagittal), the staged score (a fall ranks by distance and time, a six-step walk
+#      by the paper's C) and the paper's initial-condition update once it walks.
+#   3. 3-D stage: CMA-ES from the sagittal stage's best with every DOF free.
+# The evaluations integrate with Heun at 0.2 ms: at the paper's 0.4 ms the stiff per-joint
+# spine limits make many falling candidates diverge numerically (docs/acquisition.md).
+# Resumable: run it again and each stage continues from its checkpoint.
+# Environment: GEN_SAGITTAL (default 300), GEN_3D (3000), SEED (1), THREADS (0 = all cores),
+# OUT (runs/acquire).
 set -e
 cd "$(dirname "$0")/.."
-GENERATIONS=${GENERATIONS:-3000}
+GEN_SAGITTAL=${GEN_SAGITTAL:-300}
+GEN_3D=${GEN_3D:-3000}
 SEED=${SEED:-1}
 THREADS=${THREADS:-0}
 OUT=${OUT:-runs/acquire}
-mkdir -p "$(dirname "$OUT")"
+mkdir -p "$OUT"
 start=$(date +%s)
-if [ -f "$OUT/checkpoint" ]; then
-  ./build/nmsgait optimize --resume "$OUT" --generations "$GENERATIONS" --threads "$THREADS"
-else
-  { cat params/taga.par; ./build/reference_init --phase 0 --speed 1.2 --params params/taga.par; } > "$OUT.start.par"
-  ./build/nmsgait optimize --params "$OUT.start.par" --algorithm cmaes --sigma 0.01 --dt 0.0002 \
-    --seed "$SEED" --generations "$GENERATIONS" --threads "$THREADS" --out "$OUT"
+
+stage() { # stage NAME START.par GENERATIONS STAGE
+  if [ -f "$OUT/$1/checkpoint" ]; then
+    ./build/nmsgait optimize --resume "$OUT/$1" --generations "$3" --threads "$THREADS"
+  else
+    ./build/nmsgait optimize --params "$2" --algorithm cmaes --sigma 0.01 --dt 0.0002 \
+      --stage "$4" --seed "$SEED" --generations "$3" --threads "$THREADS" --out "$OUT/$1"
+  fi
+}
+
+if [ ! -f "$OUT/start.par" ]; then
+  { grep -v '^omega ' params/taga.par; echo "omega 4e-22"
+    ./build/reference_init --phase 0 --speed 1.2 --params params/taga.par; } > "$OUT/start.par"
 fi
+stage sagittal "$OUT/start.par" "$GEN_SAGITTAL" sagittal
+stage 3d "$OUT/sagittal/best.par" "$GEN_3D" 3d
 end=$(date +%s)
-evals=$(tail -n 1 "$OUT/history.csv" | cut -d, -f2)
-echo "acquire: $evals evaluations in total; this call took $((end - start)) s wall"
-echo "best parameters: $OUT/best.par (simulate it: build/nmsgait simulate --params $OUT/best.par --duration 60 --report --out out/best)"
+for s in sagittal 3d; do
+  echo "acquire: $s stage: $(tail -n 1 "$OUT/$s/history.csv" | cut -d, -f2) evaluations"
+done
+echo "acquire: this call took $((end - start)) s wall"
+echo "best 3-D parameters: $OUT/3d/best.par (check: build/nmsgait simulate --params $OUT/3d/best.par --duration 60 --report --out out/best)"
