@@ -10,6 +10,7 @@
 #include "bench.h"
 #include "common.h"
 #include "nmsgait.h"
+#include "perturb.h"
 
 int cmd_optimize(int argc, char **argv); /* cli/optimize.c */
 int cmd_report(int argc, char **argv);   /* cli/report.c */
@@ -24,6 +25,7 @@ static void usage(FILE *f) {
         "       nmsgait bench [--json] [--accuracy] [--model FILE] [--params FILE] [--sim-seconds S]\n"
         "       nmsgait optimize [--params START.par] [--algorithm cmaes|ga] ... --out DIR  (optimize --help)\n"
         "       nmsgait report RUN_DIR   (figures, gait table, 3-D playback of a run)\n"
+        "       nmsgait perturb [--params FILE] --out DIR   (push protocol and slopes)\n"
         "       nmsgait --help\n"
         "\n"
         "  --push SPEC   comma-separated key=value: t (start, s), dur (s), fx, fy, fz (N, global\n"
@@ -292,6 +294,83 @@ static int cmd_bench(int argc, char **argv) {
   return 0;
 }
 
+static int cmd_perturb(int argc, char **argv) {
+  const char *model_path = NULL, *params_path = NULL, *out_dir = NULL;
+  nms_options opt;
+  nms_options_default(&opt);
+  nms_perturb_options po;
+  nms_perturb_options_default(&po);
+  for (int i = 2; i < argc; i++) {
+    const char *a = argv[i];
+    if (!strcmp(a, "--help")) {
+      puts("usage: nmsgait perturb [--model FILE] [--params FILE] [--duration S] [--dt S]\n"
+           "                       [--max-force N] --out DIR\n"
+           "  pushes on the pelvis from 8 horizontal directions at 4 phases of the cycle, 0.2 s,\n"
+           "  in steps of 20 N, and slopes of -3..+3 deg; writes DIR/perturb.json");
+      return 0;
+    }
+    int known = !strcmp(a, "--model") || !strcmp(a, "--params") || !strcmp(a, "--duration") ||
+                !strcmp(a, "--dt") || !strcmp(a, "--max-force") || !strcmp(a, "--out");
+    if (!known) {
+      fprintf(stderr, "nmsgait perturb: unknown option '%s'\n", a);
+      return NMS_ERR_INPUT;
+    }
+    if (i + 1 >= argc) {
+      fprintf(stderr, "nmsgait perturb: option %s needs a value\n", a);
+      return NMS_ERR_INPUT;
+    }
+    const char *v = argv[++i];
+    double x;
+    if (!strcmp(a, "--model")) model_path = v;
+    else if (!strcmp(a, "--params")) params_path = v;
+    else if (!strcmp(a, "--out")) out_dir = v;
+    else {
+      if (parse_double(a, v, &x)) return NMS_ERR_INPUT;
+      if (!strcmp(a, "--duration")) {
+        if (!(x > 0 && x <= 1e5)) return fail_input("perturb: option --duration: not in (0, 1e5]");
+        po.duration_s = x;
+      } else if (!strcmp(a, "--dt")) {
+        if (!(x > 0 && x <= 0.01)) return fail_input("perturb: option --dt: not in (0, 0.01]");
+        opt.dt_s = x;
+      } else if (!strcmp(a, "--max-force")) {
+        if (!(x >= po.step_N && x <= 1e5)) return fail_input("perturb: option --max-force: not in [20, 1e5]");
+        po.max_N = x;
+      }
+    }
+  }
+  if (!out_dir) return fail_input("perturb: --out DIR is required");
+  char buf[2][1100];
+  if (!model_path) model_path = cli_find_default(DEFAULT_MODEL, buf[0], sizeof buf[0]);
+  if (!params_path) params_path = cli_find_default(DEFAULT_PARAMS, buf[1], sizeof buf[1]);
+  nms_error err = {0};
+  nms_controller *ctrl = nms_controller_load(params_path, &err);
+  nms_model *m = ctrl ? nms_model_load(model_path, &err) : NULL;
+  if (!m) {
+    fprintf(stderr, "nmsgait: %s\n", err.msg);
+    nms_controller_free(ctrl);
+    return err.code;
+  }
+  nms_perturb_result r;
+  int rc = nms_perturb(m, ctrl, &opt, &po, out_dir, &r, &err);
+  nms_model_free(m);
+  nms_controller_free(ctrl);
+  if (rc) {
+    fprintf(stderr, "nmsgait: %s\n", err.msg);
+    return err.code ? err.code : NMS_ERR_INTERNAL;
+  }
+  if (r.base_fell) {
+    printf("the base run falls at %.3f s (%s): no push tried\n", r.base_fall_time_s, r.base_fall_cause);
+  } else {
+    for (int k = 0; k < r.ndir; k++)
+      printf("push from %5.1f deg: survives up to %.0f N at all %d phases\n", r.dir_deg[k],
+             r.max_survived_N[k], po.nphase);
+    for (int k = 0; k < r.nslope; k++)
+      printf("slope %+.1f deg: %s\n", r.slope_deg[k], r.slope_survived[k] ? "survived" : "fell");
+  }
+  printf("%ld runs; %s/perturb.json\n", r.runs, out_dir);
+  return 0;
+}
+
 int main(int argc, char **argv) {
   if (argc < 2 || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help")) {
     usage(argc < 2 ? stderr : stdout);
@@ -299,6 +378,7 @@ int main(int argc, char **argv) {
   }
   if (!strcmp(argv[1], "simulate")) return cmd_simulate(argc, argv);
   if (!strcmp(argv[1], "bench")) return cmd_bench(argc, argv);
+  if (!strcmp(argv[1], "perturb")) return cmd_perturb(argc, argv);
   if (!strcmp(argv[1], "report")) return cmd_report(argc, argv);
   if (!strcmp(argv[1], "optimize")) return cmd_optimize(argc, argv);
   fprintf(stderr, "nmsgait: unknown command '%s' (see nmsgait --help)\n", argv[1]);

@@ -1,6 +1,7 @@
 /* derivative: one evaluation of the whole model. */
 #include "derivative.h"
 
+#include <math.h>
 #include <string.h>
 
 #include "body.h"
@@ -36,6 +37,15 @@ void nms_derivative(void *system, double t, const double *x, double *dx) {
   muscle_forces(m, d);
   passive_moments(m, q, qd, d->moment_passive);
   for (int i = 0; i < NMS_NQ; i++) n[i] += d->moment_muscle[i] + d->moment_passive[i]; /* A3 */
+  if (s->opt->slope_deg != 0.0) {
+    /* gravity tilted by the slope: g' = g (-sin a, 0, -cos a); add m_b (g' - g) at each COM */
+    double a = s->opt->slope_deg * M_PI / 180.0;
+    for (int b = 1; b < m->mj->nbody; b++) {
+      double mb = m->mj->body_mass[b] * NMS_GRAVITY;
+      double f[3] = {-mb * sin(a), 0.0, mb * (1.0 - cos(a))};
+      body_point_force(m, d, b, f, body_xipos(d, b), n);
+    }
+  }
   for (int p = 0; p < s->opt->npush; p++) {
     const nms_push *pu = &s->opt->push[p];
     if (t >= pu->t_s && t < pu->t_s + pu->dur_s)

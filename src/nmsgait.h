@@ -70,6 +70,9 @@ typedef struct {
   /* 1: the static optimization once per integration step (the paper's "at each time interval",
    * 2.4; the later evaluations of a step keep its stimuli); 0: at every derivative evaluation */
   int so_per_step;
+  /* ground slope in degrees, uphill positive (walking toward +X climbs): the ground stays
+   * level and gravity tilts by the slope, which is the same mechanics */
+  double slope_deg;
   /* optional: called at every output sample (output_dt_s) with the state vector x (q, qd in
    * MuJoCo order, then the neural states) */
   void (*on_sample)(void *ctx, double t, const double *x, int n);

@@ -137,6 +137,22 @@ static void test_push_direction(void **st) {
   assert_true(y1 - y0 > 1e-4);
 }
 
+/* the push protocol on a set that does not walk: it says so and writes perturb.json */
+static void test_perturb_needs_a_walker(void **st) {
+  char args[1024], err[4096], path[512];
+  snprintf(args, sizeof args, "perturb --params params/taga.par --duration 2 --out %s/perturb", tmpdir);
+  assert_int_equal(run(args, err, sizeof err), 0);
+  snprintf(path, sizeof path, "%s/perturb/perturb.json", tmpdir);
+  FILE *f = fopen(path, "r");
+  assert_non_null(f);
+  char buf[2048];
+  size_t n = fread(buf, 1, sizeof buf - 1, f);
+  buf[n] = 0;
+  fclose(f);
+  assert_non_null(strstr(buf, "\"base_fell\":\ttrue"));
+  expect_input_error("perturb --max-force 5 --out x", "--max-force");
+}
+
 int main(void) {
   strcpy(tmpdir, "/tmp/nmsgait_cli_XXXXXX");
   if (!mkdtemp(tmpdir)) return 1;
@@ -144,6 +160,7 @@ int main(void) {
       cmocka_unit_test(test_bad_inputs),
       cmocka_unit_test(test_run_outputs),
       cmocka_unit_test(test_push_direction),
+      cmocka_unit_test(test_perturb_needs_a_walker),
   };
   int rc = cmocka_run_group_tests_name("cli", tests, NULL, NULL);
   char cmd[128];

@@ -43,6 +43,31 @@ static void test_push_momentum(void **st) {
   nms_data_free(d);
 }
 
+/* a slope tilts gravity: lifted and at rest, the COM accelerates at g (-sin a, 0, -cos a) */
+static void test_slope_gravity(void **st) {
+  nms_error err;
+  nms_data *d = nms_data_make(M, &err);
+  nms_options opt;
+  nms_options_default(&opt);
+  opt.slope_deg = 3.0;
+  nms_system sys = {M, d, &opt, NULL, 1};
+  double x[2 * NMS_NQ] = {0}, dx[2 * NMS_NQ], jac[3 * NMS_NQ];
+  memcpy(x, M->q_stand, sizeof(double) * NMS_NQ);
+  x[M->coord[24].qpos] += 1.0;
+  nms_derivative(&sys, 0, x, dx);
+  memcpy(d->mj->qpos, x, sizeof(double) * NMS_NQ);
+  mj_kinematics(M->mj, d->mj);
+  mj_comPos(M->mj, d->mj);
+  mj_jacSubtreeCom(M->mj, d->mj, jac, M->pelvis_body);
+  const double a = 3.0 * M_PI / 180, expect[3] = {-NMS_GRAVITY * sin(a), 0, -NMS_GRAVITY * cos(a)};
+  for (int k = 0; k < 3; k++) {
+    double acc = 0;
+    for (int i = 0; i < NMS_NQ; i++) acc += jac[k * NMS_NQ + i] * dx[NMS_NQ + i];
+    assert_close(acc, expect[k], 1e-9);
+  }
+  nms_data_free(d);
+}
+
 static void test_deterministic(void **st) {
   nms_options opt;
   nms_options_default(&opt);
@@ -102,6 +127,7 @@ static void test_so_per_step(void **st) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_push_momentum),
+      cmocka_unit_test(test_slope_gravity),
       cmocka_unit_test(test_deterministic),
       cmocka_unit_test(test_divergence),
       cmocka_unit_test(test_so_per_step),
