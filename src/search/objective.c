@@ -38,7 +38,9 @@ int nms_walk_evaluate(const nms_model *m, const nms_params *p, const nms_walk_op
   if (ev->walked) {
     ev->score = NMS_WALK_SCORE + r.criterion;
   } else {
-    double dist = isfinite(r.distance_m) ? fmin(r.distance_m, 20.0) : -20.0;
+    /* distance counts up to a walking speed of 1.5 m/s over the time survived, so that a lunge
+     * forward does not outrank staying up */
+    double dist = isfinite(r.distance_m) ? fmin(r.distance_m, fmin(1.5 * r.sim_time_s, 20.0)) : -20.0;
     ev->score = dist + 0.5 * fmin(r.sim_time_s, 20.0) + 0.1 * r.steps;
   }
   if (r.captured) {

@@ -3,7 +3,9 @@
  * Staging (docs/search.md): the paper's criterion C = 1/(S + omega D) ranks only walks that go
  * on.  A candidate that falls before its target number of steps scores by how far and how
  * long it walked, below every candidate that walks:
- *   fell or not a walk yet: score = min(distance_m, 20) + 0.5 min(time_s, 20) + 0.1 steps
+ *   fell or not a walk yet:
+ *           score = min(distance_m, 1.5 time_s, 20) + 0.5 min(time_s, 20) + 0.1 steps
+ *           (distance counts up to 1.5 m/s, so that a lunge does not outrank staying up)
  *                                                                        (< 1000)
  *   walked (steps reached, >= 0.25 m and >= 0.3 s a step, no fall):
  *           score = 1000 + C                                            (>= 1000)
