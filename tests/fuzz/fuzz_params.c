@@ -19,7 +19,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   nms_error err;
   memset(&err, 0, sizeof err);
   if (nms_params_read(path, &p, &err) != 0) {
-    if (err.code != NMS_ERR_INPUT || !strstr(err.msg, path)) abort(); /* a clear message */
+    /* a clear message: it names a file (this one, or the state file it points to) and a line
+     * or the reason */
+    if (err.code != NMS_ERR_INPUT || !strchr(err.msg, ':') || err.msg[0] != '/') abort();
   } else {
     /* what was read must write and read back to the same values */
     char out[80];
