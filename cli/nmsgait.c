@@ -55,6 +55,26 @@ static int parse_double(const char *opt, const char *s, double *out) {
 }
 
 
+/* The model and the parameters, from the given paths or the defaults.  Returns 0, or the exit
+ * code after printing the error. */
+static int load_inputs(const char *model_path, const char *params_path, nms_model **m,
+                       nms_controller **ctrl) {
+  char buf[2][1100];
+  if (!model_path) model_path = cli_find_default(DEFAULT_MODEL, buf[0], sizeof buf[0]);
+  if (!params_path) params_path = cli_find_default(DEFAULT_PARAMS, buf[1], sizeof buf[1]);
+  nms_error err = {0};
+  *m = NULL;
+  *ctrl = nms_controller_load(params_path, &err);
+  if (*ctrl) *m = nms_model_load(model_path, &err);
+  if (!*m) {
+    fprintf(stderr, "nmsgait: %s\n", err.msg);
+    nms_controller_free(*ctrl);
+    *ctrl = NULL;
+    return err.code ? err.code : NMS_ERR_INTERNAL;
+  }
+  return 0;
+}
+
 static int cmd_simulate(int argc, char **argv) {
   const char *model_path = NULL, *params_path = NULL, *out_dir = NULL;
   int want_report = 0;
@@ -124,22 +144,11 @@ static int cmd_simulate(int argc, char **argv) {
   }
   if (!out_dir) return fail_input("simulate: --out DIR is required");
   opt.output_dt_s = 1.0 / rate_hz;
-  char buf[2][1100];
-  if (!model_path) model_path = cli_find_default(DEFAULT_MODEL, buf[0], sizeof buf[0]);
-  if (!params_path) params_path = cli_find_default(DEFAULT_PARAMS, buf[1], sizeof buf[1]);
-
+  nms_model *m;
+  nms_controller *ctrl;
+  int lrc = load_inputs(model_path, params_path, &m, &ctrl);
+  if (lrc) return lrc;
   nms_error err = {0};
-  nms_controller *ctrl = nms_controller_load(params_path, &err);
-  if (!ctrl) {
-    fprintf(stderr, "nmsgait: %s\n", err.msg);
-    return err.code;
-  }
-  nms_model *m = nms_model_load(model_path, &err);
-  if (!m) {
-    fprintf(stderr, "nmsgait: %s\n", err.msg);
-    nms_controller_free(ctrl);
-    return err.code;
-  }
   opt.npush = npush;
   for (int i = 0; i < npush; i++) {
     char where[64];
@@ -231,17 +240,11 @@ static int cmd_bench(int argc, char **argv) {
       }
     }
   }
-  char buf[2][1100];
-  if (!model_path) model_path = cli_find_default(DEFAULT_MODEL, buf[0], sizeof buf[0]);
-  if (!params_path) params_path = cli_find_default(DEFAULT_PARAMS, buf[1], sizeof buf[1]);
+  nms_model *m;
+  nms_controller *ctrl;
+  int lrc = load_inputs(model_path, params_path, &m, &ctrl);
+  if (lrc) return lrc;
   nms_error err = {0};
-  nms_controller *ctrl = nms_controller_load(params_path, &err);
-  nms_model *m = ctrl ? nms_model_load(model_path, &err) : NULL;
-  if (!m) {
-    fprintf(stderr, "nmsgait: %s\n", err.msg);
-    nms_controller_free(ctrl);
-    return err.code;
-  }
   nms_bench_result r;
   int rc = nms_bench(m, ctrl, &opt, &bo, &r, &err);
   nms_accuracy acc[] = {{.integrator = NMS_HEUN, .dt_s = 0.4e-3}, {.integrator = NMS_HEUN, .dt_s = 0.2e-3},
@@ -339,17 +342,11 @@ static int cmd_perturb(int argc, char **argv) {
     }
   }
   if (!out_dir) return fail_input("perturb: --out DIR is required");
-  char buf[2][1100];
-  if (!model_path) model_path = cli_find_default(DEFAULT_MODEL, buf[0], sizeof buf[0]);
-  if (!params_path) params_path = cli_find_default(DEFAULT_PARAMS, buf[1], sizeof buf[1]);
+  nms_model *m;
+  nms_controller *ctrl;
+  int lrc = load_inputs(model_path, params_path, &m, &ctrl);
+  if (lrc) return lrc;
   nms_error err = {0};
-  nms_controller *ctrl = nms_controller_load(params_path, &err);
-  nms_model *m = ctrl ? nms_model_load(model_path, &err) : NULL;
-  if (!m) {
-    fprintf(stderr, "nmsgait: %s\n", err.msg);
-    nms_controller_free(ctrl);
-    return err.code;
-  }
   nms_perturb_result r;
   int rc = nms_perturb(m, ctrl, &opt, &po, out_dir, &r, &err);
   nms_model_free(m);

@@ -1,7 +1,6 @@
 /* perturb: push protocol and slopes. */
 #include "perturb.h"
 
-#include <cjson/cJSON.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -9,6 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "io/json.h"
 #include "model.h"
 
 void nms_perturb_options_default(nms_perturb_options *o) {
@@ -54,21 +54,7 @@ static int write_json(const nms_perturb_options *po, const nms_perturb_result *r
     }
   }
   cJSON_AddNumberToObject(o, "runs", (double)r->runs);
-  char *text = cJSON_Print(o);
-  cJSON_Delete(o);
-  char path[1100], tmp[1100];
-  snprintf(path, sizeof path, "%s/perturb.json", dir);
-  snprintf(tmp, sizeof tmp, "%s/.perturb.json.tmp", dir);
-  FILE *f = fopen(tmp, "w");
-  int ok = f && text && fputs(text, f) >= 0;
-  if (f) ok &= fclose(f) == 0;
-  free(text);
-  if (!ok || rename(tmp, path) != 0) {
-    unlink(tmp);
-    nms_error_set(err, NMS_ERR_INTERNAL, "%s: writing failed", path);
-    return -1;
-  }
-  return 0;
+  return nms_json_write(o, dir, "perturb.json", err);
 }
 
 int nms_perturb(const nms_model *m, const nms_controller *ctrl, const nms_options *base,

@@ -1,5 +1,4 @@
 /* simulate: one run from the standing posture, with its outputs (paper 2.5, 2.7, 2.8). */
-#include <cjson/cJSON.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -14,6 +13,7 @@
 #include "derivative.h"
 #include "energy.h"
 #include "integrate.h"
+#include "io/json.h"
 #include "io/sto.h"
 
 #define HEEL_STRIKE_N 20.0   /* a foot is on the ground while its vertical force exceeds this */
@@ -289,21 +289,7 @@ static int write_summary(const nms_model *m, const nms_controller *ctrl, const n
     cJSON_AddStringToObject(p, "body", mj_id2name(m->mj, mjOBJ_BODY, opt->push[i].body));
     cJSON_AddItemToArray(pushes, p);
   }
-  char *text = cJSON_Print(o);
-  cJSON_Delete(o);
-  char path[1100], tmp[1100];
-  snprintf(path, sizeof path, "%s/summary.json", dir);
-  snprintf(tmp, sizeof tmp, "%s/.summary.json.tmp", dir);
-  FILE *f = fopen(tmp, "w");
-  int ok = f && text && fputs(text, f) >= 0 && fputc('\n', f) != EOF;
-  if (f) ok &= fclose(f) == 0;
-  free(text);
-  if (!ok || rename(tmp, path) != 0) {
-    unlink(tmp);
-    nms_error_set(err, NMS_ERR_INTERNAL, "%s: writing failed", path);
-    return -1;
-  }
-  return 0;
+  return nms_json_write(o, dir, "summary.json", err);
 }
 
 /* ------------------------------------------------------------------------ the run */
