@@ -26,7 +26,6 @@ static void test_fall_score(void **st) {
   nms_controller *c = nms_controller_load("params/taga.par", &err);
   nms_options so = o.sim;
   so.duration_s = o.max_time_s;
-  so.stop_after_steps = o.steps;
   nms_result r;
   assert_int_equal(nms_simulate(m, c, &so, NULL, &r, &err), 0);
   assert_true(r.sim_time_s == ev.time_s && r.distance_m == ev.distance_m && r.steps == ev.steps);

@@ -23,7 +23,9 @@ int nms_walk_evaluate(const nms_model *m, const nms_params *p, const nms_walk_op
   if (nms_controller_make(p, &c, err)) return -1;
   nms_options opt = o->sim;
   opt.duration_s = o->max_time_s;
-  opt.stop_after_steps = o->steps;
+  /* the run goes on to max_time_s even after the steps: a walk that falls right after its
+   * sixth step (a dive, as a 3-D candidate did) is not a walk */
+  opt.stop_after_steps = 0;
   opt.capture_right_strike = (o->steps + 1) / 4 + 1; /* about the middle of the walk */
   nms_result r;
   if (nms_simulate(m, &c, &opt, NULL, &r, err)) return -1;

@@ -7,7 +7,7 @@
  *           score = min(distance_m, 1.5 time_s, 20) + 0.5 min(time_s, 20) + 0.1 steps
  *           (distance counts up to 1.5 m/s, so that a lunge does not outrank staying up)
  *                                                                        (< 1000)
- *   walked (steps reached, >= 0.25 m and >= 0.3 s a step, no fall):
+ *   walked (steps reached, >= 0.25 m and >= 0.3 s a step, and no fall through max_time_s):
  *           score = 1000 + C                                            (>= 1000)
  */
 #ifndef NMS_SEARCH_OBJECTIVE_H
