@@ -127,6 +127,14 @@ static double coord_at(const rpt_ctx *c, const char *name, double t) {
   return v;
 }
 
+/* one spatiotemporal measure (ST_*) of a cycle */
+static double cycle_measure(const rpt_cycle *cy, int q) {
+  double T = cy->t1 - cy->t0;
+  return q == ST_SPEED ? cy->speed : q == ST_STRIDE ? cy->stride : q == ST_WIDTH ? cy->width
+       : q == ST_CYCLE ? T : q == ST_CADENCE ? 120.0 / T : q == ST_STANCE ? cy->stance / T
+       : cy->dsupport / T;
+}
+
 static void find_cycles(rpt_ctx *c) {
   const rpt_contact *R = c->contact[0], *L = c->contact[1];
   int nr = c->ncontact[0], nl = c->ncontact[1];
@@ -209,20 +217,14 @@ static void find_cycles(rpt_ctx *c) {
     for (int i = 0; i < c->ncycle; i++) {
       const rpt_cycle *cy = &c->cycle[i];
       if (!cy->used) continue;
-      double T = cy->t1 - cy->t0;
-      double v = q == ST_SPEED ? cy->speed : q == ST_STRIDE ? cy->stride : q == ST_WIDTH ? cy->width
-               : q == ST_CYCLE ? T : q == ST_CADENCE ? 120.0 / T : q == ST_STANCE ? cy->stance / T
-               : cy->dsupport / T;
+      double v = cycle_measure(cy, q);
       if (isfinite(v)) s += v, n++;
     }
     c->st_mean[q] = n ? s / n : NAN;
     for (int i = 0; i < c->ncycle; i++) {
       const rpt_cycle *cy = &c->cycle[i];
       if (!cy->used) continue;
-      double T = cy->t1 - cy->t0;
-      double v = q == ST_SPEED ? cy->speed : q == ST_STRIDE ? cy->stride : q == ST_WIDTH ? cy->width
-               : q == ST_CYCLE ? T : q == ST_CADENCE ? 120.0 / T : q == ST_STANCE ? cy->stance / T
-               : cy->dsupport / T;
+      double v = cycle_measure(cy, q);
       if (isfinite(v)) ss += (v - c->st_mean[q]) * (v - c->st_mean[q]);
     }
     c->st_sd[q] = n >= 2 ? sqrt(ss / (n - 1)) : NAN;
