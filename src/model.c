@@ -254,6 +254,7 @@ nms_model *nms_model_load(const char *path, nms_error *err) {
     nms_error_set(err, NMS_ERR_INPUT, "%s: the first body must be named 'pelvis' (the root)", path);
     goto fail;
   }
+  m->thorax_body = mj_name2id(m->mj, mjOBJ_BODY, "thorax");
   if (load_coords(m, err) || load_muscles(m, err) || load_sites(m, err)) goto fail;
   m->fd = fd_model_make(m->mj);
   if (!m->fd) {

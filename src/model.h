@@ -52,6 +52,7 @@ struct nms_model {
   char path[512];
   double mass_kg;
   int pelvis_body;
+  int thorax_body;               /* -1 if the model has none (the assist then holds the pelvis only) */
   nms_coord coord[NMS_NQ];      /* in paper order: coord[i-1] is q_i, coord[22..24] qx..qz */
   int coord_of_qpos[NMS_NQ];    /* inverse map */
   double q_stand[NMS_NQ];       /* standing posture (qpos order): all angles 0 */
@@ -103,6 +104,7 @@ struct nms_data {
   double c_joint[23];                 /* A7: combined stimuli c_i, paper joint numbers */
   double lambda[NMS_NGROUP][NMS_MAX_GROUP_DOF]; /* A10 multipliers, warm start */
   long infeasible[NMS_NGROUP];        /* evaluations whose group command was unreachable */
+  double assist_load;                 /* the search aid's load at the last evaluation (assist.h) */
   int infeasible_now[NMS_NGROUP];     /* ... at the last evaluation (1/0) */
   long n_eval;
 };

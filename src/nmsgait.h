@@ -73,6 +73,17 @@ typedef struct {
   /* ground slope in degrees, uphill positive (walking toward +X climbs): the ground stays
    * level and gravity tilts by the slope, which is the same mechanics */
   double slope_deg;
+  /* search aid, not the paper's model (docs/acquisition.md): a world-frame spring-damper that
+   * holds the pelvis and the thorax upright, like a therapist's hands in gait training, scaled
+   * by this level (0 = off, the paper's model; 1 = full: it can hold up a stiff-legged body);
+   * the acquisition lowers it to 0 stage by stage */
+  double assist;
+  /* fall criteria: the pelvis below fall_height_frac of its standing height (0 = the model's
+   * default, one half), or the thorax tilted more than fall_tilt_deg from the vertical (0 =
+   * not checked); the search uses stricter ones than a plain simulation, so that a crouch or
+   * a dive does not pass for walking */
+  double fall_height_frac;
+  double fall_tilt_deg;
   /* optional: called at every output sample (output_dt_s) with the state vector x (q, qd in
    * MuJoCo order, then the neural states) */
   void (*on_sample)(void *ctx, double t, const double *x, int n);
@@ -116,6 +127,7 @@ typedef struct {
   double wall_time_s;
   double realtime_factor;
   long n_eval;              /* derivative evaluations */
+  double assist_mean_load;  /* time average of the search aid's load (assist.h); 0 when off */
   long infeasible[NMS_NGROUP]; /* evaluations whose group command no stimulus could meet */
   int captured;             /* the state at the right heel strike asked for was kept */
   double captured_t_s;

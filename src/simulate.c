@@ -278,6 +278,11 @@ static int write_summary(const nms_model *m, const nms_controller *ctrl, const n
   cJSON_AddStringToObject(o, "static_optimization", opt->so_per_step ? "once per step (paper 2.4)" : "every derivative evaluation");
   if (opt->locked) cJSON_AddStringToObject(o, "held_dof", opt->locked == NMS_LOCK_SAGITTAL ? "sagittal stage: frontal and transverse DOF held" : "some DOF held");
   else cJSON_AddStringToObject(o, "held_dof", "none (full 3-D model)");
+  /* a run with the search aid on is never mistaken for the paper's model */
+  cJSON_AddNumberToObject(o, "assist_level", opt->assist);
+  cJSON_AddNumberToObject(o, "assist_mean_load", r->assist_mean_load);
+  json_num(o, "fall_height_frac", opt->fall_height_frac > 0 ? opt->fall_height_frac : 0.5);
+  json_num(o, "fall_tilt_deg", opt->fall_tilt_deg > 0 ? opt->fall_tilt_deg : NAN);
   if (opt->friction_mu > 0) cJSON_AddNumberToObject(o, "friction_mu", opt->friction_mu);
   else cJSON_AddStringToObject(o, "friction_mu", "off (paper model: no friction limit)");
   cJSON *pushes = cJSON_AddArrayToObject(o, "pushes");
@@ -308,11 +313,23 @@ static int check_state(const nms_model *m, const double *x, const double *dx, in
   return 0;
 }
 
-static int check_fall(const nms_model *m, const nms_data *d, char *cause, size_t cap) {
+static int check_fall(const nms_model *m, const nms_options *opt, const nms_data *d, char *cause,
+                      size_t cap) {
   double hp = body_xpos(d, m->pelvis_body)[2];
-  if (hp < m->fall_pelvis_height_m) {
-    snprintf(cause, cap, "pelvis below %.3f m (half its standing height)", m->fall_pelvis_height_m);
+  double frac = opt->fall_height_frac > 0 ? opt->fall_height_frac : 0.5;
+  double hmin = opt->fall_height_frac > 0 ? frac * m->stand_height_m : m->fall_pelvis_height_m;
+  if (hp < hmin) {
+    snprintf(cause, cap, "pelvis below %.3f m (%.2f of its standing height)", hmin, frac);
     return 1;
+  }
+  if (opt->fall_tilt_deg > 0 && m->thorax_body > 0) {
+    const double *R = body_xmat(d, m->thorax_body);
+    double tilt = acos(fmax(-1.0, fmin(1.0, R[8]))) * 180.0 / M_PI; /* body z from vertical */
+    if (tilt > opt->fall_tilt_deg) {
+      snprintf(cause, cap, "thorax tilted %.1f deg from the vertical (limit %.1f)", tilt,
+               opt->fall_tilt_deg);
+      return 1;
+    }
   }
   for (int k = 0; k < m->nfallcheck; k++) {
     int s = m->fallcheck_site[k];
@@ -341,6 +358,18 @@ static int validate_options(const nms_model *m, const nms_options *opt, nms_erro
   }
   if (!(opt->friction_mu >= 0 && isfinite(opt->friction_mu))) {
     nms_error_set(err, NMS_ERR_INPUT, "option --friction: %g is not >= 0", opt->friction_mu);
+    return -1;
+  }
+  if (!(opt->assist >= 0 && opt->assist <= 10)) {
+    nms_error_set(err, NMS_ERR_INPUT, "option --assist: %g is not in [0, 10]", opt->assist);
+    return -1;
+  }
+  if (!(opt->fall_height_frac >= 0 && opt->fall_height_frac < 1)) {
+    nms_error_set(err, NMS_ERR_INPUT, "option --fall-height: %g is not in [0, 1)", opt->fall_height_frac);
+    return -1;
+  }
+  if (!(opt->fall_tilt_deg >= 0 && opt->fall_tilt_deg <= 180)) {
+    nms_error_set(err, NMS_ERR_INPUT, "option --fall-tilt: %g is not in [0, 180] deg", opt->fall_tilt_deg);
     return -1;
   }
   for (int i = 0; i < opt->npush; i++)
@@ -410,7 +439,7 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
   const double h = opt->dt_s;
   const long nsteps = (long)floor(opt->duration_s / h + 0.5);
   const long out_every = (long)floor(opt->output_dt_s / h + 0.5);
-  double energy_J = 0, tension_int = 0, x0 = 0;
+  double energy_J = 0, tension_int = 0, assist_int = 0, x0 = 0;
   const double basal_W = energy_basal_rate(m->mass_kg);
   double t0_wall = now_s();
   long step;
@@ -435,7 +464,7 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
       if (out_dir) outputs_row(m, d, &out, t, x);
       if (opt->on_sample) opt->on_sample(opt->on_sample_ctx, t, x, n);
     }
-    if (check_fall(m, d, res->fall_cause, sizeof res->fall_cause)) {
+    if (check_fall(m, opt, d, res->fall_cause, sizeof res->fall_cause)) {
       res->fell = 1;
       res->fall_time_s = t;
       break;
@@ -444,6 +473,7 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
     if (step == nsteps || (opt->stop_after_steps > 0 && gait.nstrike >= opt->stop_after_steps)) break;
     /* eq. 2 and 3: energy and tension-rate integrals over this step */
     energy_J += (energy_muscles_rate(m, d) + basal_W) * h;
+    assist_int += d->assist_load * h;
     if (step > 0)
       for (int i = 0; i < m->nmuscle; i++) {
         double r = (d->force_N[i] - force_prev[i]) / h / m->muscle[i].pcsa_m2;
@@ -457,6 +487,7 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
   res->sim_time_s = t;
   res->realtime_factor = res->wall_time_s > 0 ? t / res->wall_time_s : NAN;
   res->n_eval = d->n_eval;
+  res->assist_mean_load = t > 0 ? assist_int / t : 0.0;
   res->steps = gait.nstrike;
   res->speed_mps = t > 0 ? res->distance_m / t : NAN;
   res->cycle_time_s = gait.ncycle ? gait.cycle_sum / gait.ncycle : NAN;

@@ -5,43 +5,90 @@
 #      right heel strike, the pelvis moving forward at 1.2 m/s; the oscillators settled alone
 #      in antiphase, at the right hip extensor's peak), and omega = 4e-22 (omega D = S for the
 #      first walker the search found, docs/acquisition.md).
-#   2. Sagittal stage: CMA-ES over all 125 parameters with the frontal and transverse DOF held
-#      (--stage sagittal), the staged score (a fall ranks by distance and time, a six-step walk
-#      by the paper's C) and the paper's initial-condition update once it walks.
-#   3. 3-D stage: CMA-ES from the sagittal stage's best with every DOF free.
-# The evaluations integrate with Heun at 0.2 ms: at the paper's 0.4 ms the stiff per-joint
-# spine limits make many falling candidates diverge numerically (docs/acquisition.md).
-# Resumable: run it again and each stage continues from its checkpoint.
-# Environment: GEN_SAGITTAL (default 300), GEN_3D (3000), SEED (1), THREADS (0 = all cores),
-# OUT (runs/acquire).
+#   2. Assisted stages, as in body-weight-supported gait training: CMA-ES over all 125
+#      parameters in full 3-D, with the search aid of src/assist.h (a harness under the pelvis
+#      and world-frame springs holding the pelvis and thorax upright) at a level that goes
+#      down stage by stage, LEVELS, to 0.  Each stage starts from the previous stage's best.  A
+#      walk is six alternating heel strikes and no fall in the 6 s evaluation, with the
+#      search's strict fall criteria (pelvis below 0.8 of its standing height or thorax over
+#      45 deg); in an assisted stage walks rank by how little they lean on the aid.  A stage
+#      ends when its best walk's mean aid load is below LOAD_OK body weights, or EXTRA
+#      generations after its first walk, or after GEN_STAGE generations.
+#   3. The last stage, level 0, is the paper's model; it runs GEN_FINAL generations (the
+#      criterion stage once it walks).  Only its walkers count.
+# Heun at the paper's 0.4 ms.  Resumable: run it again and each stage continues from its
+# checkpoint; a finished stage has a file 'done'.
+# Environment: LEVELS ("1 0.7 0.5 0.35 0.25 0.15 0.08 0.04"), GEN_STAGE (150), EXTRA (30),
+# LOAD_OK (0.05),
+# GEN_FINAL (3000), SEED (1), THREADS (0 = all cores), OUT (runs/acquire), CHUNK (10).
 set -e
 cd "$(dirname "$0")/.."
-GEN_SAGITTAL=${GEN_SAGITTAL:-300}
-GEN_3D=${GEN_3D:-3000}
+LEVELS=${LEVELS:-"1 0.7 0.5 0.35 0.25 0.15 0.08 0.04"}
+GEN_STAGE=${GEN_STAGE:-150}
+EXTRA=${EXTRA:-30}
+LOAD_OK=${LOAD_OK:-0.05}
+GEN_FINAL=${GEN_FINAL:-3000}
 SEED=${SEED:-1}
 THREADS=${THREADS:-0}
 OUT=${OUT:-runs/acquire}
+CHUNK=${CHUNK:-10}
+NMS=./build/nmsgait
 mkdir -p "$OUT"
 start=$(date +%s)
 
-stage() { # stage NAME START.par GENERATIONS STAGE
-  if [ -f "$OUT/$1/checkpoint" ]; then
-    ./build/nmsgait optimize --resume "$OUT/$1" --generations "$3" --threads "$THREADS"
-  else
-    ./build/nmsgait optimize --params "$2" --algorithm cmaes --sigma 0.01 --dt 0.0002 \
-      --stage "$4" --seed "$SEED" --generations "$3" --threads "$THREADS" --out "$OUT/$1"
+# the generation of a run's first walk (best score >= 1000), or nothing
+first_walk() { awk -F, 'NR > 1 && $3 >= 1000 { print $1; exit }' "$1/history.csv"; }
+done_gens() { tail -n 1 "$1/history.csv" | cut -d, -f1; }
+# the mean aid load of a run's best at assist level $2 (a re-run of best.par, as evaluated)
+best_load() {
+  $NMS simulate --params "$1/best.par" --assist "$2" --duration 6 --fall-height 0.8 \
+    --fall-tilt 45 --out "$1/best-run" > /dev/null 2>&1 || return 0
+  sed -n 's/.*"assist_mean_load":[[:space:]]*\([-0-9.eE+]*\).*/\1/p' "$1/best-run/summary.json"
+}
+
+stage() { # stage DIR START.par LEVEL MAX_GENERATIONS STOP_AFTER_WALK(1/0)
+  dir=$OUT/$1
+  [ -f "$dir/done" ] && return 0
+  if [ ! -f "$dir/checkpoint" ]; then
+    $NMS optimize --params "$2" --algorithm cmaes --sigma 0.01 --assist "$3" \
+      --seed "$SEED" --generations "$CHUNK" --threads "$THREADS" --out "$dir"
   fi
+  while :; do
+    g=$(done_gens "$dir")
+    w=$(first_walk "$dir")
+    if [ "$5" = 1 ] && [ -n "$w" ]; then
+      [ "$g" -ge $((w + EXTRA)) ] && break
+      l=$(best_load "$dir" "$3")
+      [ -n "$l" ] && awk -v l="$l" -v ok="$LOAD_OK" 'BEGIN { exit !(l < ok) }' && break
+    fi
+    [ "$g" -ge "$4" ] && break
+    next=$((g + CHUNK))
+    [ "$next" -gt "$4" ] && next=$4
+    $NMS optimize --resume "$dir" --generations "$next" --threads "$THREADS"
+  done
+  echo "acquire: stage $1 (assist $3): $(done_gens "$dir") generations, first walk at generation ${w:-none}, best's aid load ${l:-?}"
+  touch "$dir/done"
 }
 
 if [ ! -f "$OUT/start.par" ]; then
   { grep -v '^omega ' params/taga.par; echo "omega 4e-22"
     ./build/reference_init --phase 0 --speed 1.2 --params params/taga.par; } > "$OUT/start.par"
 fi
-stage sagittal "$OUT/start.par" "$GEN_SAGITTAL" sagittal
-stage 3d "$OUT/sagittal/best.par" "$GEN_3D" 3d
-end=$(date +%s)
-for s in sagittal 3d; do
-  echo "acquire: $s stage: $(tail -n 1 "$OUT/$s/history.csv" | cut -d, -f2) evaluations"
+prev=$OUT/start.par
+i=0
+for L in $LEVELS; do
+  i=$((i + 1))
+  stage "assist$i-$L" "$prev" "$L" "$GEN_STAGE" 1
+  prev=$OUT/assist$i-$L/best.par
 done
-echo "acquire: this call took $((end - start)) s wall"
-echo "best 3-D parameters: $OUT/3d/best.par (check: build/nmsgait simulate --params $OUT/3d/best.par --duration 60 --report --out out/best)"
+stage final "$prev" 0 "$GEN_FINAL" 0
+end=$(date +%s)
+total=0
+for d in "$OUT"/assist* "$OUT"/final; do
+  [ -f "$d/history.csv" ] || continue
+  n=$(tail -n 1 "$d/history.csv" | cut -d, -f2)
+  total=$((total + n))
+  echo "acquire: $(basename "$d"): $n evaluations"
+done
+echo "acquire: $total evaluations in all; this call took $((end - start)) s wall"
+echo "best parameters: $OUT/final/best.par (check: $NMS simulate --params $OUT/final/best.par --duration 60 --report --out out/best)"

@@ -14,6 +14,10 @@ void nms_walk_options_default(nms_walk_options *o) {
   o->min_distance_m = 0.25 * o->steps; /* a quarter of a metre a step at least */
   o->min_time_s = 0.3 * o->steps;       /* and 0.3 s a step: no shuffling, no bouncing */
   nms_options_default(&o->sim);
+  /* stricter than a plain simulation's (half the standing height): a deep crouch or a dive
+   * ends the evaluation, so that it cannot pass for walking */
+  o->sim.fall_height_frac = 0.8;
+  o->sim.fall_tilt_deg = 45.0;
 }
 
 int nms_walk_evaluate(const nms_model *m, const nms_params *p, const nms_walk_options *o,
@@ -37,7 +41,12 @@ int nms_walk_evaluate(const nms_model *m, const nms_params *p, const nms_walk_op
   ev->criterion = r.criterion;
   ev->walked = !r.fell && r.steps >= o->steps && r.distance_m >= o->min_distance_m &&
                r.sim_time_s >= o->min_time_s && isfinite(r.criterion);
-  if (ev->walked) {
+  ev->assist_load = r.assist_mean_load;
+  if (ev->walked && o->sim.assist > 0) {
+    /* an assisted stage: the walk that leans least on the aid ranks first, so that the next,
+     * weaker level finds a body that carries itself */
+    ev->score = NMS_WALK_SCORE + 1.0 / (1.0 + 10.0 * r.assist_mean_load);
+  } else if (ev->walked) {
     ev->score = NMS_WALK_SCORE + r.criterion;
   } else {
     /* distance counts up to a walking speed of 1.5 m/s over the time survived, so that a lunge

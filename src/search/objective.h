@@ -9,6 +9,10 @@
  *                                                                        (< 1000)
  *   walked (steps reached, >= 0.25 m and >= 0.3 s a step, and no fall through max_time_s):
  *           score = 1000 + C                                            (>= 1000)
+ *   walked in an assisted stage (sim.assist > 0, src/assist.h: a search aid):
+ *           score = 1000 + 1 / (1 + 10 load)     load: the aid's mean load, body weights
+ * The evaluations use the strict fall criteria of nms_walk_options_default (pelvis below 0.8
+ * of its standing height, thorax over 45 deg from the vertical).
  */
 #ifndef NMS_SEARCH_OBJECTIVE_H
 #define NMS_SEARCH_OBJECTIVE_H
@@ -35,6 +39,7 @@ typedef struct {
   int steps;
   double distance_m, time_s;
   double specific_power, tension_rate, criterion;
+  double assist_load;   /* the search aid's mean load (0 when off) */
   int has_mid_state;    /* the state at the middle right heel strike, for the paper's
                            initial-condition update */
   double mid_state[2 * NMS_NQ + NMS_MAX_NEURAL];

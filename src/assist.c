@@ -1,0 +1,64 @@
+/* assist: the upright-holding search aid (assist.h). */
+#include "assist.h"
+
+#include <math.h>
+
+#include "body.h"
+
+void assist_torque(const nms_model *m, nms_data *d, int body, double K, double C, double tau[3]) {
+  const double *R = body_xmat(d, body); /* row-major body-to-world rotation */
+  double bz[3] = {R[2], R[5], R[8]};    /* the body's z axis in the world */
+  double w[3];
+  body_angular_velocity(m, d, body, w);
+  /* b_z x e_z = (bz_y, -bz_x, 0) */
+  tau[0] = K * bz[1] - C * w[0];
+  tau[1] = -K * bz[0] - C * w[1];
+  tau[2] = 0.0;
+}
+
+/* A pure moment as a couple of point forces (the body interface takes forces at points):
+ * f = tau_k e_j at p + e_l and -f at p, with e_l x e_j = e_k, has moment tau_k e_k about any
+ * point and no net force. */
+static void apply_moment(const nms_model *m, nms_data *d, int body, const double tau[3],
+                         double *qfrc) {
+  const double *p = body_xipos(d, body);
+  static const int l_of[3] = {1, 2, 0}, j_of[3] = {2, 0, 1};
+  for (int k = 0; k < 3; k++) {
+    if (tau[k] == 0.0) continue;
+    double f[3] = {0, 0, 0}, nf[3] = {0, 0, 0}, a[3] = {p[0], p[1], p[2]};
+    f[j_of[k]] = tau[k];
+    nf[j_of[k]] = -tau[k];
+    a[l_of[k]] += 1.0;
+    body_point_force(m, d, body, f, a, qfrc);
+    body_point_force(m, d, body, nf, p, qfrc);
+  }
+}
+
+void assist_forces(const nms_model *m, nms_data *d, double level, const double *qd, double *qfrc) {
+  d->assist_load = 0.0;
+  if (level == 0.0) return;
+  const double weight_N = m->mass_kg * NMS_GRAVITY;
+  double tau[3], load = 0.0;
+  assist_torque(m, d, m->pelvis_body, level * NMS_ASSIST_PELVIS_K, level * NMS_ASSIST_PELVIS_C, tau);
+  apply_moment(m, d, m->pelvis_body, tau, qfrc);
+  load += hypot(tau[0], tau[1]) / weight_N;
+  if (m->thorax_body > 0) {
+    assist_torque(m, d, m->thorax_body, level * NMS_ASSIST_THORAX_K, level * NMS_ASSIST_THORAX_C,
+                  tau);
+    apply_moment(m, d, m->thorax_body, tau, qfrc);
+    load += hypot(tau[0], tau[1]) / weight_N;
+  }
+  /* the harness: the pelvis origin's height and rate come straight from its vertical slide */
+  const double *pp = body_xpos(d, m->pelvis_body);
+  double vz = qd[m->coord[24].qpos];
+  double sink = NMS_ASSIST_HEIGHT_FRAC * m->stand_height_m - pp[2];
+  if (sink > 0) {
+    double fz = level * (NMS_ASSIST_HEIGHT_K * sink - NMS_ASSIST_HEIGHT_C * vz);
+    if (fz > 0) {
+      double f[3] = {0, 0, fz};
+      body_point_force(m, d, m->pelvis_body, f, pp, qfrc);
+      load += fz / weight_N;
+    }
+  }
+  d->assist_load = load;
+}

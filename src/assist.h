@@ -1,0 +1,43 @@
+/* assist: a search aid outside the paper's model (docs/acquisition.md, "Assisted stages").
+ *
+ * A world-frame rotational spring-damper on the pelvis and on the thorax pulls each segment's
+ * long axis toward the vertical, as a therapist's hands hold a patient's pelvis and trunk in
+ * gait training.  For a segment whose long axis (body z, vertical at the standing posture) is
+ * b_z in the world and whose angular velocity is w:
+ *   tau = level (K (b_z x e_z) - C (w_x, w_y, 0))      (N m, world frame)
+ * |b_z x e_z| is the sine of the tilt; yaw is left free.  The torque acts on the segment with
+ * no reaction on the body (the "hands" are fixed to the world).  With level 1 the pelvis
+ * spring (K 1000 N m/rad) exceeds the toppling stiffness of the whole body on stiff legs,
+ * m g h = 68 kg x 9.81 x 0.96 m = 640 N m/rad, so a body cannot topple; level 0 is the
+ * paper's model.  The acquisition lowers the level stage by stage to 0, and only an
+ * unassisted walk counts.
+ *
+ * With it, a harness holds the pelvis up once it sinks below 0.95 of its standing height h_s:
+ *   F_z = level max(0, K_h (0.95 h_s - z) - C_h dz/dt)   (N, up; only below that height)
+ * K_h = 6670 N/m carries the body's weight (667 N) at 0.1 m below.
+ *
+ * Its load, a measure of how much the walk leans on the aid, in body weights:
+ *   load = (|tau_pelvis| + |tau_thorax|) / (M g 1 m) + F_z / (M g)
+ * is kept in nms_data.assist_load at every evaluation; a run reports its time average, and the
+ * assisted stages of the search rank walks by it (the less help, the better). */
+#ifndef NMS_ASSIST_H
+#define NMS_ASSIST_H
+
+#include "model.h"
+
+#define NMS_ASSIST_PELVIS_K 1000.0 /* N m/rad at level 1 */
+#define NMS_ASSIST_PELVIS_C 100.0  /* N m s/rad */
+#define NMS_ASSIST_THORAX_K 300.0
+#define NMS_ASSIST_THORAX_C 30.0
+#define NMS_ASSIST_HEIGHT_K 6670.0 /* N/m */
+#define NMS_ASSIST_HEIGHT_C 300.0  /* N s/m */
+#define NMS_ASSIST_HEIGHT_FRAC 0.95
+
+/* The assist torque (world) on 'body' with spring K and damper C at level 1. */
+void assist_torque(const nms_model *m, nms_data *d, int body, double K, double C, double tau[3]);
+
+/* qfrc += the generalized forces of the assist at 'level' (pelvis and thorax), at the
+ * kinematics of the last body_set_state; qd is the state's velocity (qvel order). */
+void assist_forces(const nms_model *m, nms_data *d, double level, const double *qd, double *qfrc);
+
+#endif

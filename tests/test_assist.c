@@ -1,0 +1,131 @@
+/* The search aid of src/assist.h: its generalized forces against MuJoCo's Jacobians and a
+ * torque computed by hand, its zero at the standing posture, and the search's fall criteria. */
+#include <math.h>
+#include <string.h>
+
+#include "assist.h"
+#include "body.h"
+#include "model.h"
+#include "testutil.h"
+
+NMS_TEST_MODEL_FIXTURE
+
+/* hand-computed world torque of one segment from MuJoCo's own kinematics */
+static void hand_torque(mjData *md, int body, const double *qd, double K, double C, double tau[3],
+                        double *jacr) {
+  const double *R = md->xmat + 9 * body;
+  double w[3] = {0, 0, 0};
+  mj_jacBody(M->mj, md, NULL, jacr, body);
+  for (int k = 0; k < 3; k++)
+    for (int i = 0; i < NMS_NQ; i++) w[k] += jacr[k * NMS_NQ + i] * qd[i];
+  /* b_z x e_z with b_z the third column of R */
+  tau[0] = K * R[5] - C * w[0];
+  tau[1] = -K * R[2] - C * w[1];
+  tau[2] = 0.0;
+}
+
+/* qfrc of the assist = Jr_pelvis^T tau_pelvis + Jr_thorax^T tau_thorax + Jp^T f_harness */
+static void test_generalized_forces(void **st) {
+  nms_error err;
+  nms_data *d = nms_data_make(M, &err);
+  uint64_t seed = 21;
+  for (int trial = 0; trial < 20; trial++) {
+    double q[NMS_NQ], qd[NMS_NQ];
+    memcpy(q, M->q_stand, sizeof q);
+    for (int i = 0; i < NMS_NQ; i++) {
+      q[i] += test_rand(&seed, -0.5, 0.5);
+      qd[i] = test_rand(&seed, -2, 2);
+    }
+    /* half the trials below the harness height, half above */
+    q[M->coord[24].qpos] = M->q_stand[M->coord[24].qpos] + (trial % 2 ? -0.25 : 0.1);
+    if (trial % 2) qd[M->coord[24].qpos] = -0.5; /* sinking: the harness pulls */
+    double level = test_rand(&seed, 0.1, 1.5);
+    body_set_state(M, d, q, qd);
+    double qfrc[NMS_NQ] = {0};
+    assist_forces(M, d, level, qd, qfrc);
+
+    memcpy(d->mj->qpos, q, sizeof q);
+    mj_kinematics(M->mj, d->mj);
+    mj_comPos(M->mj, d->mj);
+    double expect[NMS_NQ] = {0}, jacr[3 * NMS_NQ], jacp[3 * NMS_NQ], tau[3];
+    const int bodies[2] = {M->pelvis_body, M->thorax_body};
+    const double K[2] = {NMS_ASSIST_PELVIS_K, NMS_ASSIST_THORAX_K};
+    const double C[2] = {NMS_ASSIST_PELVIS_C, NMS_ASSIST_THORAX_C};
+    for (int b = 0; b < 2; b++) {
+      hand_torque(d->mj, bodies[b], qd, level * K[b], level * C[b], tau, jacr);
+      for (int i = 0; i < NMS_NQ; i++)
+        for (int k = 0; k < 3; k++) expect[i] += jacr[k * NMS_NQ + i] * tau[k];
+    }
+    const double *pp = d->mj->xpos + 3 * M->pelvis_body;
+    double sink = NMS_ASSIST_HEIGHT_FRAC * M->stand_height_m - pp[2];
+    double fz = sink > 0 ? level * (NMS_ASSIST_HEIGHT_K * sink -
+                                    NMS_ASSIST_HEIGHT_C * qd[M->coord[24].qpos]) : 0.0;
+    if (fz > 0) {
+      mj_jac(M->mj, d->mj, jacp, NULL, pp, M->pelvis_body);
+      for (int i = 0; i < NMS_NQ; i++) expect[i] += jacp[2 * NMS_NQ + i] * fz;
+    }
+    if (trial % 2) assert_true(fz > 0); /* the harness case is exercised */
+    for (int i = 0; i < NMS_NQ; i++) assert_close(qfrc[i], expect[i], 1e-9 * (1 + fabs(expect[i])));
+  }
+  nms_data_free(d);
+}
+
+/* standing upright and at rest: no torque; a pelvis rolled by theta alone: K sin(theta) */
+static void test_upright_and_roll(void **st) {
+  nms_error err;
+  nms_data *d = nms_data_make(M, &err);
+  double q[NMS_NQ], qd[NMS_NQ] = {0}, tau[3];
+  memcpy(q, M->q_stand, sizeof q);
+  body_set_state(M, d, q, qd);
+  assist_torque(M, d, M->pelvis_body, 1000, 100, tau);
+  for (int k = 0; k < 3; k++) assert_close(tau[k], 0.0, 1e-12);
+  assist_torque(M, d, M->thorax_body, 1000, 100, tau);
+  for (int k = 0; k < 3; k++) assert_close(tau[k], 0.0, 1e-12);
+  const double theta = 0.3;
+  q[M->coord[1].qpos] = theta; /* q2, pelvis roll */
+  body_set_state(M, d, q, qd);
+  assist_torque(M, d, M->pelvis_body, 1000, 100, tau);
+  assert_close(hypot(tau[0], tau[1]), 1000 * sin(theta), 1e-9);
+  /* restoring: the torque opposes the roll, whose world axis is the pelvis roll joint's */
+  const double *ax = body_joint_axis(d, M->mj->dof_jntid[M->coord[1].qpos]);
+  assert_true(tau[0] * ax[0] + tau[1] * ax[1] + tau[2] * ax[2] < -0.99 * 1000 * sin(theta));
+  nms_data_free(d);
+}
+
+/* The search's fall criteria: a silent body (no neural system) sinks from standing; it falls
+ * earlier with the pelvis limit at 0.8 of its standing height than at one half, and the
+ * cause names the limit.  Level 0 gives exactly the run without the option. */
+static void test_fall_criteria(void **st) {
+  nms_error err;
+  nms_options o;
+  nms_options_default(&o);
+  o.duration_s = 3.0;
+  nms_result r_half, r_strict, r_zero;
+  assert_int_equal(nms_simulate(M, NULL, &o, NULL, &r_half, &err), 0);
+  o.fall_height_frac = 0.8;
+  assert_int_equal(nms_simulate(M, NULL, &o, NULL, &r_strict, &err), 0);
+  assert_true(r_half.fell && r_strict.fell);
+  assert_true(r_strict.fall_time_s < r_half.fall_time_s);
+  assert_non_null(strstr(r_strict.fall_cause, "0.80 of its standing height"));
+  o.fall_height_frac = 0.0;
+  o.assist = 0.0;
+  assert_int_equal(nms_simulate(M, NULL, &o, NULL, &r_zero, &err), 0);
+  assert_true(r_zero.fall_time_s == r_half.fall_time_s && r_zero.distance_m == r_half.distance_m);
+  /* the harness at level 1 carries a silent body: its pelvis stays above 0.8 for 3 s */
+  o.assist = 1.0;
+  o.fall_height_frac = 0.8;
+  nms_result r_assist;
+  assert_int_equal(nms_simulate(M, NULL, &o, NULL, &r_assist, &err), 0);
+  printf("  silent body: falls at %.3f s (0.5 limit), %.3f s (0.8 limit); with assist 1: %s\n",
+         r_half.fall_time_s, r_strict.fall_time_s, r_assist.fell ? r_assist.fall_cause : "stays up");
+  assert_false(r_assist.fell);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_generalized_forces),
+      cmocka_unit_test(test_upright_and_roll),
+      cmocka_unit_test(test_fall_criteria),
+  };
+  return cmocka_run_group_tests_name("assist", tests, setup, teardown);
+}
