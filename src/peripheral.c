@@ -464,6 +464,11 @@ static int all_finite(int len, const double *v) {
 
 int peripheral_solve(int ndof, int nmus, const double *A, const double *c, double *s,
                      double *lambda, peripheral_result *res) {
+  return peripheral_solve_hint(ndof, nmus, A, c, s, lambda, 0, res);
+}
+
+int peripheral_solve_hint(int ndof, int nmus, const double *A, const double *c, double *s,
+                          double *lambda, int was_infeasible, peripheral_result *res) {
   peripheral_result dummy;
   if (!res) res = &dummy;
   res->iterations = 0;
@@ -523,11 +528,35 @@ int peripheral_solve(int ndof, int nmus, const double *A, const double *c, doubl
     return 0;
   }
 
-  if (lambda && all_finite(ndof, lambda)) memcpy(it.lam, lambda, sizeof(double) * ndof);
+  int warm = lambda && all_finite(ndof, lambda);
+  if (warm) memcpy(it.lam, lambda, sizeof(double) * ndof);
   eval_y(&p, it.lam, it.y);
   eval_s(&p, it.y, it.s);
 
   int iters = 0;
+  if (warm && was_infeasible && p.colmax2 > 0.0) {
+    /* Phase 2 first, from the last step's phase-2 multipliers: a command out of reach at
+     * the last step usually still is, and phase 1 would only spend its iterations finding
+     * that out again.  Kept when the answer is clearly out of reach (residual above
+     * P_PROX_AT of the scale, where phase 2b would not start); otherwise the normal path
+     * from a cold start, as if there had been no hint. */
+    double zero[ND] = {0};
+    newton(&p, &it, P_RHO_REL * p.colmax2, zero, P_MAXIT2, &iters);
+    eval_y(&p, it.lam, it.y);
+    eval_s(&p, it.y, it.s);
+    eval_g(&p, &it, 0.0, NULL);
+    if (all_finite(ndof, it.lam) && it.resid > P_PROX_AT * it.tol / P_RTOL_TARGET) {
+      memcpy(s, it.s, sizeof(double) * nmus);
+      memcpy(lambda, it.lam, sizeof(double) * ndof);
+      res->iterations = iters;
+      res->residual = it.resid;
+      res->feasible = 0;
+      return 1;
+    }
+    memset(it.lam, 0, sizeof it.lam);
+    eval_y(&p, it.lam, it.y);
+    eval_s(&p, it.y, it.s);
+  }
   int st = ray_start(&p, &it, cmax) ? ST_CERTIFICATE
                                    : newton(&p, &it, 0.0, NULL, P_MAXIT1, &iters);
 

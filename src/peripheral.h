@@ -24,6 +24,14 @@ typedef struct {
 int peripheral_solve(int ndof, int nmus, const double *A, const double *c, double *s,
                      double *lambda, peripheral_result *res);
 
+/* The same, told whether the last solve of this group was out of reach (was_infeasible):
+ * then phase 2 runs first, warm from lambda (that solve's phase-2 multipliers), and its answer
+ * is kept when the command is clearly out of reach (a miss above 1e-4 of the scale);
+ * otherwise the solve goes on as peripheral_solve from a cold start.  Either way the result
+ * solves the same problem: the test compares it with the cold solve. */
+int peripheral_solve_hint(int ndof, int nmus, const double *A, const double *c, double *s,
+                          double *lambda, int was_infeasible, peripheral_result *res);
+
 /* Details of the contract:
  *  - Units: A_im = r_im dF_m/ds_m in N m per unit stimulus, c in N m, s dimensionless,
  *    lambda in 1/(N m).  The returned s is s_m = sqrt(max(0, a_m . lambda) / 3) for the

@@ -657,6 +657,52 @@ static int cmp_double(const void *a, const void *b) {
   return x < y ? -1 : x > y;
 }
 
+/* The hinted solve (peripheral_solve_hint: phase 2 first, warm, after a solve out of reach)
+ * along a slowly drifting command that starts out of reach and comes back into reach: each
+ * answer equals the cold solve's (stimuli to 1e-6 of the largest, the same feasibility),
+ * with fewer Newton steps in all. */
+static void test_hint_matches_cold(void **st) {
+  (void)st;
+  uint64_t seed = 314;
+  int n = 5, nm = 18;
+  double A[ND * NM];
+  random_group(&seed, n, nm, A);
+  for (int m = 0; m < nm; m++) A[m] = fabs(A[m]); /* DOF 0 can only be pushed one way */
+  double c0[ND], c1[ND];
+  for (int i = 0; i < n; i++) {
+    c0[i] = test_rand(&seed, -100, 100);
+    c1[i] = test_rand(&seed, -10, 10);
+  }
+  c0[0] = -60.0; /* out of reach: DOF 0 needs a negative moment */
+  c1[0] = 30.0;  /* within reach */
+  double lam_h[ND] = {0}, worst = 0;
+  int prev_inf = 0, it_h = 0, it_c = 0, n_inf = 0, n_ok = 0;
+  for (int k = 0; k <= 400; k++) {
+    double w = k < 200 ? 0.0 : (k - 200) / 200.0, c[ND];
+    for (int i = 0; i < n; i++) c[i] = (1 - w) * c0[i] + w * c1[i] + 2.0 * sin(0.05 * k + i);
+    double sc[NM], sh[NM], lam_c[ND] = {0};
+    peripheral_result rc_, rh_;
+    int rc = peripheral_solve(n, nm, A, c, sc, lam_c, &rc_);
+    int rh = peripheral_solve_hint(n, nm, A, c, sh, lam_h, prev_inf, &rh_);
+    assert_int_equal(rh, rc);
+    double smax = 0;
+    for (int m = 0; m < nm; m++) smax = fmax(smax, sc[m]);
+    for (int m = 0; m < nm; m++) {
+      assert_close(sh[m], sc[m], 1e-6 * smax + 1e-12);
+      worst = fmax(worst, fabs(sh[m] - sc[m]) / (smax + 1e-300));
+    }
+    prev_inf = rh == 1;
+    n_inf += prev_inf;
+    n_ok += !prev_inf;
+    it_h += rh_.iterations;
+    it_c += rc_.iterations;
+  }
+  printf("  %d out of reach, %d within: Newton steps hinted %d, cold %d; worst |ds|/s_max %.2e\n",
+         n_inf, n_ok, it_h, it_c, worst);
+  assert_true(n_inf > 100 && n_ok > 50);
+  assert_true(it_h < it_c);
+}
+
 static void test_timing(void **st) {
   (void)st;
   enum { STEPS = 20000, REP = 5 };
@@ -707,6 +753,7 @@ int main(void) {
       cmocka_unit_test(test_zero_columns),
       cmocka_unit_test(test_invalid_input),
       cmocka_unit_test(test_warm_start),
+      cmocka_unit_test(test_hint_matches_cold),
       cmocka_unit_test(test_timing),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
