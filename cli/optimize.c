@@ -40,8 +40,9 @@ static void optimize_usage(FILE *f) {
         "                 default)\n"
         "  --assist L     search aid, not the paper's model: hold the pelvis and thorax upright\n"
         "                 at level L (default 0; the acquisition lowers it stage by stage to 0)\n"
-        "  --fall-height F, --fall-tilt DEG   the evaluations' fall criteria: pelvis below F of\n"
-        "                 its standing height (default 0.8), thorax over DEG from vertical (45)\n"
+        "  --fall-height F, --fall-tilt DEG, --fall-yaw DEG   the evaluations' fall criteria:\n"
+        "                 pelvis below F of its standing height (default 0.8), thorax over DEG\n"
+        "                 from vertical (45), pelvis heading over DEG from +X (45)\n"
         "  --sigma        initial step (CMA-ES), or spread and mutation step (GA), in normalized\n"
         "                 units (default 0.01)\n"
         "  --out DIR      writes DIR/best.par, DIR/history.csv, DIR/checkpoint every generation\n"
@@ -168,7 +169,7 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                         "--population", "--threads", "--seed", "--steps",
                                         "--max-time", "--sigma", "--out", "--resume",
                                         "--dt", "--integrator", "--stage", "--assist",
-                                        "--fall-height", "--fall-tilt"};
+                                        "--fall-height", "--fall-tilt", "--fall-yaw"};
     int ok = 0;
     for (size_t k = 0; k < sizeof known / sizeof *known; k++) ok |= !strcmp(a, known[k]);
     if (!ok) {
@@ -220,7 +221,8 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     } else if (!strcmp(a, "--dt")) {
       if (parse_pos(a, v, 0.01, &d)) return NMS_ERR_INPUT;
       o.walk.sim.dt_s = d;
-    } else if (!strcmp(a, "--assist") || !strcmp(a, "--fall-height") || !strcmp(a, "--fall-tilt")) {
+    } else if (!strcmp(a, "--assist") || !strcmp(a, "--fall-height") || !strcmp(a, "--fall-tilt") ||
+               !strcmp(a, "--fall-yaw")) {
       char *end;
       errno = 0;
       d = strtod(v, &end);
@@ -228,6 +230,7 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
       if (!strcmp(a, "--assist")) bad |= d > 10, o.walk.sim.assist = d;
       if (!strcmp(a, "--fall-height")) bad |= d >= 1, o.walk.sim.fall_height_frac = d;
       if (!strcmp(a, "--fall-tilt")) bad |= d > 180, o.walk.sim.fall_tilt_deg = d;
+      if (!strcmp(a, "--fall-yaw")) bad |= d > 180, o.walk.sim.fall_yaw_deg = d;
       if (bad) return opt_fail(a, v, !strcmp(a, "--assist") ? "is not in [0, 10]"
                                      : !strcmp(a, "--fall-height") ? "is not in [0, 1)"
                                                                    : "is not in [0, 180] deg");

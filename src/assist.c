@@ -40,8 +40,15 @@ void assist_forces(const nms_model *m, nms_data *d, double level, const double *
   const double weight_N = m->mass_kg * NMS_GRAVITY;
   double tau[3], load = 0.0;
   assist_torque(m, d, m->pelvis_body, level * NMS_ASSIST_PELVIS_K, level * NMS_ASSIST_PELVIS_C, tau);
+  {
+    const double *R = body_xmat(d, m->pelvis_body);
+    double w[3];
+    body_angular_velocity(m, d, m->pelvis_body, w);
+    double psi = atan2(R[3], R[0]); /* heading of the pelvis x axis */
+    tau[2] = -level * (NMS_ASSIST_YAW_K * psi + NMS_ASSIST_YAW_C * w[2]);
+  }
   apply_moment(m, d, m->pelvis_body, tau, qfrc);
-  load += hypot(tau[0], tau[1]) / weight_N;
+  load += sqrt(tau[0] * tau[0] + tau[1] * tau[1] + tau[2] * tau[2]) / weight_N;
   if (m->thorax_body > 0) {
     assist_torque(m, d, m->thorax_body, level * NMS_ASSIST_THORAX_K, level * NMS_ASSIST_THORAX_C,
                   tau);

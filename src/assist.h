@@ -5,7 +5,9 @@
  * gait training.  For a segment whose long axis (body z, vertical at the standing posture) is
  * b_z in the world and whose angular velocity is w:
  *   tau = level (K (b_z x e_z) - C (w_x, w_y, 0))      (N m, world frame)
- * |b_z x e_z| is the sine of the tilt; yaw is left free.  The torque acts on the segment with
+ * |b_z x e_z| is the sine of the tilt.  The pelvis also gets a heading spring about the
+ * vertical, tau_z = -level (K_yaw psi + C_yaw w_z), psi = atan2(b_x,y, b_x,x) its heading,
+ * so that the search does not find walks in circles.  The torque acts on the segment with
  * no reaction on the body (the "hands" are fixed to the world).  With level 1 the pelvis
  * spring (K 1000 N m/rad) exceeds the toppling stiffness of the whole body on stiff legs,
  * m g h = 68 kg x 9.81 x 0.96 m = 640 N m/rad, so a body cannot topple; level 0 is the
@@ -17,7 +19,7 @@
  * K_h = 6670 N/m carries the body's weight (667 N) at 0.1 m below.
  *
  * Its load, a measure of how much the walk leans on the aid, in body weights:
- *   load = (|tau_pelvis| + |tau_thorax|) / (M g 1 m) + F_z / (M g)
+ *   load = (|tau_pelvis| + |tau_thorax|) / (M g 1 m) + F_z / (M g)   (|tau|: all 3 axes)
  * is kept in nms_data.assist_load at every evaluation; a run reports its time average, and the
  * assisted stages of the search rank walks by it (the less help, the better). */
 #ifndef NMS_ASSIST_H
@@ -27,6 +29,8 @@
 
 #define NMS_ASSIST_PELVIS_K 1000.0 /* N m/rad at level 1 */
 #define NMS_ASSIST_PELVIS_C 100.0  /* N m s/rad */
+#define NMS_ASSIST_YAW_K 200.0    /* N m/rad, pelvis heading */
+#define NMS_ASSIST_YAW_C 20.0
 #define NMS_ASSIST_THORAX_K 300.0
 #define NMS_ASSIST_THORAX_C 30.0
 #define NMS_ASSIST_HEIGHT_K 6670.0 /* N/m */

@@ -84,6 +84,9 @@ typedef struct {
    * a dive does not pass for walking */
   double fall_height_frac;
   double fall_tilt_deg;
+  /* and the pelvis heading more than fall_yaw_deg from +X (0 = not checked): the search's
+   * walks go straight on */
+  double fall_yaw_deg;
   /* optional: called at every output sample (output_dt_s) with the state vector x (q, qd in
    * MuJoCo order, then the neural states) */
   void (*on_sample)(void *ctx, double t, const double *x, int n);

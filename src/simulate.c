@@ -283,6 +283,7 @@ static int write_summary(const nms_model *m, const nms_controller *ctrl, const n
   cJSON_AddNumberToObject(o, "assist_mean_load", r->assist_mean_load);
   json_num(o, "fall_height_frac", opt->fall_height_frac > 0 ? opt->fall_height_frac : 0.5);
   json_num(o, "fall_tilt_deg", opt->fall_tilt_deg > 0 ? opt->fall_tilt_deg : NAN);
+  json_num(o, "fall_yaw_deg", opt->fall_yaw_deg > 0 ? opt->fall_yaw_deg : NAN);
   if (opt->friction_mu > 0) cJSON_AddNumberToObject(o, "friction_mu", opt->friction_mu);
   else cJSON_AddStringToObject(o, "friction_mu", "off (paper model: no friction limit)");
   cJSON *pushes = cJSON_AddArrayToObject(o, "pushes");
@@ -331,6 +332,15 @@ static int check_fall(const nms_model *m, const nms_options *opt, const nms_data
       return 1;
     }
   }
+  if (opt->fall_yaw_deg > 0) {
+    const double *R = body_xmat(d, m->pelvis_body);
+    double yaw = atan2(R[3], R[0]) * 180.0 / M_PI;
+    if (fabs(yaw) > opt->fall_yaw_deg) {
+      snprintf(cause, cap, "pelvis turned %.1f deg from the walking direction (limit %.1f)", yaw,
+               opt->fall_yaw_deg);
+      return 1;
+    }
+  }
   for (int k = 0; k < m->nfallcheck; k++) {
     int s = m->fallcheck_site[k];
     if (body_site_pos(d, s)[2] < 0.0) {
@@ -366,6 +376,10 @@ static int validate_options(const nms_model *m, const nms_options *opt, nms_erro
   }
   if (!(opt->fall_height_frac >= 0 && opt->fall_height_frac < 1)) {
     nms_error_set(err, NMS_ERR_INPUT, "option --fall-height: %g is not in [0, 1)", opt->fall_height_frac);
+    return -1;
+  }
+  if (!(opt->fall_yaw_deg >= 0 && opt->fall_yaw_deg <= 180)) {
+    nms_error_set(err, NMS_ERR_INPUT, "option --fall-yaw: %g is not in [0, 180] deg", opt->fall_yaw_deg);
     return -1;
   }
   if (!(opt->fall_tilt_deg >= 0 && opt->fall_tilt_deg <= 180)) {

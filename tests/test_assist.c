@@ -53,6 +53,12 @@ static void test_generalized_forces(void **st) {
     const double C[2] = {NMS_ASSIST_PELVIS_C, NMS_ASSIST_THORAX_C};
     for (int b = 0; b < 2; b++) {
       hand_torque(d->mj, bodies[b], qd, level * K[b], level * C[b], tau, jacr);
+      if (b == 0) { /* the pelvis heading spring */
+        const double *R = d->mj->xmat + 9 * bodies[0];
+        double wz = 0;
+        for (int i = 0; i < NMS_NQ; i++) wz += jacr[2 * NMS_NQ + i] * qd[i];
+        tau[2] = -level * (NMS_ASSIST_YAW_K * atan2(R[3], R[0]) + NMS_ASSIST_YAW_C * wz);
+      }
       for (int i = 0; i < NMS_NQ; i++)
         for (int k = 0; k < 3; k++) expect[i] += jacr[k * NMS_NQ + i] * tau[k];
     }

@@ -20,7 +20,8 @@
 # checkpoint; a finished stage has a file 'done'.
 # Environment: LEVELS ("1 0.7 0.5 0.35 0.25 0.15 0.08 0.04"), GEN_STAGE (150), EXTRA (30),
 # LOAD_OK (0.05),
-# GEN_FINAL (3000), SEED (1), THREADS (0 = all cores), OUT (runs/acquire), CHUNK (10).
+# GEN_FINAL (3000), SEED (1), THREADS (0 = all cores), OUT (runs/acquire), CHUNK (10), NMS
+# (the binary, build/nmsgait).
 set -e
 cd "$(dirname "$0")/.."
 LEVELS=${LEVELS:-"1 0.7 0.5 0.35 0.25 0.15 0.08 0.04"}
@@ -32,7 +33,7 @@ SEED=${SEED:-1}
 THREADS=${THREADS:-0}
 OUT=${OUT:-runs/acquire}
 CHUNK=${CHUNK:-10}
-NMS=./build/nmsgait
+NMS=${NMS:-./build/nmsgait}  # a frozen copy keeps a long run on one binary
 mkdir -p "$OUT"
 start=$(date +%s)
 
@@ -42,7 +43,7 @@ done_gens() { tail -n 1 "$1/history.csv" | cut -d, -f1; }
 # the mean aid load of a run's best at assist level $2 (a re-run of best.par, as evaluated)
 best_load() {
   $NMS simulate --params "$1/best.par" --assist "$2" --duration 6 --fall-height 0.8 \
-    --fall-tilt 45 --out "$1/best-run" > /dev/null 2>&1 || return 0
+    --fall-tilt 45 --fall-yaw 45 --out "$1/best-run" > /dev/null 2>&1 || return 0
   sed -n 's/.*"assist_mean_load":[[:space:]]*\([-0-9.eE+]*\).*/\1/p' "$1/best-run/summary.json"
 }
 

@@ -12,7 +12,8 @@
  *   walked in an assisted stage (sim.assist > 0, src/assist.h: a search aid):
  *           score = 1000 + 1 / (1 + 10 load)     load: the aid's mean load, body weights
  * The evaluations use the strict fall criteria of nms_walk_options_default (pelvis below 0.8
- * of its standing height, thorax over 45 deg from the vertical).
+ * of its standing height, thorax over 45 deg from the vertical, pelvis heading over 45 deg
+ * from the walking direction).
  */
 #ifndef NMS_SEARCH_OBJECTIVE_H
 #define NMS_SEARCH_OBJECTIVE_H
