@@ -1,6 +1,11 @@
 /* The whole derivative: external pushes enter as the paper's force on a segment, and a run
  * is deterministic. */
+#include <dirent.h>
+#include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "body.h"
 #include "controller.h"
@@ -124,6 +129,59 @@ static void test_so_per_step(void **st) {
   nms_controller_free(c);
 }
 
+static long max_rss_kb(void) {
+  struct rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  return ru.ru_maxrss; /* kB on Linux */
+}
+
+static long dir_bytes(const char *dir) {
+  DIR *dp = opendir(dir);
+  long sum = 0;
+  struct dirent *e;
+  char path[600];
+  struct stat sb;
+  while (dp && (e = readdir(dp))) {
+    snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+    if (e->d_name[0] != '.' && stat(path, &sb) == 0) sum += (long)sb.st_size;
+  }
+  if (dp) closedir(dp);
+  return sum;
+}
+
+/* A long run holds memory flat: the outputs are streamed to disk, not kept.  A 32 s run in
+ * the search aid's harness (taga.par steps along in it without falling) writes about 13 MB
+ * of .sto files; the process's peak resident size may grow by at most 2 MB over that of a 2 s
+ * run with the same outputs (were the rows kept in memory, it would grow by about the size
+ * of the files). */
+static void test_memory_flat(void **st) {
+  nms_error err;
+  nms_controller *c = nms_controller_load("params/taga.par", &err);
+  assert_non_null(c);
+  nms_options opt;
+  nms_options_default(&opt);
+  opt.assist = 1.0;
+  char dir[] = "/tmp/nms_test_memflat_XXXXXX";
+  assert_non_null(mkdtemp(dir));
+  nms_result r;
+  opt.duration_s = 2.0;
+  assert_int_equal(nms_simulate(M, c, &opt, dir, &r, &err), 0);
+  long rss_short = max_rss_kb(), bytes_short = dir_bytes(dir);
+  opt.duration_s = 32.0;
+  assert_int_equal(nms_simulate(M, c, &opt, dir, &r, &err), 0);
+  long rss_long = max_rss_kb(), bytes_long = dir_bytes(dir);
+  printf("  2 s run: %ld kB outputs, peak RSS %ld kB; 32 s run (%d steps, fell %d): %ld kB "
+         "outputs, peak RSS %ld kB\n", bytes_short / 1024, rss_short, r.steps, r.fell,
+         bytes_long / 1024, rss_long);
+  assert_false(r.fell);
+  assert_true(bytes_long > 10L * 1024 * 1024);
+  assert_true(rss_long - rss_short < 2048);
+  char cmd[700];
+  snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+  assert_int_equal(system(cmd), 0);
+  nms_controller_free(c);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_push_momentum),
@@ -131,6 +189,7 @@ int main(void) {
       cmocka_unit_test(test_deterministic),
       cmocka_unit_test(test_divergence),
       cmocka_unit_test(test_so_per_step),
+      cmocka_unit_test(test_memory_flat),
   };
   return cmocka_run_group_tests_name("simulate", tests, setup, teardown);
 }
