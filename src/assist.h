@@ -14,9 +14,11 @@
  * paper's model.  The acquisition lowers the level stage by stage to 0, and only an
  * unassisted walk counts.
  *
- * With it, a harness holds the pelvis up once it sinks below 0.95 of its standing height h_s:
- *   F_z = level max(0, K_h (0.95 h_s - z) - C_h dz/dt)   (N, up; only below that height)
- * K_h = 6670 N/m carries the body's weight (667 N) at 0.1 m below.
+ * With it, a harness catches the pelvis once it sinks below 0.85 of its standing height h_s:
+ *   F_z = level max(0, K_h (0.85 h_s - z) - C_h dz/dt)   (N, up; only below that height)
+ * K_h = 6670 N/m: at the search's fall line (0.8 h_s) it gives 320 N, half the body's
+ * weight, so that the legs must carry the other half to walk at all.  (At 0.95 h_s the first
+ * harness walks hung in it: a mean load of 0.9 body weights.)
  *
  * Its load, a measure of how much the walk leans on the aid, in body weights:
  *   load = (|tau_pelvis| + |tau_thorax|) / (M g 1 m) + F_z / (M g)   (|tau|: all 3 axes)
@@ -35,7 +37,7 @@
 #define NMS_ASSIST_THORAX_C 30.0
 #define NMS_ASSIST_HEIGHT_K 6670.0 /* N/m */
 #define NMS_ASSIST_HEIGHT_C 300.0  /* N s/m */
-#define NMS_ASSIST_HEIGHT_FRAC 0.95
+#define NMS_ASSIST_HEIGHT_FRAC 0.85
 
 /* The assist torque (world) on 'body' with spring K and damper C at level 1. */
 void assist_torque(const nms_model *m, nms_data *d, int body, double K, double C, double tau[3]);

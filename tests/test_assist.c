@@ -117,9 +117,11 @@ static void test_fall_criteria(void **st) {
   o.assist = 0.0;
   assert_int_equal(nms_simulate(M, NULL, &o, NULL, &r_zero, &err), 0);
   assert_true(r_zero.fall_time_s == r_half.fall_time_s && r_zero.distance_m == r_half.distance_m);
-  /* the harness at level 1 carries a silent body: its pelvis stays above 0.8 for 3 s */
+  /* the harness at level 1 catches a silent body: it hangs at K_h (0.85 h_s - z) = M g at
+   * most, z >= 0.85 h_s - M g / K_h = 0.745 h_s, so its pelvis stays above 0.7 h_s for 3 s
+   * (and it falls without the harness, above) */
   o.assist = 1.0;
-  o.fall_height_frac = 0.8;
+  o.fall_height_frac = 0.7;
   nms_result r_assist;
   assert_int_equal(nms_simulate(M, NULL, &o, NULL, &r_assist, &err), 0);
   printf("  silent body: falls at %.3f s (0.5 limit), %.3f s (0.8 limit); with assist 1: %s\n",
