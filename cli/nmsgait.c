@@ -22,7 +22,7 @@ static void usage(FILE *f) {
         "                        [--integrator heun|rk4] [--dt S] [--friction MU]\n"
         "                        [--output-rate HZ] [--hold sagittal] [--so-per-step] [--report]\n"
         "                        [--assist LEVEL] [--fall-height FRAC] [--fall-tilt DEG]\n"
-        "                        [--fall-yaw DEG] --out DIR\n"
+        "                        [--fall-yaw DEG] [--fall-flight S] --out DIR\n"
         "       nmsgait bench [--json] [--accuracy] [--model FILE] [--params FILE] [--sim-seconds S]\n"
         "       nmsgait optimize [--params START.par] [--algorithm cmaes|ga] ... --out DIR  (optimize --help)\n"
         "       nmsgait report RUN_DIR   (figures, gait table, 3-D playback of a run)\n"
@@ -39,7 +39,8 @@ static void usage(FILE *f) {
         "                with a world-frame spring (1 = full; default 0, off; docs/acquisition.md)\n"
         "  --fall-height FRAC  a fall is the pelvis below FRAC of its standing height (default 0.5)\n"
         "  --fall-tilt DEG  a fall is also the thorax tilted over DEG from vertical (default off)\n"
-        "  --fall-yaw DEG  ... or the pelvis heading over DEG from +X (default off)\n",
+        "  --fall-yaw DEG  ... or the pelvis heading over DEG from +X (default off)\n"
+        "  --fall-flight S  ... or both feet off the ground for over S seconds (default off)\n",
         f);
 }
 
@@ -107,7 +108,7 @@ static int cmd_simulate(int argc, char **argv) {
                 !strcmp(a, "--push") || !strcmp(a, "--out") || !strcmp(a, "--integrator") ||
                 !strcmp(a, "--dt") || !strcmp(a, "--friction") || !strcmp(a, "--output-rate") ||
                 !strcmp(a, "--hold") || !strcmp(a, "--assist") || !strcmp(a, "--fall-height") ||
-                !strcmp(a, "--fall-tilt") || !strcmp(a, "--fall-yaw");
+                !strcmp(a, "--fall-tilt") || !strcmp(a, "--fall-yaw") || !strcmp(a, "--fall-flight");
     if (!known) {
       fprintf(stderr, "nmsgait simulate: unknown option '%s' (see nmsgait --help)\n", a);
       return NMS_ERR_INPUT;
@@ -147,6 +148,7 @@ static int cmd_simulate(int argc, char **argv) {
       else if (!strcmp(a, "--fall-height")) opt.fall_height_frac = x;
       else if (!strcmp(a, "--fall-tilt")) opt.fall_tilt_deg = x;
       else if (!strcmp(a, "--fall-yaw")) opt.fall_yaw_deg = x;
+      else if (!strcmp(a, "--fall-flight")) opt.fall_flight_s = x;
       else if (!strcmp(a, "--output-rate")) {
         if (!(x > 0)) return fail_input("option --output-rate: must be > 0");
         rate_hz = x;

@@ -42,7 +42,8 @@ static void optimize_usage(FILE *f) {
         "                 at level L (default 0; the acquisition lowers it stage by stage to 0)\n"
         "  --fall-height F, --fall-tilt DEG, --fall-yaw DEG   the evaluations' fall criteria:\n"
         "                 pelvis below F of its standing height (default 0.8), thorax over DEG\n"
-        "                 from vertical (45), pelvis heading over DEG from +X (45)\n"
+        "                 from vertical (45), pelvis heading over DEG from +X (45); --fall-flight S:\n"
+        "                 both feet off the ground for over S (0.05)\n"
         "  --sigma        initial step (CMA-ES), or spread and mutation step (GA), in normalized\n"
         "                 units (default 0.01)\n"
         "  --out DIR      writes DIR/best.par, DIR/history.csv, DIR/checkpoint every generation\n"
@@ -169,7 +170,8 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                         "--population", "--threads", "--seed", "--steps",
                                         "--max-time", "--sigma", "--out", "--resume",
                                         "--dt", "--integrator", "--stage", "--assist",
-                                        "--fall-height", "--fall-tilt", "--fall-yaw"};
+                                        "--fall-height", "--fall-tilt", "--fall-yaw",
+                                        "--fall-flight"};
     int ok = 0;
     for (size_t k = 0; k < sizeof known / sizeof *known; k++) ok |= !strcmp(a, known[k]);
     if (!ok) {
@@ -222,7 +224,7 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
       if (parse_pos(a, v, 0.01, &d)) return NMS_ERR_INPUT;
       o.walk.sim.dt_s = d;
     } else if (!strcmp(a, "--assist") || !strcmp(a, "--fall-height") || !strcmp(a, "--fall-tilt") ||
-               !strcmp(a, "--fall-yaw")) {
+               !strcmp(a, "--fall-yaw") || !strcmp(a, "--fall-flight")) {
       char *end;
       errno = 0;
       d = strtod(v, &end);
@@ -231,8 +233,10 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
       if (!strcmp(a, "--fall-height")) bad |= d >= 1, o.walk.sim.fall_height_frac = d;
       if (!strcmp(a, "--fall-tilt")) bad |= d > 180, o.walk.sim.fall_tilt_deg = d;
       if (!strcmp(a, "--fall-yaw")) bad |= d > 180, o.walk.sim.fall_yaw_deg = d;
-      if (bad) return opt_fail(a, v, !strcmp(a, "--assist") ? "is not in [0, 10]"
+      if (!strcmp(a, "--fall-flight")) bad |= d > 1e6, o.walk.sim.fall_flight_s = d;
+      if (bad) return opt_fail(a, v, !strcmp(a, "--assist")        ? "is not in [0, 10]"
                                      : !strcmp(a, "--fall-height") ? "is not in [0, 1)"
+                                     : !strcmp(a, "--fall-flight") ? "is not a time >= 0 s"
                                                                    : "is not in [0, 180] deg");
     } else if (!strcmp(a, "--stage")) {
       if (!strcmp(v, "sagittal")) o.walk.sim.locked = NMS_LOCK_SAGITTAL;

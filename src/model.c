@@ -1,5 +1,6 @@
 /* model: loads the MJCF file and builds the immutable model (A.1-A.5). */
 #include "model.h"
+#include "passive.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -85,6 +86,7 @@ static int load_coords(nms_model *m, nms_error *err) {
         return -1;
       }
     }
+    passive_cap_points(c->passive, c->passive_xcap);
     m->coord_of_qpos[c->qpos] = idx - 1;
   }
   return 0;

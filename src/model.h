@@ -22,6 +22,7 @@ typedef struct {
   char label[40];         /* the name without the qN_ prefix (column names) */
   int is_angle;           /* hinge: 1, slide: 0 */
   double passive[7];      /* A2, canonical: A1 B1 C1 A2 B2 C2 D (docs/model.md) */
+  double passive_xcap[2]; /* where its terms reach the cap (passive.h) */
 } nms_coord;
 
 typedef struct {

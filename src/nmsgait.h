@@ -87,6 +87,9 @@ typedef struct {
   /* and the pelvis heading more than fall_yaw_deg from +X (0 = not checked): the search's
    * walks go straight on */
   double fall_yaw_deg;
+  /* and both feet off the ground (no vertical ground force) for longer than fall_flight_s
+   * (0 = not checked): walking has no flight phase; the search's candidates hopped */
+  double fall_flight_s;
   /* optional: called at every output sample (output_dt_s) with the state vector x (q, qd in
    * MuJoCo order, then the neural states) */
   void (*on_sample)(void *ctx, double t, const double *x, int n);

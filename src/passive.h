@@ -9,6 +9,19 @@
  * The paper's kappa_1..7 are (-A1, B1, C1, -A2, B2, C2, -D). */
 double passive_moment(const double k[7], double q, double qd);
 
+/* Each exponential term is continued linearly (same value and slope) beyond the point where
+ * it reaches this moment.  Below it, A2 holds as written.  Beyond it the exponential would
+ * be no human tissue's (the per-joint spine curves, B up to 92 per rad, reach 19 kN m at
+ * 10 deg past their limit, with a stiffness of 1.7e6 N m/rad), and an explicit step of 0.4 ms
+ * cannot follow it: the search's falling candidates ended as numerical divergences there
+ * (docs/model.md, "Passive moments"). */
+#define NMS_PASSIVE_CAP_NM 300.0
+
+/* The exponents x = -B (q - C) at which the two terms reach the cap (model load caches them
+ * in nms_coord.passive_xcap), and A2 with them. */
+void passive_cap_points(const double k[7], double xc[2]);
+double passive_moment_capped(const double k[7], const double xc[2], double q, double qd);
+
 /* Passive moments on every DOF (qpos order); zero on the six pelvis DOFs. */
 void passive_moments(const nms_model *m, const double *q, const double *qd, double *n);
 

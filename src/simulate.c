@@ -284,6 +284,7 @@ static int write_summary(const nms_model *m, const nms_controller *ctrl, const n
   json_num(o, "fall_height_frac", opt->fall_height_frac > 0 ? opt->fall_height_frac : 0.5);
   json_num(o, "fall_tilt_deg", opt->fall_tilt_deg > 0 ? opt->fall_tilt_deg : NAN);
   json_num(o, "fall_yaw_deg", opt->fall_yaw_deg > 0 ? opt->fall_yaw_deg : NAN);
+  json_num(o, "fall_flight_s", opt->fall_flight_s > 0 ? opt->fall_flight_s : NAN);
   if (opt->friction_mu > 0) cJSON_AddNumberToObject(o, "friction_mu", opt->friction_mu);
   else cJSON_AddStringToObject(o, "friction_mu", "off (paper model: no friction limit)");
   cJSON *pushes = cJSON_AddArrayToObject(o, "pushes");
@@ -314,8 +315,8 @@ static int check_state(const nms_model *m, const double *x, const double *dx, in
   return 0;
 }
 
-static int check_fall(const nms_model *m, const nms_options *opt, const nms_data *d, char *cause,
-                      size_t cap) {
+static int check_fall(const nms_model *m, const nms_options *opt, const nms_data *d,
+                      double flight_s, char *cause, size_t cap) {
   double hp = body_xpos(d, m->pelvis_body)[2];
   double frac = opt->fall_height_frac > 0 ? opt->fall_height_frac : 0.5;
   double hmin = opt->fall_height_frac > 0 ? frac * m->stand_height_m : m->fall_pelvis_height_m;
@@ -331,6 +332,11 @@ static int check_fall(const nms_model *m, const nms_options *opt, const nms_data
                opt->fall_tilt_deg);
       return 1;
     }
+  }
+  if (opt->fall_flight_s > 0 && flight_s > opt->fall_flight_s) {
+    snprintf(cause, cap, "both feet off the ground for over %.3f s (a flight phase: not walking)",
+             opt->fall_flight_s);
+    return 1;
   }
   if (opt->fall_yaw_deg > 0) {
     const double *R = body_xmat(d, m->pelvis_body);
@@ -376,6 +382,10 @@ static int validate_options(const nms_model *m, const nms_options *opt, nms_erro
   }
   if (!(opt->fall_height_frac >= 0 && opt->fall_height_frac < 1)) {
     nms_error_set(err, NMS_ERR_INPUT, "option --fall-height: %g is not in [0, 1)", opt->fall_height_frac);
+    return -1;
+  }
+  if (!(opt->fall_flight_s >= 0 && opt->fall_flight_s <= 1e6)) {
+    nms_error_set(err, NMS_ERR_INPUT, "option --fall-flight: %g is not >= 0 s", opt->fall_flight_s);
     return -1;
   }
   if (!(opt->fall_yaw_deg >= 0 && opt->fall_yaw_deg <= 180)) {
@@ -453,7 +463,7 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
   const double h = opt->dt_s;
   const long nsteps = (long)floor(opt->duration_s / h + 0.5);
   const long out_every = (long)floor(opt->output_dt_s / h + 0.5);
-  double energy_J = 0, tension_int = 0, assist_int = 0, x0 = 0;
+  double energy_J = 0, tension_int = 0, assist_int = 0, x0 = 0, flight_s = 0;
   const double basal_W = energy_basal_rate(m->mass_kg);
   double t0_wall = now_s();
   long step;
@@ -478,7 +488,9 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
       if (out_dir) outputs_row(m, d, &out, t, x);
       if (opt->on_sample) opt->on_sample(opt->on_sample_ctx, t, x, n);
     }
-    if (check_fall(m, opt, d, res->fall_cause, sizeof res->fall_cause)) {
+    /* time since a foot last bore weight */
+    flight_s = (d->grf[0][2] > 0.0 || d->grf[1][2] > 0.0) ? 0.0 : flight_s + h;
+    if (check_fall(m, opt, d, flight_s, res->fall_cause, sizeof res->fall_cause)) {
       res->fell = 1;
       res->fall_time_s = t;
       break;

@@ -132,11 +132,55 @@ static void test_passive(void **st) {
   for (double a = -0.3; a <= 0.3; a += 0.05) assert_close(passive_moment(flex, a, 0), -passive_moment(ext, -a, 0), 1e-9);
 }
 
+/* A2's cap (passive.h): below it the exponential as written; at it the same value and slope
+ * from both sides (one-sided finite differences); beyond it linear; the model's cached cap
+ * points give the same moments. */
+static void test_passive_cap(void **st) {
+  const double *k = M->coord[5].passive; /* q6, lower lumbar flexion: B up to 92 per rad */
+  const double cap = NMS_PASSIVE_CAP_NM;
+  /* the second term, -A2 exp(-B2 (C2 - q)), reaches -cap at q* = C2 + ln(cap/A2)/B2 */
+  double qs = k[5] + log(cap / k[3]) / k[4];
+  double raw = k[0] * exp(-k[1] * (qs - 0.01 - k[2])) - k[3] * exp(-k[4] * (k[5] - qs + 0.01));
+  assert_close(passive_moment(k, qs - 0.01, 0), raw, 1e-12 * fabs(raw));
+  const double h = 1e-7;
+  double m0 = passive_moment(k, qs, 0);
+  assert_close(m0, -cap + k[0] * exp(-k[1] * (qs - k[2])), 1e-9);
+  double sl = (m0 - passive_moment(k, qs - h, 0)) / h, sr = (passive_moment(k, qs + h, 0) - m0) / h;
+  assert_close(sl, -cap * k[4], 1e-4 * cap * k[4]);
+  assert_close(sr, -cap * k[4], 1e-4 * cap * k[4]);
+  /* linear beyond: equal steps give equal changes */
+  double a = passive_moment(k, qs + 0.1, 0), b = passive_moment(k, qs + 0.2, 0),
+         c = passive_moment(k, qs + 0.3, 0);
+  assert_close(c - b, b - a, 1e-9 * fabs(c));
+  printf("  q6 term reaches %.0f N m at %.2f deg; slope there %.0f N m/rad; at +10 deg beyond: "
+         "%.0f N m (the exponential: %.0f)\n", cap, qs * 180 / M_PI, sl,
+         passive_moment(k, qs + 0.1745, 0), -k[3] * exp(-k[4] * (k[5] - qs - 0.1745)));
+  /* the model's cached cap points */
+  nms_error err;
+  nms_data *d = nms_data_make(M, &err);
+  uint64_t seed = 8;
+  double q[NMS_NQ], qd[NMS_NQ], n[NMS_NQ];
+  for (int t = 0; t < 50; t++) {
+    for (int i = 0; i < NMS_NQ; i++) {
+      q[i] = test_rand(&seed, -1.5, 1.5);
+      qd[i] = test_rand(&seed, -3, 3);
+    }
+    passive_moments(M, q, qd, n);
+    for (int i = 0; i < NMS_NQ; i++) {
+      const nms_coord *co = &M->coord[i];
+      if (co->paper_index >= 4 && co->paper_index <= 22)
+        assert_close(n[co->qpos], passive_moment(co->passive, q[co->qpos], qd[co->qpos]), 1e-12);
+    }
+  }
+  nms_data_free(d);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_static_deflection),
       cmocka_unit_test(test_rest_point_reset),
       cmocka_unit_test(test_passive),
+      cmocka_unit_test(test_passive_cap),
   };
   return cmocka_run_group_tests_name("contact_passive", tests, setup, teardown);
 }

@@ -6,26 +6,29 @@
 #      in antiphase, at the right hip extensor's peak), and omega = 4e-22 (omega D = S for the
 #      first walker the search found, docs/acquisition.md).
 #   2. Assisted stages, as in body-weight-supported gait training: CMA-ES over all 125
-#      parameters in full 3-D, with the search aid of src/assist.h (a harness under the pelvis
+#      parameters, first in the sagittal plane (the frontal and transverse DOF held exactly)
+#      with the full aid, then in full 3-D, with the search aid of src/assist.h (a harness under the pelvis
 #      and world-frame springs holding the pelvis and thorax upright) at a level that goes
 #      down stage by stage, LEVELS, to 0.  Each stage starts from the previous stage's best.  A
 #      walk is six alternating heel strikes and no fall in the 6 s evaluation, with the
 #      search's strict fall criteria (pelvis below 0.8 of its standing height or thorax over
-#      45 deg); in an assisted stage walks rank by how little they lean on the aid.  A stage
+#      45 deg, pelvis heading over 45 deg, both feet off the ground for over 0.05 s); in an
+#      assisted stage walks rank by how little they lean on the aid.  A stage
 #      ends when its best walk's mean aid load is below LOAD_OK body weights, or EXTRA
-#      generations after its first walk, or after GEN_STAGE generations.
+#      generations after its first walk, or after GEN_STAGE generations if it has walked (if
+#      not, the script stops: run it again with a larger GEN_STAGE to go on).
 #   3. The last stage, level 0, is the paper's model; it runs GEN_FINAL generations (the
 #      criterion stage once it walks).  Only its walkers count.
 # Heun at the paper's 0.4 ms.  Resumable: run it again and each stage continues from its
 # checkpoint; a finished stage has a file 'done'.
-# Environment: LEVELS ("1 0.7 0.5 0.35 0.25 0.15 0.08 0.04"), GEN_STAGE (150), EXTRA (30),
+# Environment: LEVELS ("1 0.7 0.5 0.35 0.25 0.15 0.08 0.04"), GEN_STAGE (400), EXTRA (30),
 # LOAD_OK (0.05),
 # GEN_FINAL (3000), SEED (1), THREADS (0 = all cores), OUT (runs/acquire), CHUNK (10), NMS
 # (the binary, build/nmsgait).
 set -e
 cd "$(dirname "$0")/.."
 LEVELS=${LEVELS:-"1 0.7 0.5 0.35 0.25 0.15 0.08 0.04"}
-GEN_STAGE=${GEN_STAGE:-150}
+GEN_STAGE=${GEN_STAGE:-400}
 EXTRA=${EXTRA:-30}
 LOAD_OK=${LOAD_OK:-0.05}
 GEN_FINAL=${GEN_FINAL:-3000}
@@ -41,17 +44,19 @@ start=$(date +%s)
 first_walk() { awk -F, 'NR > 1 && $3 >= 1000 { print $1; exit }' "$1/history.csv"; }
 done_gens() { tail -n 1 "$1/history.csv" | cut -d, -f1; }
 # the mean aid load of a run's best at assist level $2 (a re-run of best.par, as evaluated)
-best_load() {
-  $NMS simulate --params "$1/best.par" --assist "$2" --duration 6 --fall-height 0.8 \
-    --fall-tilt 45 --fall-yaw 45 --out "$1/best-run" > /dev/null 2>&1 || return 0
+best_load() { # DIR LEVEL sagittal|3d
+  hold=none
+  [ "$3" = sagittal ] && hold=sagittal
+  $NMS simulate --params "$1/best.par" --assist "$2" --hold "$hold" --duration 6 --fall-height 0.8 \
+    --fall-tilt 45 --fall-yaw 45 --fall-flight 0.05 --out "$1/best-run" > /dev/null 2>&1 || return 0
   sed -n 's/.*"assist_mean_load":[[:space:]]*\([-0-9.eE+]*\).*/\1/p' "$1/best-run/summary.json"
 }
 
-stage() { # stage DIR START.par LEVEL MAX_GENERATIONS STOP_AFTER_WALK(1/0)
+stage() { # stage DIR START.par LEVEL MAX_GENERATIONS STOP_AFTER_WALK(1/0) [sagittal|3d]
   dir=$OUT/$1
   [ -f "$dir/done" ] && return 0
   if [ ! -f "$dir/checkpoint" ]; then
-    $NMS optimize --params "$2" --algorithm cmaes --sigma 0.01 --assist "$3" \
+    $NMS optimize --params "$2" --algorithm cmaes --sigma 0.01 --assist "$3" --stage "${6:-3d}" \
       --seed "$SEED" --generations "$CHUNK" --threads "$THREADS" --out "$dir"
   fi
   while :; do
@@ -59,10 +64,14 @@ stage() { # stage DIR START.par LEVEL MAX_GENERATIONS STOP_AFTER_WALK(1/0)
     w=$(first_walk "$dir")
     if [ "$5" = 1 ] && [ -n "$w" ]; then
       [ "$g" -ge $((w + EXTRA)) ] && break
-      l=$(best_load "$dir" "$3")
+      l=$(best_load "$dir" "$3" "${6:-3d}")
       [ -n "$l" ] && awk -v l="$l" -v ok="$LOAD_OK" 'BEGIN { exit !(l < ok) }' && break
     fi
-    [ "$g" -ge "$4" ] && break
+    # a stage that has not walked does not hand its best to a weaker level
+    if [ "$g" -ge "$4" ]; then
+      [ "$5" = 1 ] && [ -z "$w" ] && { echo "acquire: stage $1 (assist $3) found no walk in $g generations; stopping (raise GEN_STAGE and run again to continue it)"; exit 1; }
+      break
+    fi
     next=$((g + CHUNK))
     [ "$next" -gt "$4" ] && next=$4
     $NMS optimize --resume "$dir" --generations "$next" --threads "$THREADS"
@@ -75,7 +84,9 @@ if [ ! -f "$OUT/start.par" ]; then
   { grep -v '^omega ' params/taga.par; echo "omega 4e-22"
     ./build/reference_init --phase 0 --speed 1.2 --params params/taga.par; } > "$OUT/start.par"
 fi
-prev=$OUT/start.par
+# first the sagittal plane (frontal and transverse DOF held exactly), with the full aid
+stage sagittal "$OUT/start.par" 1 "$GEN_STAGE" 1 sagittal
+prev=$OUT/sagittal/best.par
 i=0
 for L in $LEVELS; do
   i=$((i + 1))
@@ -85,7 +96,7 @@ done
 stage final "$prev" 0 "$GEN_FINAL" 0
 end=$(date +%s)
 total=0
-for d in "$OUT"/assist* "$OUT"/final; do
+for d in "$OUT"/sagittal "$OUT"/assist* "$OUT"/final; do
   [ -f "$d/history.csv" ] || continue
   n=$(tail -n 1 "$d/history.csv" | cut -d, -f2)
   total=$((total + n))

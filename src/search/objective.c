@@ -18,7 +18,8 @@ void nms_walk_options_default(nms_walk_options *o) {
    * ends the evaluation, so that it cannot pass for walking */
   o->sim.fall_height_frac = 0.8;
   o->sim.fall_tilt_deg = 45.0;
-  o->sim.fall_yaw_deg = 45.0; /* and no walking in circles */
+  o->sim.fall_yaw_deg = 45.0;   /* and no walking in circles */
+  o->sim.fall_flight_s = 0.05;  /* and no hopping or running: walking has no flight phase */
 }
 
 int nms_walk_evaluate(const nms_model *m, const nms_params *p, const nms_walk_options *o,

@@ -13,7 +13,7 @@
  *           score = 1000 + 1 / (1 + 10 load)     load: the aid's mean load, body weights
  * The evaluations use the strict fall criteria of nms_walk_options_default (pelvis below 0.8
  * of its standing height, thorax over 45 deg from the vertical, pelvis heading over 45 deg
- * from the walking direction).
+ * from the walking direction, both feet off the ground for over 0.05 s).
  */
 #ifndef NMS_SEARCH_OBJECTIVE_H
 #define NMS_SEARCH_OBJECTIVE_H
