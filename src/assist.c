@@ -67,5 +67,15 @@ void assist_forces(const nms_model *m, nms_data *d, double level, const double *
       load += fz / weight_N;
     }
   }
+  /* the pull toward the walking speed; the pelvis origin's forward rate is its x slide's */
+  double vx = qd[m->coord[22].qpos];
+  double fx = level * NMS_ASSIST_SPEED_C * (NMS_ASSIST_SPEED_MPS - vx);
+  double fmax = level * NMS_ASSIST_SPEED_FMAX;
+  fx = fx > fmax ? fmax : fx < -fmax ? -fmax : fx;
+  if (fx != 0.0) {
+    double f[3] = {fx, 0, 0};
+    body_point_force(m, d, m->pelvis_body, f, pp, qfrc);
+    load += fabs(fx) / weight_N;
+  }
   d->assist_load = load;
 }

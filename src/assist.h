@@ -20,8 +20,13 @@
  * weight, so that the legs must carry the other half to walk at all.  (At 0.95 h_s the first
  * harness walks hung in it: a mean load of 0.9 body weights.)
  *
+ * And a pull along the walking direction, as a treadmill belt and a therapist's hands move
+ * the patient on: the pelvis is drawn toward a forward speed v_a = 1.3 m/s,
+ *   F_x = level C_x (v_a - v_x), clipped to +-F_max (C_x 150 N s/m, F_max 100 N at level 1),
+ * so that at a high level standing still is not the easy way to stay up.
+ *
  * Its load, a measure of how much the walk leans on the aid, in body weights:
- *   load = (|tau_pelvis| + |tau_thorax|) / (M g 1 m) + F_z / (M g)   (|tau|: all 3 axes)
+ *   load = (|tau_pelvis| + |tau_thorax|) / (M g 1 m) + (F_z + |F_x|) / (M g)   (|tau|: 3 axes)
  * is kept in nms_data.assist_load at every evaluation; a run reports its time average, and the
  * assisted stages of the search rank walks by it (the less help, the better). */
 #ifndef NMS_ASSIST_H
@@ -38,6 +43,9 @@
 #define NMS_ASSIST_HEIGHT_K 6670.0 /* N/m */
 #define NMS_ASSIST_HEIGHT_C 300.0  /* N s/m */
 #define NMS_ASSIST_HEIGHT_FRAC 0.85
+#define NMS_ASSIST_SPEED_MPS 1.3
+#define NMS_ASSIST_SPEED_C 150.0   /* N s/m */
+#define NMS_ASSIST_SPEED_FMAX 100.0 /* N at level 1 */
 
 /* The assist torque (world) on 'body' with spring K and damper C at level 1. */
 void assist_torque(const nms_model *m, nms_data *d, int body, double K, double C, double tau[3]);

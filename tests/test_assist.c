@@ -71,6 +71,10 @@ static void test_generalized_forces(void **st) {
       for (int i = 0; i < NMS_NQ; i++) expect[i] += jacp[2 * NMS_NQ + i] * fz;
     }
     if (trial % 2) assert_true(fz > 0); /* the harness case is exercised */
+    double fx = level * NMS_ASSIST_SPEED_C * (NMS_ASSIST_SPEED_MPS - qd[M->coord[22].qpos]);
+    fx = fmax(-level * NMS_ASSIST_SPEED_FMAX, fmin(level * NMS_ASSIST_SPEED_FMAX, fx));
+    mj_jac(M->mj, d->mj, jacp, NULL, pp, M->pelvis_body);
+    for (int i = 0; i < NMS_NQ; i++) expect[i] += jacp[i] * fx;
     for (int i = 0; i < NMS_NQ; i++) assert_close(qfrc[i], expect[i], 1e-9 * (1 + fabs(expect[i])));
   }
   nms_data_free(d);

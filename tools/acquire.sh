@@ -1,14 +1,16 @@
 #!/bin/sh
 # The acquisition of walking from scratch (docs/acquisition.md, docs/search.md): `make acquire`.
 #   1. Start: params/taga.par (Taga-like oscillator constants) with an initial state from
-#      measured walking (tools/reference_init.c: the reference's joint angles and rates at
-#      right heel strike, the pelvis moving forward at 1.2 m/s; the oscillators settled alone
-#      in antiphase, at the right hip extensor's peak), and omega = 4e-22 (omega D = S for the
-#      first walker the search found, docs/acquisition.md).
+#      measured walking and the legs' rhythm fitted to it (tools/reference_init.c --fit: the
+#      reference's joint angles and rates at right heel strike, the pelvis moving forward at
+#      1.2 m/s; every leg pair with the hip pair's time constants, and its gains and phase
+#      fitted to the measured inverse-dynamics moments), and omega = 4e-22 (omega D = S for
+#      the first walker of session 1, docs/acquisition.md).
 #   2. Assisted stages, as in body-weight-supported gait training: CMA-ES over all 125
 #      parameters, first in the sagittal plane (the frontal and transverse DOF held exactly)
-#      with the full aid, then in full 3-D, with the search aid of src/assist.h (a harness under the pelvis
-#      and world-frame springs holding the pelvis and thorax upright) at a level that goes
+#      with the full aid, then in full 3-D, with the search aid of src/assist.h (a harness that
+#      catches the pelvis, world-frame springs holding the pelvis and thorax upright and the
+#      heading, and a pull toward 1.3 m/s) at a level that goes
 #      down stage by stage, LEVELS, to 0.  Each stage starts from the previous stage's best.  A
 #      walk is six alternating heel strikes and no fall in the 6 s evaluation, with the
 #      search's strict fall criteria (pelvis below 0.8 of its standing height or thorax over
@@ -81,8 +83,9 @@ stage() { # stage DIR START.par LEVEL MAX_GENERATIONS STOP_AFTER_WALK(1/0) [sagi
 }
 
 if [ ! -f "$OUT/start.par" ]; then
-  { grep -v '^omega ' params/taga.par; echo "omega 4e-22"
-    ./build/reference_init --phase 0 --speed 1.2 --params params/taga.par; } > "$OUT/start.par"
+  ./build/reference_init --phase 0 --speed 1.2 --params params/taga.par --fit data/gait-reference \
+    --write "$OUT/fit.par"
+  { grep -v '^omega ' "$OUT/fit.par"; echo "omega 4e-22"; } > "$OUT/start.par"
 fi
 # first the sagittal plane (frontal and transverse DOF held exactly), with the full aid
 stage sagittal "$OUT/start.par" 1 "$GEN_STAGE" 1 sagittal
