@@ -19,8 +19,9 @@ static void test_fall_score(void **st) {
   /* the built-in start falls from standing within a second */
   assert_false(ev.walked);
   assert_true(ev.time_s < 1.0);
-  assert_close(ev.score, fmin(ev.distance_m, fmin(1.5 * ev.time_s, 20.0)) + 0.5 * fmin(ev.time_s, 20.0) + 0.1 * ev.steps,
-               1e-12);
+  double d = fmin(ev.distance_m, fmin(1.5 * ev.time_s, 20.0));
+  double steps = fmin(ev.steps, fmin(2.0 * ev.time_s, fmax(d, 0.0) / 0.2));
+  assert_close(ev.score, d + 0.5 * fmin(ev.time_s, 20.0) + 0.5 * steps, 1e-12);
   assert_true(ev.score < NMS_WALK_SCORE);
   /* the same evaluation through nms_simulate gives the same figures */
   nms_controller *c = nms_controller_load("params/taga.par", &err);

@@ -54,7 +54,11 @@ int nms_walk_evaluate(const nms_model *m, const nms_params *p, const nms_walk_op
     /* distance counts up to a walking speed of 1.5 m/s over the time survived, so that a lunge
      * forward does not outrank staying up */
     double dist = isfinite(r.distance_m) ? fmin(r.distance_m, fmin(1.5 * r.sim_time_s, 20.0)) : -20.0;
-    ev->score = dist + 0.5 * fmin(r.sim_time_s, 20.0) + 0.1 * r.steps;
+    /* steps count at most two a second and only with 0.2 m of travel each on average, so
+     * that shuffling in place earns nothing; a split stance dragged along by the aid (the
+     * best of a stage that had 0.1 a step) ranks below stepping */
+    double steps = fmin((double)r.steps, fmin(2.0 * r.sim_time_s, fmax(dist, 0.0) / 0.2));
+    ev->score = dist + 0.5 * fmin(r.sim_time_s, 20.0) + 0.5 * steps;
   }
   if (r.captured) {
     ev->has_mid_state = 1;

@@ -4,8 +4,10 @@
  * on.  A candidate that falls before its target number of steps scores by how far and how
  * long it walked, below every candidate that walks:
  *   fell or not a walk yet:
- *           score = min(distance_m, 1.5 time_s, 20) + 0.5 min(time_s, 20) + 0.1 steps
- *           (distance counts up to 1.5 m/s, so that a lunge does not outrank staying up)
+ *           score = d + 0.5 min(time_s, 20) + 0.5 min(steps, 2 time_s, d / 0.2 m)
+ *           d = min(distance_m, 1.5 time_s, 20)
+ *           (distance counts up to 1.5 m/s, so that a lunge does not outrank staying up;
+ *           steps up to two a second and 0.2 m each, so that shuffling earns nothing)
  *                                                                        (< 1000)
  *   walked (steps reached, >= 0.25 m and >= 0.3 s a step, and no fall through max_time_s):
  *           score = 1000 + C                                            (>= 1000)
