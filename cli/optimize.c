@@ -44,6 +44,9 @@ static void optimize_usage(FILE *f) {
         "                 pelvis below F of its standing height (default 0.8), thorax over DEG\n"
         "                 from vertical (45), pelvis heading over DEG from +X (45); --fall-flight S:\n"
         "                 both feet off the ground for over S (0.05)\n"
+        "  --track CSV    shape the score of falls toward the sagittal leg angles of measured\n"
+        "                 walking (data/gait-reference/kinematics.csv), tracked in time;\n"
+        "                 --track-cycle S (1.1), --track-weight W (1 per second of tracking)\n"
         "  --sigma        initial step (CMA-ES), or spread and mutation step (GA), in normalized\n"
         "                 units (default 0.01)\n"
         "  --out DIR      writes DIR/best.par, DIR/history.csv, DIR/checkpoint every generation\n"
@@ -171,7 +174,8 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                         "--max-time", "--sigma", "--out", "--resume",
                                         "--dt", "--integrator", "--stage", "--assist",
                                         "--fall-height", "--fall-tilt", "--fall-yaw",
-                                        "--fall-flight"};
+                                        "--fall-flight", "--track", "--track-cycle",
+                                        "--track-weight"};
     int ok = 0;
     for (size_t k = 0; k < sizeof known / sizeof *known; k++) ok |= !strcmp(a, known[k]);
     if (!ok) {
@@ -238,6 +242,21 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                      : !strcmp(a, "--fall-height") ? "is not in [0, 1)"
                                      : !strcmp(a, "--fall-flight") ? "is not a time >= 0 s"
                                                                    : "is not in [0, 180] deg");
+    } else if (!strcmp(a, "--track")) {
+      nms_error terr = {0};
+      double cyc = o.walk.track.cycle_s, w = o.walk.track.weight;
+      if (nms_track_read(v, &o.walk.track, &terr)) {
+        fprintf(stderr, "nmsgait optimize: option --track: %s\n", terr.msg);
+        return NMS_ERR_INPUT;
+      }
+      if (cyc > 0) o.walk.track.cycle_s = cyc;
+      if (w > 0) o.walk.track.weight = w;
+    } else if (!strcmp(a, "--track-cycle")) {
+      if (parse_pos(a, v, 10, &d)) return NMS_ERR_INPUT;
+      o.walk.track.cycle_s = d;
+    } else if (!strcmp(a, "--track-weight")) {
+      if (parse_pos(a, v, 100, &d)) return NMS_ERR_INPUT;
+      o.walk.track.weight = d;
     } else if (!strcmp(a, "--stage")) {
       if (!strcmp(v, "sagittal")) o.walk.sim.locked = NMS_LOCK_SAGITTAL;
       else if (!strcmp(v, "3d")) o.walk.sim.locked = 0;

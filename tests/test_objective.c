@@ -58,9 +58,48 @@ static void test_initial_state_update(void **st) {
   nms_model_free(m);
 }
 
+/* Kinematic shaping: reading the reference, and its integral against hand cases.  With a huge
+ * sigma every sample earns its full 10 ms, so the integral is the number of output samples
+ * times 10 ms; with a tiny sigma and a reference far from any posture, nothing.  The score of
+ * the fall differs from the unshaped one by exactly weight times the integral. */
+static void test_tracking(void **st) {
+  nms_error err;
+  nms_model *m = nms_model_load(TEST_MODEL, &err);
+  nms_params p;
+  assert_int_equal(nms_params_read("params/taga.par", &p, &err), 0);
+  nms_walk_options o;
+  nms_walk_options_default(&o);
+  assert_int_equal(nms_track_read("data/gait-reference/kinematics.csv", &o.track, &err), 0);
+  /* row 0 is right heel strike: hip flexion of the right leg 18.98 deg, of the left -21.12 */
+  assert_close(o.track.q[0][0], 18.9795 * M_PI / 180, 1e-12);
+  assert_close(o.track.q[0][3], -21.1182 * M_PI / 180, 1e-12);
+  nms_walk_eval plain, big, tiny;
+  nms_walk_options o0 = o;
+  o0.track.on = 0;
+  assert_int_equal(nms_walk_evaluate(m, &p, &o0, &plain, &err), 0);
+  o.track.sigma_rad = 1e6;
+  o.track.weight = 2.0;
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &big, &err), 0);
+  double samples = floor(big.time_s / 0.01 + 1e-9) + 1;
+  assert_close(big.tracking, samples * 0.01, 1e-9);
+  assert_close(big.score - plain.score, 2.0 * big.tracking, 1e-9);
+  o.track.sigma_rad = 1e-6;
+  for (int r = 0; r < NMS_TRACK_N; r++)
+    for (int k = 0; k < NMS_TRACK_NQ; k++) o.track.q[r][k] = 3.0; /* no posture is near */
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &tiny, &err), 0);
+  assert_close(tiny.tracking, 0.0, 0.0);
+  assert_close(tiny.score, plain.score, 0.0);
+  /* bad input names the file and the field */
+  nms_track t;
+  assert_int_equal(nms_track_read("data/gait-reference/grf.csv", &t, &err), -1);
+  assert_non_null(strstr(err.msg, "hip_flexion_r_deg"));
+  nms_model_free(m);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_fall_score),
+      cmocka_unit_test(test_tracking),
       cmocka_unit_test(test_initial_state_update),
   };
   return cmocka_run_group_tests_name("objective", tests, NULL, NULL);

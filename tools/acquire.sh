@@ -15,7 +15,9 @@
 #      walk is six alternating heel strikes and no fall in the 6 s evaluation, with the
 #      search's strict fall criteria (pelvis below 0.8 of its standing height or thorax over
 #      45 deg, pelvis heading over 45 deg, both feet off the ground for over 0.05 s); in an
-#      assisted stage walks rank by how little they lean on the aid.  A stage
+#      assisted stage walks rank by how little they lean on the aid.  Falls and not-yet-walks
+#      also earn for the time their sagittal leg angles follow measured walking (--track,
+#      a 1.1 s cycle, 2 points per second of perfect tracking).  A stage
 #      ends when its best walk's mean aid load is below LOAD_OK body weights, or EXTRA
 #      generations after its first walk, or after GEN_STAGE generations if it has walked (if
 #      not, the script stops: run it again with a larger GEN_STAGE to go on).
@@ -59,6 +61,7 @@ stage() { # stage DIR START.par LEVEL MAX_GENERATIONS STOP_AFTER_WALK(1/0) [sagi
   [ -f "$dir/done" ] && return 0
   if [ ! -f "$dir/checkpoint" ]; then
     $NMS optimize --params "$2" --algorithm cmaes --sigma 0.01 --assist "$3" --stage "${6:-3d}" \
+      --track data/gait-reference/kinematics.csv --track-cycle 1.1 --track-weight 2 \
       --seed "$SEED" --generations "$CHUNK" --threads "$THREADS" --out "$dir"
   fi
   while :; do

@@ -1,7 +1,10 @@
 /* search/objective: one evaluation of a candidate (docs/search.md). */
 #include "search/objective.h"
 
+#include <errno.h>
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "controller.h"
@@ -22,6 +25,86 @@ void nms_walk_options_default(nms_walk_options *o) {
   o->sim.fall_flight_s = 0.05;  /* and no hopping or running: walking has no flight phase */
 }
 
+int nms_track_read(const char *csv_path, nms_track *t, nms_error *err) {
+  static const char *const col[NMS_TRACK_NQ] = {"hip_flexion_r_deg", "knee_flexion_r_deg",
+                                                "ankle_dorsiflexion_r_deg", "hip_flexion_l_deg",
+                                                "knee_flexion_l_deg", "ankle_dorsiflexion_l_deg"};
+  FILE *f = fopen(csv_path, "r");
+  if (!f) {
+    nms_error_set(err, NMS_ERR_INPUT, "%s: cannot open: %s", csv_path, strerror(errno));
+    return -1;
+  }
+  char line[8192];
+  int idx[NMS_TRACK_NQ], ncol = 0, rc = -1, row = 0;
+  for (int k = 0; k < NMS_TRACK_NQ; k++) idx[k] = -1;
+  if (!fgets(line, sizeof line, f)) {
+    nms_error_set(err, NMS_ERR_INPUT, "%s:1: empty file", csv_path);
+    goto done;
+  }
+  for (char *save = NULL, *tok = strtok_r(line, ",\r\n", &save); tok;
+       tok = strtok_r(NULL, ",\r\n", &save), ncol++)
+    for (int k = 0; k < NMS_TRACK_NQ; k++)
+      if (!strcmp(tok, col[k])) idx[k] = ncol;
+  for (int k = 0; k < NMS_TRACK_NQ; k++)
+    if (idx[k] < 0) {
+      nms_error_set(err, NMS_ERR_INPUT, "%s:1: field '%s': no such column", csv_path, col[k]);
+      goto done;
+    }
+  while (row < NMS_TRACK_N && fgets(line, sizeof line, f)) {
+    char *p = line;
+    for (int c = 0; c < ncol; c++) {
+      char *end;
+      double v = strtod(p, &end);
+      if (end == p || !isfinite(v)) {
+        nms_error_set(err, NMS_ERR_INPUT, "%s:%d: field %d: not a number", csv_path, row + 2, c + 1);
+        goto done;
+      }
+      for (int k = 0; k < NMS_TRACK_NQ; k++)
+        if (idx[k] == c) t->q[row][k] = v * M_PI / 180.0;
+      p = end;
+      if (*p == ',') p++;
+    }
+    row++;
+  }
+  if (row < NMS_TRACK_N) {
+    nms_error_set(err, NMS_ERR_INPUT, "%s:%d: %d rows of the cycle, %d needed (0..100 %%)", csv_path,
+                  row + 2, row, NMS_TRACK_N);
+    goto done;
+  }
+  t->on = 1;
+  if (!(t->cycle_s > 0)) t->cycle_s = 1.1;
+  if (!(t->weight > 0)) t->weight = 1.0;
+  if (!(t->sigma_rad > 0)) t->sigma_rad = 0.3;
+  rc = 0;
+done:
+  fclose(f);
+  return rc;
+}
+
+typedef struct {
+  const nms_model *m;
+  const nms_track *t;
+  double dt, sum;
+} track_ctx;
+
+/* at each output sample: exp(-e^2 / sigma^2) dt, e the RMS leg-angle error at this time */
+static void track_sample(void *ctx, double t, const double *x, int n) {
+  (void)n;
+  track_ctx *c = ctx;
+  static const int paper_q[NMS_TRACK_NQ] = {11, 12, 13, 16, 17, 18};
+  double ph = fmod(t / c->t->cycle_s, 1.0) * (NMS_TRACK_N - 1);
+  int r0 = (int)ph;
+  if (r0 >= NMS_TRACK_N - 1) r0 = NMS_TRACK_N - 2;
+  double f = ph - r0, e2 = 0.0;
+  for (int k = 0; k < NMS_TRACK_NQ; k++) {
+    double ref = c->t->q[r0][k] + f * (c->t->q[r0 + 1][k] - c->t->q[r0][k]);
+    double d = x[c->m->coord[paper_q[k] - 1].qpos] - ref;
+    e2 += d * d;
+  }
+  e2 /= NMS_TRACK_NQ;
+  c->sum += exp(-e2 / (c->t->sigma_rad * c->t->sigma_rad)) * c->dt;
+}
+
 int nms_walk_evaluate(const nms_model *m, const nms_params *p, const nms_walk_options *o,
                       nms_walk_eval *ev, nms_error *err) {
   memset(ev, 0, sizeof *ev);
@@ -33,8 +116,14 @@ int nms_walk_evaluate(const nms_model *m, const nms_params *p, const nms_walk_op
    * sixth step (a dive, as a 3-D candidate did) is not a walk */
   opt.stop_after_steps = 0;
   opt.capture_right_strike = (o->steps + 1) / 4 + 1; /* about the middle of the walk */
+  track_ctx tc = {m, &o->track, opt.output_dt_s, 0.0};
+  if (o->track.on) {
+    opt.on_sample = track_sample;
+    opt.on_sample_ctx = &tc;
+  }
   nms_result r;
   if (nms_simulate(m, &c, &opt, NULL, &r, err)) return -1;
+  ev->tracking = tc.sum;
   ev->steps = r.steps;
   ev->distance_m = r.distance_m;
   ev->time_s = r.sim_time_s;
@@ -59,6 +148,7 @@ int nms_walk_evaluate(const nms_model *m, const nms_params *p, const nms_walk_op
      * best of a stage that had 0.1 a step) ranks below stepping */
     double steps = fmin((double)r.steps, fmin(2.0 * r.sim_time_s, fmax(dist, 0.0) / 0.2));
     ev->score = dist + 0.5 * fmin(r.sim_time_s, 20.0) + 0.5 * steps;
+    if (o->track.on) ev->score += o->track.weight * fmin(tc.sum, 20.0);
   }
   if (r.captured) {
     ev->has_mid_state = 1;

@@ -11,6 +11,10 @@
  *                                                                        (< 1000)
  *   walked (steps reached, >= 0.25 m and >= 0.3 s a step, and no fall through max_time_s):
  *           score = 1000 + C                                            (>= 1000)
+ *   with kinematic shaping on (track.on), a fall or not-yet-walk also earns
+ *           + weight * min(20 s, integral of exp(-e(t)^2 / sigma^2) dt),
+ *           e(t): RMS difference of the six sagittal leg angles from the reference's at the
+ *           same time of its cycle (a dense signal toward human-like leg motion)
  *   walked in an assisted stage (sim.assist > 0, src/assist.h: a search aid):
  *           score = 1000 + 1 / (1 + 10 load)     load: the aid's mean load, body weights
  * The evaluations use the strict fall criteria of nms_walk_options_default (pelvis below 0.8
@@ -25,6 +29,23 @@
 
 #define NMS_WALK_SCORE 1000.0
 
+/* Kinematic shaping (optional, search only): the sagittal leg angles of measured walking over
+ * one cycle, hip flexion, knee flexion, ankle dorsiflexion of the right then the left leg
+ * (rad, our signs), 101 samples from right heel strike, tracked in time from the start (the
+ * initial state is at right heel strike) with a cycle of cycle_s. */
+#define NMS_TRACK_N 101
+#define NMS_TRACK_NQ 6
+typedef struct {
+  int on;
+  double cycle_s;
+  double weight;        /* score per second of perfect tracking */
+  double sigma_rad;     /* the RMS angle error at which a sample earns 1/e */
+  double q[NMS_TRACK_N][NMS_TRACK_NQ];
+} nms_track;
+
+/* Reads the reference (data/gait-reference/kinematics.csv); err names the file, line, field. */
+int nms_track_read(const char *csv_path, nms_track *t, nms_error *err);
+
 typedef struct {
   int steps;            /* heel strikes an evaluation asks for (the paper: six) */
   double max_time_s;    /* an evaluation ends here even without them */
@@ -32,6 +53,7 @@ typedef struct {
   double min_time_s;    /* and take this long (steps come from alternating heel strikes after
                            a swing, simulate.c) */
   nms_options sim;      /* integrator, step, friction, pushes */
+  nms_track track;      /* kinematic shaping of the falls' score; off by default */
 } nms_walk_options;
 
 void nms_walk_options_default(nms_walk_options *o);
@@ -43,6 +65,7 @@ typedef struct {
   double distance_m, time_s;
   double specific_power, tension_rate, criterion;
   double assist_load;   /* the search aid's mean load (0 when off) */
+  double tracking;      /* the shaping integral (s; 0 when off) */
   int has_mid_state;    /* the state at the middle right heel strike, for the paper's
                            initial-condition update */
   double mid_state[2 * NMS_NQ + NMS_MAX_NEURAL];
