@@ -90,9 +90,20 @@ if [ ! -f "$OUT/start.par" ]; then
     --write "$OUT/fit.par"
   { grep -v '^omega ' "$OUT/fit.par"; echo "omega 4e-22"; } > "$OUT/start.par"
 fi
-# first the sagittal plane (frontal and transverse DOF held exactly), with the full aid
-stage sagittal "$OUT/start.par" 1 "$GEN_STAGE" 1 sagittal
-prev=$OUT/sagittal/best.par
+# first the sagittal plane (frontal and transverse DOF held exactly), with the full aid; the 45
+# parameters that act only on the held DOF (the lumbar bending and rotation pairs, the hip
+# ab/adduction and rotation pairs, their feedback terms, the foot-roll and yaw terms) are
+# fixed there, so that the search does not spend its steps on dimensions without effect
+if [ ! -f "$OUT/start_sagittal.par" ]; then
+  { cat "$OUT/start.par"
+    for n in 1 2 3 4 17 18 19 20; do echo "fixed tau_$n"; echo "fixed tau2_$n"; echo "fixed lambda_$n"; done
+    for n in 1 2 3 4 5 6 7 8 9 10 41 44 45 46 47 48 49 50 51 52 55; do echo "fixed alpha_$n"; done
+  } > "$OUT/start_sagittal.par"
+fi
+stage sagittal "$OUT/start_sagittal.par" 1 "$GEN_STAGE" 1 sagittal
+# the 3-D stages search every parameter again
+[ -f "$OUT/sagittal_3d.par" ] || grep -v '^fixed ' "$OUT/sagittal/best.par" > "$OUT/sagittal_3d.par"
+prev=$OUT/sagittal_3d.par
 i=0
 for L in $LEVELS; do
   i=$((i + 1))
