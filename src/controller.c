@@ -81,8 +81,9 @@ void nms_controller_eval(const nms_model *m, const nms_controller *c, nms_data *
       }
     }
     peripheral_result pr;
-    int rc = peripheral_solve_hint(nrow, G->nmuscle, A, cg, sg, d->lambda[g], d->infeasible_now[g],
-                                   &pr);
+    /* s_m is the normalized stimulus of A5: at most 1 */
+    int rc = peripheral_solve_hint(nrow, G->nmuscle, A, cg, NMS_STIM_MAX, sg, d->lambda[g],
+                                   d->infeasible_now[g], &pr);
     /* The solver flags a solve it could not bring to 1e-10 of the scale; in degenerate
      * directions (one or two active muscles) it may stop at 1e-7 N m.  A command counts as
      * out of reach when the moments miss it by more than 1e-6 relative (and 1e-6 N m). */

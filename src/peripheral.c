@@ -80,6 +80,8 @@ typedef struct {
   double colmax2;       /* max_m |a_m|^2 */
   double amax;          /* max |A_im| */
   double cnorm2;        /* |c|_2 */
+  double smax;          /* the stimulus bound, s_m <= smax (INFINITY: none) */
+  double ysat;          /* 3 smax^2: y_m above it saturates the muscle */
   uint32_t excl;        /* muscles held at s = 0 by the polish (bit m) */
 } prob;
 
@@ -107,10 +109,19 @@ static void eval_y(const prob *p, const double *lam, double *y) {
 
 /* s = s(y): the minimizer over s_m >= 0 of s_m^3 - y_m s_m, sqrt(max(0, y_m)/3) (A10) */
 static void eval_s(const prob *p, const double *y, double *s) {
-  for (int m = 0; m < p->nm; m++) s[m] = y[m] > 0.0 ? sqrt(y[m] * (1.0 / 3.0)) : 0.0;
+  for (int m = 0; m < p->nm; m++)
+    s[m] = y[m] <= 0.0 ? 0.0 : y[m] >= p->ysat ? p->smax : sqrt(y[m] * (1.0 / 3.0));
   if (p->excl)
     for (int m = 0; m < p->nm; m++)
       if (p->excl >> m & 1u) s[m] = 0.0;
+}
+
+/* G(y) = max over 0 <= s <= smax of (y s - s^3): the muscle's term of the dual, with
+ * G' = s(y).  (2/(3 sqrt 3)) y^(3/2) up to ysat = 3 smax^2, then linear with slope smax. */
+static inline double dual_term(const prob *p, double y) {
+  if (y <= 0.0) return 0.0;
+  if (y <= p->ysat) return (2.0 / (3.0 * P_SQRT3)) * y * sqrt(y);
+  return 2.0 * p->smax * p->smax * p->smax + p->smax * (y - p->ysat);
 }
 
 /* it->g = c - A s - rho (lambda - center), it->resid = max |c - A s|, and the tolerances */
@@ -145,12 +156,10 @@ static double gmax(const prob *p, const double *g) {
 
 /* lambda <- t lambda, with y and s */
 static void ray_scale(const prob *p, iterate *it, double lc, double F) {
-  double q = 2.0 * lc / (3.0 * F), t = q * q, rt = fabs(q); /* t* = q^2, sqrt(t*) = |q| */
+  double q = 2.0 * lc / (3.0 * F), t = q * q; /* t* = q^2 (of the unbounded problem) */
   for (int i = 0; i < p->n; i++) it->lam[i] *= t;
-  for (int m = 0; m < p->nm; m++) {
-    it->y[m] *= t;
-    it->s[m] *= rt;
-  }
+  for (int m = 0; m < p->nm; m++) it->y[m] *= t;
+  eval_s(p, it->y, it->s);
 }
 
 /* Start of phase 1, from it->lam (y and s consistent with it).  phi(t lambda) = t lambda.c -
@@ -237,9 +246,17 @@ static int is_certificate(const prob *p, const double *d, const double *z) {
   }
   dn = sqrt(dn);
   if (!(cd > P_CERT_C * p->cnorm2 * dn)) return 0;
+  if (isinf(p->smax)) {
+    for (int m = 0; m < p->nm; m++)
+      if (z[m] > P_CERT_Z * p->colnorm[m] * dn) return 0;
+    return 1;
+  }
+  /* with s <= smax, phi grows along d at the rate c.d - smax sum_m max(0, a_m.d): positive,
+   * c lies beyond every s of the box in the direction d */
+  double up = 0.0;
   for (int m = 0; m < p->nm; m++)
-    if (z[m] > P_CERT_Z * p->colnorm[m] * dn) return 0;
-  return 1;
+    if (z[m] > 0.0) up += p->smax * z[m];
+  return cd - up > P_CERT_C * p->cnorm2 * dn;
 }
 
 /* Line search along d: phi(alpha) = phi(lambda + alpha d) - (rho/2)|...|^2, concave, with
@@ -249,8 +266,10 @@ static int is_certificate(const prob *p, const double *d, const double *z) {
  * kinks of infinite slope; the trials are 1-D Newton steps on phi' only while the maximum
  * is not bracketed, then regula falsi (Illinois) on the bracket, as phi' is monotone.
  * Returns alpha; 0 on failure, -1 when phi still rises at alpha = P_ALPHA_MAX (unbounded). */
-static double line_search(int nm, uint32_t excl, const iterate *it, const double *z, double gd,
+static double line_search(const prob *p, const iterate *it, const double *z, double gd,
                           double cd, double rho, double pd, double dd) {
+  const int nm = p->nm;
+  const uint32_t excl = p->excl;
   double alpha = 1.0, lo = 0.0, slo = gd, hi = INFINITY, shi = 0.0, best = 0.0;
   int side = 0; /* which end regula falsi moved last: +1 lo, -1 hi */
   for (int k = 0; k < P_MAXLS; k++) {
@@ -260,15 +279,22 @@ static double line_search(int nm, uint32_t excl, const iterate *it, const double
     for (int m = 0; m < nm; m++) {
       double dy = alpha * z[m], y0 = it->y[m], y1 = y0 + dy;
       if (excl >> m & 1u) continue;
-      double r1 = y1 > 0.0 ? sqrt(y1) : 0.0, r0 = P_SQRT3 * it->s[m];
-      double s1 = r1 * (1.0 / P_SQRT3);
-      if (y1 > 0.0 && y0 > 0.0)
-        dF += dy * (y1 + r0 * r1 + y0) / (r0 + r1);
-      else
-        dF += r1 * r1 * r1 - r0 * r0 * r0;
-      sz += s1 * z[m];
+      if (y0 < p->ysat && y1 < p->ysat) { /* below saturation, as without a bound */
+        double r1 = y1 > 0.0 ? sqrt(y1) : 0.0, r0 = y0 > 0.0 ? sqrt(y0) : 0.0;
+        double s1 = r1 * (1.0 / P_SQRT3);
+        if (y1 > 0.0 && y0 > 0.0)
+          dF += (2.0 / (3.0 * P_SQRT3)) * dy * (y1 + r0 * r1 + y0) / (r0 + r1);
+        else
+          dF += (2.0 / (3.0 * P_SQRT3)) * (r1 * r1 * r1 - r0 * r0 * r0);
+        sz += s1 * z[m];
+      } else if (y0 >= p->ysat && y1 >= p->ysat) { /* saturated at both ends: linear */
+        dF += p->smax * dy;
+        sz += p->smax * z[m];
+      } else {
+        dF += dual_term(p, y1) - dual_term(p, y0);
+        sz += (y1 >= p->ysat ? p->smax : y1 > 0.0 ? sqrt(y1 * (1.0 / 3.0)) : 0.0) * z[m];
+      }
     }
-    dF *= 2.0 / (3.0 * P_SQRT3);
     double gain = alpha * cd - dF - rho * (alpha * pd + 0.5 * alpha * alpha * dd);
     double slope = cd - sz - rho * (pd + alpha * dd);
     if (!isfinite(gain) || !isfinite(slope)) {
@@ -302,7 +328,8 @@ static double line_search(int nm, uint32_t excl, const iterate *it, const double
       double curv = rho * dd;
       for (int m = 0; m < nm; m++) {
         double y1 = it->y[m] + alpha * z[m];
-        if (y1 > 0.0 && !(excl >> m & 1u)) curv += z[m] * z[m] / (6.0 * sqrt(y1 * (1.0 / 3.0)));
+        if (y1 > 0.0 && y1 < p->ysat && !(excl >> m & 1u))
+          curv += z[m] * z[m] / (6.0 * sqrt(y1 * (1.0 / 3.0)));
       }
       double an = curv > 0.0 ? alpha + slope / curv : 4.0 * alpha;
       if (!(an >= 2.0 * alpha)) an = 2.0 * alpha;
@@ -386,7 +413,8 @@ static int newton(prob *p, iterate *it, double rho, const double *center, int ma
       for (int j = i; j < n; j++) M[i][j] = 0.0;
     for (int m = 0; m < nm; m++) {
       double w = 0.0;
-      if (it->s[m] > 0.0) w = 1.0 / (6.0 * (it->s[m] > sigma ? it->s[m] : sigma));
+      if (it->y[m] >= p->ysat) w = 0.0; /* saturated: phi is linear in its direction */
+      else if (it->s[m] > 0.0) w = 1.0 / (6.0 * (it->s[m] > sigma ? it->s[m] : sigma));
       else if (rho == 0.0 && it->y[m] > -3.0 * sigma * sigma && !(p->excl >> m & 1u))
         w = 1.0 / (6.0 * sigma);
       nact += it->s[m] > 0.0;
@@ -426,7 +454,7 @@ static int newton(prob *p, iterate *it, double rho, const double *center, int ma
       break;
     }
 
-    double alpha = line_search(nm, p->excl, it, z, gd, cd, rho, pd, dd);
+    double alpha = line_search(p, it, z, gd, cd, rho, pd, dd);
     if (alpha < 0.0 && rho == 0.0) {
       st = ST_CERTIFICATE;
       break;
@@ -464,11 +492,11 @@ static int all_finite(int len, const double *v) {
 
 int peripheral_solve(int ndof, int nmus, const double *A, const double *c, double *s,
                      double *lambda, peripheral_result *res) {
-  return peripheral_solve_hint(ndof, nmus, A, c, s, lambda, 0, res);
+  return peripheral_solve_hint(ndof, nmus, A, c, INFINITY, s, lambda, 0, res);
 }
 
-int peripheral_solve_hint(int ndof, int nmus, const double *A, const double *c, double *s,
-                          double *lambda, int was_infeasible, peripheral_result *res) {
+int peripheral_solve_hint(int ndof, int nmus, const double *A, const double *c, double smax,
+                          double *s, double *lambda, int was_infeasible, peripheral_result *res) {
   peripheral_result dummy;
   if (!res) res = &dummy;
   res->iterations = 0;
@@ -483,6 +511,8 @@ int peripheral_solve_hint(int ndof, int nmus, const double *A, const double *c, 
   p.nm = nmus;
   p.c = c;
   p.excl = 0;
+  p.smax = smax > 0.0 ? smax : INFINITY;
+  p.ysat = isinf(p.smax) ? INFINITY : 3.0 * p.smax * p.smax;
   p.amax = 0.0;
   p.colmax2 = 0.0;
   int finite = all_finite(ndof, c);

@@ -12,6 +12,9 @@
  * figure only matters for degenerate groups (docs/peripheral.md). */
 #define PERIPHERAL_RTOL 1e-10
 
+/* The bound on the normalized stimulus the controller solves with (A5). */
+#define NMS_STIM_MAX 1.0
+
 typedef struct {
   int iterations;
   int feasible;        /* 1: constraints met to tol; 0: infeasible, s is the best effort */
@@ -24,13 +27,20 @@ typedef struct {
 int peripheral_solve(int ndof, int nmus, const double *A, const double *c, double *s,
                      double *lambda, peripheral_result *res);
 
-/* The same, told whether the last solve of this group was out of reach (was_infeasible):
- * then phase 2 runs first, warm from lambda (that solve's phase-2 multipliers), and its answer
- * is kept when the command is clearly out of reach (a miss above 1e-4 of the scale);
- * otherwise the solve goes on as peripheral_solve from a cold start.  Either way the result
- * solves the same problem: the test compares it with the cold solve. */
-int peripheral_solve_hint(int ndof, int nmus, const double *A, const double *c, double *s,
-                          double *lambda, int was_infeasible, peripheral_result *res);
+/* The same with the stimuli bounded, 0 <= s_m <= smax (smax = INFINITY: no bound, as
+ * peripheral_solve), and told whether the last solve of this group was out of reach
+ * (was_infeasible): then phase 2 runs first, warm from lambda (that solve's phase-2
+ * multipliers), and its answer is kept when the command is clearly out of reach (a miss above
+ * 1e-4 of the scale); otherwise the solve goes on from a cold start.  Either way the result
+ * solves the same problem: the test compares it with the cold solve.
+ *
+ * With the bound, s_m(lambda) = min(smax, sqrt(max(0, y_m)/3)); the dual's muscle term is
+ * linear beyond y_m = 3 smax^2 (a saturated muscle has no curvature); c is out of reach when
+ * no s in the box meets it, and the certificate is a direction d with
+ * c.d > smax sum_m max(0, a_m.d).  The controller uses smax = 1: s_m is the normalized
+ * stimulus of A5 (docs/peripheral.md, "Bound"). */
+int peripheral_solve_hint(int ndof, int nmus, const double *A, const double *c, double smax,
+                          double *s, double *lambda, int was_infeasible, peripheral_result *res);
 
 /* Details of the contract:
  *  - Units: A_im = r_im dF_m/ds_m in N m per unit stimulus, c in N m, s dimensionless,

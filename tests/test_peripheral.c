@@ -84,7 +84,12 @@ static double dual_value(int n, int nm, const double *A, const double *c, const 
  * 3 s^2 + B s + C with B = beta |a_m|^2, C = beta a_m.q - a_m.mu (q: A s - c without m),
  * whose nonnegative root is -2C / (B + sqrt(B^2 - 12 C)) when C < 0, else s_m = 0; then
  * mu <- mu - beta (A s - c).  Nothing here is shared with the solver (no dual Newton). */
+static void alm_solve_box(int n, int nm, const double *A, const double *c, double smax, double *s);
 static void alm_solve(int n, int nm, const double *A, const double *c, double *s) {
+  alm_solve_box(n, nm, A, c, INFINITY, s);
+}
+/* the same over 0 <= s_m <= smax: each coordinate's convex 1-D minimum clamped to the box */
+static void alm_solve_box(int n, int nm, const double *A, const double *c, double smax, double *s) {
   double mu[ND] = {0}, r[ND], a2[NM], a2max = 0.0, cmax = 0.0;
   for (int m = 0; m < nm; m++) {
     s[m] = 0.0;
@@ -111,6 +116,7 @@ static void alm_solve(int n, int nm, const double *A, const double *c, double *s
         }
         double B = beta * a2[m], C = beta * aq - amu;
         double sn = C < 0 ? -2.0 * C / (B + sqrt(B * B - 12.0 * C)) : 0.0;
+        if (sn > smax) sn = smax;
         double ds = sn - s[m];
         if (fabs(ds) > dmax) dmax = fabs(ds);
         for (int i = 0; i < n; i++) r[i] += A[i * nm + m] * ds;
@@ -661,8 +667,7 @@ static int cmp_double(const void *a, const void *b) {
  * along a slowly drifting command that starts out of reach and comes back into reach: each
  * answer equals the cold solve's (stimuli to 1e-6 of the largest, the same feasibility),
  * with fewer Newton steps in all. */
-static void test_hint_matches_cold(void **st) {
-  (void)st;
+static void hint_matches_cold(double bound) {
   uint64_t seed = 314;
   int n = 5, nm = 18;
   double A[ND * NM];
@@ -682,8 +687,8 @@ static void test_hint_matches_cold(void **st) {
     for (int i = 0; i < n; i++) c[i] = (1 - w) * c0[i] + w * c1[i] + 2.0 * sin(0.05 * k + i);
     double sc[NM], sh[NM], lam_c[ND] = {0};
     peripheral_result rc_, rh_;
-    int rc = peripheral_solve(n, nm, A, c, sc, lam_c, &rc_);
-    int rh = peripheral_solve_hint(n, nm, A, c, sh, lam_h, prev_inf, &rh_);
+    int rc = peripheral_solve_hint(n, nm, A, c, bound, sc, lam_c, 0, &rc_);
+    int rh = peripheral_solve_hint(n, nm, A, c, bound, sh, lam_h, prev_inf, &rh_);
     assert_int_equal(rh, rc);
     double smax = 0;
     for (int m = 0; m < nm; m++) smax = fmax(smax, sc[m]);
@@ -697,10 +702,135 @@ static void test_hint_matches_cold(void **st) {
     it_h += rh_.iterations;
     it_c += rc_.iterations;
   }
-  printf("  %d out of reach, %d within: Newton steps hinted %d, cold %d; worst |ds|/s_max %.2e\n",
-         n_inf, n_ok, it_h, it_c, worst);
+  printf("  bound %g: %d out of reach, %d within: Newton steps hinted %d, cold %d; worst |ds|/s_max %.2e\n",
+         bound, n_inf, n_ok, it_h, it_c, worst);
   assert_true(n_inf > 100 && n_ok > 50);
   assert_true(it_h < it_c);
+}
+
+static void test_hint_matches_cold(void **st) {
+  (void)st;
+  hint_matches_cold(INFINITY);
+  hint_matches_cold(1.0);
+}
+
+/* ---- the bound 0 <= s <= smax ------------------------------------------------------------ */
+
+/* 1 DOF, a = (1, 2), s <= 1.  c = 2.9: unbounded, s_2 = 2.9 sqrt 2 / (1 + 2 sqrt 2) = 1.071
+ * would exceed 1, so s_2 = 1 (saturated), s_1 = 2.9 - 2 = 0.9, lambda = 3 s_1^2 = 2.43, and
+ * y_2 = 2 lambda = 4.86 >= 3 confirms the saturation.  c = 3.5 is beyond 1 + 2 = 3: flagged,
+ * with both muscles at the bound (the nearest reachable moment, residual 0.5).  c = 2.5 leaves
+ * both below the bound: the unbounded answer. */
+static void test_bound_hand(void **st) {
+  (void)st;
+  const double A[2] = {1.0, 2.0};
+  double s[2], lam[1] = {0};
+  peripheral_result r;
+  double c = 2.9;
+  assert_int_equal(peripheral_solve_hint(1, 2, A, &c, 1.0, s, lam, 0, &r), 0);
+  assert_close(s[0], 0.9, 1e-12);
+  assert_close(s[1], 1.0, 0.0);
+  assert_close(lam[0], 2.43, 1e-11);
+  c = 3.5;
+  lam[0] = 0;
+  assert_int_equal(peripheral_solve_hint(1, 2, A, &c, 1.0, s, lam, 0, &r), 1);
+  assert_int_equal(r.feasible, 0);
+  assert_close(s[0], 1.0, 1e-6);
+  assert_close(s[1], 1.0, 1e-6);
+  assert_close(r.residual, 0.5, 1e-6);
+  c = 2.5;
+  lam[0] = 0;
+  double su[2], lu[1] = {0};
+  assert_int_equal(peripheral_solve_hint(1, 2, A, &c, 1.0, s, lam, 0, &r), 0);
+  assert_int_equal(peripheral_solve(1, 2, A, &c, su, lu, &r), 0);
+  assert_close(s[0], su[0], 1e-14);
+  assert_close(s[1], su[1], 1e-14);
+  assert_true(s[1] < 1.0);
+}
+
+/* Random leg-like groups with c = A s_true, s_true in [0, 1]: feasible within the bound.  The
+ * answer meets c, keeps 0 <= s <= 1, satisfies the bounded KKT conditions (3 s^2 = a.lambda
+ * strictly inside, a.lambda <= 0 at 0, a.lambda >= 3 at 1) and agrees with the independent
+ * boxed augmented-Lagrangian solver. */
+static void test_bound_random(void **st) {
+  (void)st;
+  uint64_t seed = 4242;
+  int saturated = 0;
+  double worst = 0;
+  for (int trial = 0; trial < 100; trial++) {
+    int n = 3 + trial % 3, nm = 12 + trial % 7;
+    double A[ND * NM], st_[NM], c[ND], s[NM], x[NM], lam[ND] = {0};
+    random_group(&seed, n, nm, A);
+    /* every other group near its capacity (s_true 0.85-1), so that answers saturate */
+    for (int m = 0; m < nm; m++)
+      st_[m] = trial % 2 ? test_rand(&seed, 0.85, 1.0) : test_rand(&seed, 0.0, 0.6);
+    mat_vec(n, nm, A, st_, c);
+    peripheral_result r;
+    int rc = peripheral_solve_hint(n, nm, A, c, 1.0, s, lam, 0, &r);
+    assert_int_equal(rc, 0);
+    double cmax = 0;
+    for (int i = 0; i < n; i++) cmax = fmax(cmax, fabs(c[i]));
+    assert_true(resid_max(n, nm, A, s, c) <= 1e-9 * cmax);
+    for (int m = 0; m < nm; m++) {
+      assert_true(s[m] >= 0.0 && s[m] <= 1.0);
+      double y = col_dot(n, nm, A, m, lam);
+      if (s[m] == 0.0) assert_true(y <= 1e-7 * (1 + fabs(y)));
+      else if (s[m] == 1.0) assert_true(y >= 3.0 * (1 - 1e-7));
+      else assert_close(3 * s[m] * s[m], y, 1e-6 * (1 + y));
+      saturated += s[m] == 1.0;
+    }
+    alm_solve_box(n, nm, A, c, 1.0, x);
+    for (int m = 0; m < nm; m++) {
+      assert_close(s[m], x[m], 1e-5);
+      worst = fmax(worst, fabs(s[m] - x[m]));
+    }
+  }
+  printf("  100 bounded groups: %d saturated muscles; worst |s - s_ALM| = %.2e\n", saturated, worst);
+  assert_true(saturated > 20);
+}
+
+/* Beyond capacity: c 1.5 times the box's reach along a random direction.  Flagged,
+ * 0 <= s <= 1, and A s is (to 1e-6) the reachable moment nearest c: its distance equals that
+ * of an independent box-constrained least squares (cyclic coordinate descent). */
+static void test_bound_beyond_capacity(void **st) {
+  (void)st;
+  uint64_t seed = 99;
+  double worst = 0;
+  for (int trial = 0; trial < 50; trial++) {
+    int n = 5, nm = 18;
+    double A[ND * NM], st_[NM], c[ND], s[NM], x[NM] = {0}, lam[ND] = {0}, r[ND];
+    random_group(&seed, n, nm, A);
+    /* a direction e and the most any s in the box reaches along it, h = sum max(0, a_m.e);
+     * c = 1.5 h e is beyond it */
+    double e[ND], en = 0, h = 0;
+    for (int i = 0; i < n; i++) e[i] = test_rand(&seed, -1, 1), en += e[i] * e[i];
+    for (int i = 0; i < n; i++) e[i] /= sqrt(en);
+    for (int m = 0; m < nm; m++) h += fmax(0.0, col_dot(n, nm, A, m, e));
+    for (int i = 0; i < n; i++) c[i] = 1.5 * h * e[i];
+    (void)st_;
+    peripheral_result res;
+    assert_int_equal(peripheral_solve_hint(n, nm, A, c, 1.0, s, lam, 0, &res), 1);
+    for (int m = 0; m < nm; m++) assert_true(s[m] >= 0.0 && s[m] <= 1.0);
+    for (int i = 0; i < n; i++) r[i] = -c[i];
+    for (int sweep = 0; sweep < 20000; sweep++) {
+      double dmax = 0;
+      for (int m = 0; m < nm; m++) {
+        double a2 = 0, ar = 0;
+        for (int i = 0; i < n; i++) a2 += A[i * nm + m] * A[i * nm + m], ar += A[i * nm + m] * r[i];
+        if (a2 == 0) continue;
+        double xn = fmin(1.0, fmax(0.0, x[m] - ar / a2)), dx = xn - x[m];
+        for (int i = 0; i < n; i++) r[i] += A[i * nm + m] * dx;
+        x[m] = xn;
+        dmax = fmax(dmax, fabs(dx));
+      }
+      if (dmax < 1e-15) break;
+    }
+    double dist = resid_norm2(n, nm, A, x, c), ours = resid_norm2(n, nm, A, s, c);
+    assert_true(ours >= dist * (1 - 1e-9));
+    assert_close(ours, dist, 1e-6 * dist);
+    worst = fmax(worst, (ours - dist) / dist);
+  }
+  printf("  50 commands 1.5x beyond capacity: worst (|As-c| - dist)/dist = %.2e\n", worst);
 }
 
 static void test_timing(void **st) {
@@ -754,6 +884,9 @@ int main(void) {
       cmocka_unit_test(test_invalid_input),
       cmocka_unit_test(test_warm_start),
       cmocka_unit_test(test_hint_matches_cold),
+      cmocka_unit_test(test_bound_hand),
+      cmocka_unit_test(test_bound_random),
+      cmocka_unit_test(test_bound_beyond_capacity),
       cmocka_unit_test(test_timing),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
