@@ -95,8 +95,29 @@ double body_energy(const nms_model *m, nms_data *d) {
   return T + V;
 }
 
+/* The affine method below, on either engine (the reference the tests compare with). */
+void body_accelerations_locked_affine(const nms_model *m, nms_data *d, const double *qfrc,
+                                      const int *locked, int n, double *qdd);
+
 void body_accelerations_locked(const nms_model *m, nms_data *d, const double *qfrc,
                                const int *locked, int n, double *qdd) {
+#ifndef FASTDYN_CRBA
+  if (d->fd) {
+    /* the tree dynamics welds the held joints in one articulated-body pass */
+    uint64_t mask = 0;
+    for (int k = 0; k < n; k++) mask |= 1ULL << locked[k]; /* qpos index = dof index */
+    fd_set_locked(d->fd, mask);
+    fd_accelerations(m->fd, d->fd, qfrc, qdd);
+    fd_set_locked(d->fd, 0);
+    for (int k = 0; k < n; k++) qdd[locked[k]] = 0.0;
+    return;
+  }
+#endif
+  body_accelerations_locked_affine(m, d, qfrc, locked, n, qdd);
+}
+
+void body_accelerations_locked_affine(const nms_model *m, nms_data *d, const double *qfrc,
+                                      const int *locked, int n, double *qdd) {
   /* qdd(f) = M^-1 (f - h) is affine in f: the response to a unit moment on DOF j is
    * qdd(f + e_j) - qdd(f) = column j of M^-1.  Solve G tau = -qdd_l with G = (M^-1)_ll. */
   double f[NMS_NQ], a0[NMS_NQ], col[NMS_NQ][NMS_NQ], G[NMS_NQ][NMS_NQ + 1];

@@ -52,10 +52,15 @@ void body_point_force(const nms_model *m, nms_data *d, int body, const double f[
 /* qdd = M^-1 (qfrc - h).  Uses the kinematics of the last body_set_state. */
 void body_accelerations(const nms_model *m, nms_data *d, const double *qfrc, double *qdd);
 
-/* The same with the DOF of 'locked' (qpos indices, n of them) held: the constraint moments
- * on them are solved so that their accelerations are zero (an exact constrained system). */
+/* The same with the DOF of 'locked' (qpos indices, n of them) held: their accelerations are
+ * zero and the constraint moments on them are implied (an exact constrained system).  The
+ * tree dynamics welds the held joints in one articulated-body pass; MuJoCo's stages use the
+ * affine method below. */
 void body_accelerations_locked(const nms_model *m, nms_data *d, const double *qfrc,
                                const int *locked, int n, double *qdd);
+/* The same by the affine method (one solve per held DOF plus one): the reference. */
+void body_accelerations_locked_affine(const nms_model *m, nms_data *d, const double *qfrc,
+                                      const int *locked, int n, double *qdd);
 
 /* Kinetic + gravitational potential energy at the last body_set_state (for tests). */
 double body_energy(const nms_model *m, nms_data *d);

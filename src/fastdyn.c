@@ -91,6 +91,7 @@ struct fd_model {
 
 struct fd_data {
   const fd_model *fm; /* the model it was made for (fd_com reads the masses) */
+  uint64_t locked;    /* dofs held (bit j): welded in fd_accelerations, qacc_j = 0 */
   /* kinematics */
   _Alignas(64) double xmat[FD_MAXBODY][9];
   _Alignas(64) double xpos[FD_MAXBODY][3];
@@ -303,6 +304,8 @@ void fd_model_free(fd_model *fm) { free(fm); }
 
 static inline void body_sites(const double *restrict l, double *restrict o, int ns,
                               const double R[9], const double x[3]);
+
+void fd_set_locked(fd_data *fd, uint64_t mask) { fd->locked = mask; }
 
 fd_data *fd_data_make(const fd_model *fm) {
   if (!fm) return NULL;
@@ -712,6 +715,26 @@ void fd_accelerations(const fd_model *restrict fm, fd_data *restrict fd,
     v2d Y[3];
     mat6_vec(A, fd->S[j], Y);
     for (;; j--) {
+      if (fd->locked >> j & 1) {
+        /* a held dof: the joint is welded, so the articulated inertia passes through it
+         * unprojected and the bias force gains only IA c (no U u / D); pass 3 then gives
+         * qacc_j = 0 from U = 0, 1/D = 0, u = 0 */
+        const double *cd = fd->cb[j];
+        fd->U[j][0] = fd->U[j][1] = fd->U[j][2] = (v2d){0, 0};
+        fd->invD[j] = 0.0;
+        fd->uu[j] = 0.0;
+        if (fm->pred_world[j]) break;
+        v2d W[3];
+        mat6_vec(A, cd, W);
+        P0 += W[0], P1 += W[1], P2 += W[2];
+        if (j > j0) {
+          mat6_vec(A, fd->S[j - 1], Y);
+          continue;
+        }
+        for (int k = 0; k < 18; k++) Ap[k] += A[k];
+        fd->pA[p][0] += P0, fd->pA[p][1] += P1, fd->pA[p][2] += P2;
+        break;
+      }
       const double *Sd = fd->S[j], *cd = fd->cb[j];
       const v2d S0 = ld(Sd), S1 = ld(Sd + 2), S2 = ld(Sd + 4);
       const v2d U0 = Y[0], U1 = Y[1], U2 = Y[2];

@@ -15,6 +15,8 @@
 #ifndef NMS_FASTDYN_H
 #define NMS_FASTDYN_H
 
+#include <stdint.h>
+
 #include <mujoco/mujoco.h>
 
 typedef struct fd_model fd_model; /* immutable */
@@ -52,6 +54,9 @@ void fd_point_force(const fd_model *fm, const fd_data *fd, int body, const doubl
 /* qacc = M(q)^-1 (qfrc - h(q, qd)) at the state of the last fd_kinematics, gravity from
  * the model.  qfrc and qacc may be the same array. */
 void fd_accelerations(const fd_model *fm, fd_data *fd, const double *qfrc, double *qacc);
+/* Dofs to hold (bit j = dof j): fd_accelerations then welds them (qacc_j = 0, the constraint
+ * moments implied); 0 = none.  The articulated-body build only (not FASTDYN_CRBA). */
+void fd_set_locked(fd_data *fd, uint64_t mask);
 
 /* Kinetic + gravitational potential energy at the last fd_kinematics (for tests). */
 double fd_energy(const fd_model *fm, fd_data *fd);

@@ -162,7 +162,8 @@ static void test_com_velocity(void **st) {
 }
 
 /* held DOF: zero acceleration there, and M qdd + h = n on every other DOF (inverse dynamics by
- * MuJoCo's rne); the held DOF take whatever constraint moment that needs */
+ * MuJoCo's rne); the held DOF take whatever constraint moment that needs.  The welded
+ * articulated-body pass and the affine method (on both engines) agree. */
 static void test_locked_accelerations(void **st) {
   nms_error err;
   nms_data *d = nms_data_make(M, &err);
@@ -175,15 +176,25 @@ static void test_locked_accelerations(void **st) {
   for (int trial = 0; trial < 20; trial++) {
     double q[NMS_NQ], qd[NMS_NQ], f[NMS_NQ], qdd[NMS_NQ], tau[NMS_NQ];
     random_state(&seed, q, qd, f);
-    body_set_state(M, d, q, qd);
-    body_accelerations_locked(M, d, f, lk, nl, qdd);
-    inverse_dynamics(ref, q, qd, qdd, tau);
-    for (int i = 0; i < NMS_NQ; i++) {
-      int held = 0;
-      for (int k = 0; k < nl; k++) held |= lk[k] == i;
-      if (held) assert_close(qdd[i], 0.0, 0.0);
-      else assert_close(tau[i], f[i], 1e-8 * (1 + fabs(f[i])));
+    /* three ways: the tree dynamics welding the held joints (the default), the affine
+     * method on the tree dynamics, and the affine method on MuJoCo's stages */
+    double qdd_ref[NMS_NQ];
+    for (int way = 0; way < 3; way++) {
+      body_use_backend(d, way == 2 ? NMS_BACKEND_MUJOCO : NMS_BACKEND_FAST);
+      body_set_state(M, d, q, qd);
+      if (way == 0) body_accelerations_locked(M, d, f, lk, nl, qdd);
+      else body_accelerations_locked_affine(M, d, f, lk, nl, qdd);
+      inverse_dynamics(ref, q, qd, qdd, tau);
+      for (int i = 0; i < NMS_NQ; i++) {
+        int held = 0;
+        for (int k = 0; k < nl; k++) held |= lk[k] == i;
+        if (held) assert_close(qdd[i], 0.0, 0.0);
+        else assert_close(tau[i], f[i], 1e-8 * (1 + fabs(f[i])));
+        if (way == 0) qdd_ref[i] = qdd[i];
+        else assert_close(qdd[i], qdd_ref[i], 1e-9 * (1 + fabs(qdd_ref[i])));
+      }
     }
+    body_use_backend(d, NMS_BACKEND_FAST);
   }
   mj_deleteData(ref);
   nms_data_free(d);

@@ -129,6 +129,17 @@ static void test_so_per_step(void **st) {
   nms_controller_free(c);
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+#define NMS_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define NMS_UNDER_ASAN 1
+#endif
+#endif
+#ifndef NMS_UNDER_ASAN
+#define NMS_UNDER_ASAN 0
+#endif
+
 static long max_rss_kb(void) {
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);
@@ -175,7 +186,13 @@ static void test_memory_flat(void **st) {
          bytes_long / 1024, rss_long);
   assert_false(r.fell);
   assert_true(bytes_long > 10L * 1024 * 1024);
+#if NMS_UNDER_ASAN
+  /* AddressSanitizer holds freed blocks in quarantine, so the peak grows without a leak: the
+   * bound is checked in the normal build */
+  (void)rss_long, (void)rss_short;
+#else
   assert_true(rss_long - rss_short < 2048);
+#endif
   char cmd[700];
   snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
   assert_int_equal(system(cmd), 0);
