@@ -27,7 +27,8 @@
 # checkpoint; a finished stage has a file 'done'.
 # Environment: LEVELS ("1 0.7 0.5 0.35 0.25 0.15 0.08 0.04"), GEN_STAGE (400), EXTRA (30),
 # LOAD_OK (0.05),
-# GEN_FINAL (3000), SEED (1), THREADS (0 = all cores), OUT (runs/acquire), CHUNK (10), NMS
+# GEN_FINAL (3000), SEED (1), THREADS (0 = all cores), OUT (runs/acquire), CHUNK (10), STALL
+# (60: generations without a better best before a stage restarts with twice the population), NMS
 # (the binary, build/nmsgait).
 set -e
 cd "$(dirname "$0")/.."
@@ -40,6 +41,7 @@ SEED=${SEED:-1}
 THREADS=${THREADS:-0}
 OUT=${OUT:-runs/acquire}
 CHUNK=${CHUNK:-10}
+STALL=${STALL:-60}
 NMS=${NMS:-./build/nmsgait}  # a frozen copy keeps a long run on one binary
 mkdir -p "$OUT"
 start=$(date +%s)
@@ -56,17 +58,43 @@ best_load() { # DIR LEVEL sagittal|3d
   sed -n 's/.*"assist_mean_load":[[:space:]]*\([-0-9.eE+]*\).*/\1/p' "$1/best-run/summary.json"
 }
 
-stage() { # stage DIR START.par LEVEL MAX_GENERATIONS STOP_AFTER_WALK(1/0) [sagittal|3d]
+# the generation at which a run's best score last changed
+last_gain() { awk -F, 'NR > 1 { if ($3 != b) { b = $3; g = $1 } } END { print g }' "$1/history.csv"; }
+
+# stage NAME START.par LEVEL MAX_GENERATIONS STOP_AFTER_WALK(1/0) [sagittal|3d] [POPULATION]
+# Sets STAGE_DIR to the directory whose best.par is the stage's result.  A stage whose best has
+# not improved for STALL generations without a walk restarts from its best with twice the
+# population (as IPOP-CMA-ES does), in NAME-r: a larger population copes better with a rugged,
+# noisy landscape.
+stage() {
+  local dir w g l next pop
   dir=$OUT/$1
+  if [ -f "$dir/restarted_to" ]; then
+    stage "$(cat "$dir/restarted_to")" "$dir/best.par" "$3" "$4" "$5" "$6" \
+      "$(awk -F, 'NR == 2 { print 2 * $2 }' "$dir/history.csv")"
+    return 0
+  fi
+  STAGE_DIR=$dir
   [ -f "$dir/done" ] && return 0
   if [ ! -f "$dir/checkpoint" ]; then
     $NMS optimize --params "$2" --algorithm cmaes --sigma 0.01 --assist "$3" --stage "${6:-3d}" \
       --track data/gait-reference/kinematics.csv --track-cycle 1.1 --track-weight 2 \
-      --seed "$SEED" --generations "$CHUNK" --threads "$THREADS" --out "$dir"
+      ${7:+--population "$7"} --seed "$SEED" --generations "$CHUNK" --threads "$THREADS" \
+      --out "$dir"
   fi
   while :; do
     g=$(done_gens "$dir")
     w=$(first_walk "$dir")
+    if [ -z "$w" ] && [ $((g - $(last_gain "$dir"))) -ge "$STALL" ]; then
+      pop=$(awk -F, 'NR == 2 { print 2 * $2 }' "$dir/history.csv")
+      if [ "$pop" -le 512 ]; then
+        echo "acquire: stage $1 stalled at generation $g; restarting from its best with population $pop"
+        echo "$1-r" > "$dir/restarted_to"
+        touch "$dir/done"
+        stage "$1-r" "$dir/best.par" "$3" "$4" "$5" "$6" "$pop"
+        return 0
+      fi
+    fi
     if [ "$5" = 1 ] && [ -n "$w" ]; then
       [ "$g" -ge $((w + EXTRA)) ] && break
       l=$(best_load "$dir" "$3" "${6:-3d}")
@@ -102,22 +130,22 @@ if [ ! -f "$OUT/start_sagittal.par" ]; then
 fi
 stage sagittal "$OUT/start_sagittal.par" 1 "$GEN_STAGE" 1 sagittal
 # the 3-D stages search every parameter again
-[ -f "$OUT/sagittal_3d.par" ] || grep -v '^fixed ' "$OUT/sagittal/best.par" > "$OUT/sagittal_3d.par"
+[ -f "$OUT/sagittal_3d.par" ] || grep -v '^fixed ' "$STAGE_DIR/best.par" > "$OUT/sagittal_3d.par"
 prev=$OUT/sagittal_3d.par
 i=0
 for L in $LEVELS; do
   i=$((i + 1))
   stage "assist$i-$L" "$prev" "$L" "$GEN_STAGE" 1
-  prev=$OUT/assist$i-$L/best.par
+  prev=$STAGE_DIR/best.par
 done
 stage final "$prev" 0 "$GEN_FINAL" 0
 end=$(date +%s)
 total=0
-for d in "$OUT"/sagittal "$OUT"/assist* "$OUT"/final; do
+for d in "$OUT"/sagittal* "$OUT"/assist* "$OUT"/final*; do
   [ -f "$d/history.csv" ] || continue
   n=$(tail -n 1 "$d/history.csv" | cut -d, -f2)
   total=$((total + n))
   echo "acquire: $(basename "$d"): $n evaluations"
 done
 echo "acquire: $total evaluations in all; this call took $((end - start)) s wall"
-echo "best parameters: $OUT/final/best.par (check: $NMS simulate --params $OUT/final/best.par --duration 60 --report --out out/best)"
+echo "best parameters: $STAGE_DIR/best.par (check: $NMS simulate --params $STAGE_DIR/best.par --duration 60 --report --out out/best)"
