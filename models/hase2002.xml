@@ -479,11 +479,11 @@
       <site site="T05R_p2"/>
       <site site="T05R_p3"/>
     </spatial>
-    <spatial name="T06R_lumbosacral_extensors" user="0.00072956 2">
+    <spatial name="T06R_lumbosacral_extensors" user="0.00145912 2">
       <site site="T06R_p1"/>
       <site site="T06R_p2"/>
     </spatial>
-    <spatial name="T07R_thoracolumbar_extensors" user="0.00012244 2">
+    <spatial name="T07R_thoracolumbar_extensors" user="0.0012244 2">
       <site site="T07R_p1"/>
       <site site="T07R_p2"/>
       <site site="T07R_p3"/>
@@ -641,11 +641,11 @@
       <site site="T05L_p2"/>
       <site site="T05L_p3"/>
     </spatial>
-    <spatial name="T06L_lumbosacral_extensors" user="0.00072956 2">
+    <spatial name="T06L_lumbosacral_extensors" user="0.00145912 2">
       <site site="T06L_p1"/>
       <site site="T06L_p2"/>
     </spatial>
-    <spatial name="T07L_thoracolumbar_extensors" user="0.00012244 2">
+    <spatial name="T07L_thoracolumbar_extensors" user="0.0012244 2">
       <site site="T07L_p1"/>
       <site site="T07L_p2"/>
       <site site="T07L_p3"/>

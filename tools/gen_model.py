@@ -139,14 +139,17 @@ def source_centroid(anat, members, which, side):
         c = (c[0], c[1], -c[2])
     return c, tot
 
-# One-joint spinal extensors that make the trunk span (CHECKS.md, "Fix (tested)").
+# One-joint spinal extensors that make the trunk span (CHECKS.md, "Fix (tested)"), with a
+# force scale (ours, docs/model.md "Trunk strength"): with the stimulus bounded by 1 (A5), the
+# members' summed forces (365 N, 61 N) left the trunk unable to meet 39 % of random 6 N m
+# commands at standing; CHECKS.md names T07's force as the limit of the whole set.
 EXTRA_TRUNK = [
     ("T06", "lumbosacral_extensors", "lower_lumbar", L5S1,
      ["MF_m4.laminar_r", "MF_m4s_r", "MF_m4t.1_r", "MF_m4t.2_r", "MF_m4t.3_r",
       "MF_m5.laminar_r", "MF_m5s_r", "MF_m5t.1_r", "MF_m5t.2_r", "MF_m5t.3_r",
-      "LTpL_L4_r", "LTpL_L5_r", "IL_L4_r"], "pelvis", None),
+      "LTpL_L4_r", "LTpL_L5_r", "IL_L4_r"], "pelvis", None, 2.0),
     ("T07", "thoracolumbar_extensors", "thorax_head_neck", T12L1,
-     ["LTpT_T1_r", "LTpT_T2_r", "LTpT_T3_r"], "upper_lumbar", L3L4),
+     ["LTpT_T1_r", "LTpT_T2_r", "LTpT_T3_r"], "upper_lumbar", L3L4, 10.0),
 ]
 
 def build_muscles(anat):
@@ -178,7 +181,7 @@ def build_muscles(anat):
             grp = GROUP[(r["group"], side)]
             out.append((mid, name, side, grp, pcsa,
                         [(body_name(s, side), conv(p)) for s, p in pts]))
-        for tid, name, ins_seg, ins_centre, members, org_seg, org_centre in EXTRA_TRUNK:
+        for tid, name, ins_seg, ins_centre, members, org_seg, org_centre, fscale in EXTRA_TRUNK:
             o, fm = source_centroid(anat, members, 0, side)
             i, _ = source_centroid(anat, members, -1, side)
             oc = (0.0, 0.0, 0.0) if org_centre is None else org_centre
@@ -192,7 +195,7 @@ def build_muscles(anat):
                 via = (T12L1[0] - 0.05, T12L1[1] - 0.015, (o[2] + i[2]) / 2)
                 pts.append((body_name(org_seg, side), conv(sub(via, oc))))
             pts.append((body_name(ins_seg, side), conv(sub(i, ins_centre))))
-            out.append((tid + side, name, side, 2, fm / ETA, pts))
+            out.append((tid + side, name, side, 2, fscale * fm / ETA, pts))
     return out
 
 # ---------------------------------------------------------------- writer
