@@ -72,7 +72,7 @@ static int read_csv(const char *path, char names[MAXCOL][48], int *ncol, double 
  *  3. Initial oscillator states: each right-leg pair at its fitted phase of the cycle at right
  *     heel strike, each left-leg pair half a cycle on; the other pairs as the settled run
  *     leaves them.
- *  4. The shoulders' gains become +-2 N m (there is no measured arm moment to fit).
+ *  4. The trunk's and the shoulders' gains become +-2 N m (no measured moment to fit them to).
  * The fit's R^2 per pair goes to stderr. */
 #define MAXS 20000
 static int fit_cpg(nms_params *p, const char *dir, double mass_kg) {
@@ -167,12 +167,14 @@ static int fit_cpg(nms_params *p, const char *dir, double mass_kg) {
   }
   for (int n = 1; n <= NMS_NOSC; n++) p->init_u[n] = u[n], p->init_z[n] = z[n];
   p->init_u_set = p->init_z_set = ((1ULL << NMS_NOSC) - 1) << 1;
-  /* the shoulders: +-10 N m per unit output gave +-30 N m, which threw the arms above the
-   * horizontal (an arm's weight is about 10 N m held horizontal); +-2 N m lets them swing */
-  p->p.lambda[20] = 2.0;  /* lambda_21 */
-  p->p.lambda[21] = -2.0; /* lambda_22 */
-  fprintf(stderr, "  shoulders              lambda_21 %8.2f  lambda_22 %8.2f  (set, not fitted)\n",
-          p->p.lambda[20], p->p.lambda[21]);
+  /* the shoulders and the trunk: +-10 N m per unit output gave +-30 N m, which threw the arms
+   * above the horizontal (an arm's weight is about 10 N m held horizontal) and drove the
+   * spine, with no feedback yet, into postures where 80 % of the trunk's commands were out of
+   * reach; +-2 N m lets the arms swing and leaves the trunk's posture to the feedback terms
+   * that the search sets */
+  for (int n = 1; n <= 22; n++)
+    if (n <= 10 || n >= 21) p->p.lambda[n - 1] = n % 2 ? 2.0 : -2.0;
+  fprintf(stderr, "  trunk and shoulders    lambda_1..10, 21, 22 = +-2  (set, not fitted)\n");
   return 0;
 }
 
