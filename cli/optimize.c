@@ -47,6 +47,8 @@ static void optimize_usage(FILE *f) {
         "  --track CSV    shape the score of falls toward the sagittal leg angles of measured\n"
         "                 walking (data/gait-reference/kinematics.csv), tracked in time;\n"
         "                 --track-cycle S (1.1), --track-weight W (1 per second of tracking)\n"
+        "  --starts K     evaluate each candidate from K initial speeds (x1, 1.1, 0.9, ...) and\n"
+        "                 score the mean; a walk must walk from all (default 1)\n"
         "  --sigma        initial step (CMA-ES), or spread and mutation step (GA), in normalized\n"
         "                 units (default 0.01)\n"
         "  --out DIR      writes DIR/best.par, DIR/history.csv, DIR/checkpoint every generation\n"
@@ -175,7 +177,7 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                         "--dt", "--integrator", "--stage", "--assist",
                                         "--fall-height", "--fall-tilt", "--fall-yaw",
                                         "--fall-flight", "--track", "--track-cycle",
-                                        "--track-weight"};
+                                        "--track-weight", "--starts"};
     int ok = 0;
     for (size_t k = 0; k < sizeof known / sizeof *known; k++) ok |= !strcmp(a, known[k]);
     if (!ok) {
@@ -251,6 +253,9 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
       }
       if (cyc > 0) o.walk.track.cycle_s = cyc;
       if (w > 0) o.walk.track.weight = w;
+    } else if (!strcmp(a, "--starts")) {
+      if (parse_long(a, v, 1, 9, &x)) return NMS_ERR_INPUT;
+      o.walk.starts = (int)x;
     } else if (!strcmp(a, "--track-cycle")) {
       if (parse_pos(a, v, 10, &d)) return NMS_ERR_INPUT;
       o.walk.track.cycle_s = d;

@@ -96,10 +96,44 @@ static void test_tracking(void **st) {
   nms_model_free(m);
 }
 
+/* Several starts: the score is the mean of the single evaluations from the initial state with
+ * its velocities scaled by 1, 1.1 and 0.9 (computed here one by one), and the reported
+ * figures are the first start's. */
+static void test_starts(void **st) {
+  nms_error err;
+  nms_model *m = nms_model_load(TEST_MODEL, &err);
+  nms_params p;
+  assert_int_equal(nms_params_read("params/start_reference.par", &p, &err), 0);
+  assert_true(p.init_qd_set != 0);
+  nms_walk_options o;
+  nms_walk_options_default(&o);
+  o.max_time_s = 1.0;
+  assert_close(nms_walk_start_factor(0), 1.0, 0.0);
+  assert_close(nms_walk_start_factor(1), 1.1, 1e-15);
+  assert_close(nms_walk_start_factor(2), 0.9, 1e-15);
+  assert_close(nms_walk_start_factor(3), 1.2, 1e-15);
+  nms_walk_eval e3, e[3];
+  double sum = 0;
+  for (int k = 0; k < 3; k++) {
+    nms_params q = p;
+    for (int i = 1; i <= NMS_NQ; i++) q.init_qd[i] *= nms_walk_start_factor(k);
+    assert_int_equal(nms_walk_evaluate(m, &q, &o, &e[k], &err), 0);
+    sum += e[k].score;
+  }
+  o.starts = 3;
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &e3, &err), 0);
+  assert_close(e3.score, sum / 3, 1e-12);
+  assert_true(e3.time_s == e[0].time_s && e3.distance_m == e[0].distance_m);
+  assert_true(e[1].distance_m != e[0].distance_m); /* the starts differ */
+  assert_false(e3.walked);
+  nms_model_free(m);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_fall_score),
       cmocka_unit_test(test_tracking),
+      cmocka_unit_test(test_starts),
       cmocka_unit_test(test_initial_state_update),
   };
   return cmocka_run_group_tests_name("objective", tests, NULL, NULL);

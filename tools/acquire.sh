@@ -17,7 +17,9 @@
 #      45 deg, pelvis heading over 45 deg, both feet off the ground for over 0.05 s); in an
 #      assisted stage walks rank by how little they lean on the aid.  Falls and not-yet-walks
 #      also earn for the time their sagittal leg angles follow measured walking (--track,
-#      a 1.1 s cycle, 2 points per second of perfect tracking).  A stage
+#      a 1.1 s cycle, 2 points per second of perfect tracking).  Every candidate runs from
+#      three initial speeds (x1, 1.1, 0.9; --starts 3) and scores their mean: the landscape is
+#      chaotic, and a candidate that survived by luck from one start misled the search.  A stage
 #      ends when its best walk's mean aid load is below LOAD_OK body weights, or EXTRA
 #      generations after its first walk, or after GEN_STAGE generations if it has walked (if
 #      not, the script stops: run it again with a larger GEN_STAGE to go on).
@@ -78,7 +80,7 @@ stage() {
   [ -f "$dir/done" ] && return 0
   if [ ! -f "$dir/checkpoint" ]; then
     $NMS optimize --params "$2" --algorithm cmaes --sigma 0.01 --assist "$3" --stage "${6:-3d}" \
-      --track data/gait-reference/kinematics.csv --track-cycle 1.1 --track-weight 2 \
+      --track data/gait-reference/kinematics.csv --track-cycle 1.1 --track-weight 2 --starts 3 \
       ${7:+--population "$7"} --seed "$SEED" --generations "$CHUNK" --threads "$THREADS" \
       --out "$dir"
   fi

@@ -105,8 +105,8 @@ static void track_sample(void *ctx, double t, const double *x, int n) {
   c->sum += exp(-e2 / (c->t->sigma_rad * c->t->sigma_rad)) * c->dt;
 }
 
-int nms_walk_evaluate(const nms_model *m, const nms_params *p, const nms_walk_options *o,
-                      nms_walk_eval *ev, nms_error *err) {
+static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk_options *o,
+                         nms_walk_eval *ev, nms_error *err) {
   memset(ev, 0, sizeof *ev);
   nms_controller c;
   if (nms_controller_make(p, &c, err)) return -1;
@@ -174,4 +174,43 @@ void nms_params_set_initial_state(const nms_model *m, nms_params *p, const doubl
   p->init_q_set = p->init_qd_set = ((1ULL << NMS_NQ) - 1) << 1;
   p->init_u_set = p->init_z_set = ((1ULL << NMS_NOSC) - 1) << 1;
   p->state_file[0] = '\0';
+}
+
+/* The initial speed factor of start k: 1, then 1.1, 0.9, 1.2, 0.8, ... */
+double nms_walk_start_factor(int k) {
+  int j = (k + 1) / 2;
+  return 1.0 + (k % 2 ? 0.1 : -0.1) * j;
+}
+
+int nms_walk_evaluate(const nms_model *m, const nms_params *p, const nms_walk_options *o,
+                      nms_walk_eval *ev, nms_error *err) {
+  if (evaluate_once(m, p, o, ev, err)) return -1;
+  int K = o->starts > 1 ? o->starts : 1;
+  if (K == 1) return 0;
+  /* more starts: the same parameters from the initial state with its velocities scaled; the
+   * score is the mean (a walk from only some starts ranks between walks and falls), and a
+   * walk must walk from every start; the figures reported are the first start's */
+  double sum = ev->score;
+  int all = ev->walked;
+  nms_params *q = malloc(sizeof *q);
+  if (!q) {
+    nms_error_set(err, NMS_ERR_INTERNAL, "out of memory");
+    return -1;
+  }
+  for (int k = 1; k < K; k++) {
+    *q = *p;
+    double f = nms_walk_start_factor(k);
+    for (int i = 1; i <= NMS_NQ; i++) q->init_qd[i] *= f;
+    nms_walk_eval e;
+    if (evaluate_once(m, q, o, &e, err)) {
+      free(q);
+      return -1;
+    }
+    sum += e.score;
+    all &= e.walked;
+  }
+  free(q);
+  ev->score = sum / K;
+  ev->walked = all;
+  return 0;
 }

@@ -17,6 +17,8 @@
  *           same time of its cycle (a dense signal toward human-like leg motion)
  *   walked in an assisted stage (sim.assist > 0, src/assist.h: a search aid):
  *           score = 1000 + 1 / (1 + 10 load)     load: the aid's mean load, body weights
+ * With starts > 1 the candidate runs from several initial speeds and scores their mean; it
+ * walks only if it walks from all of them (robustness: a lucky run does not count).
  * The evaluations use the strict fall criteria of nms_walk_options_default (pelvis below 0.8
  * of its standing height, thorax over 45 deg from the vertical, pelvis heading over 45 deg
  * from the walking direction, both feet off the ground for over 0.05 s).
@@ -54,7 +56,13 @@ typedef struct {
                            a swing, simulate.c) */
   nms_options sim;      /* integrator, step, friction, pushes */
   nms_track track;      /* kinematic shaping of the falls' score; off by default */
+  int starts;           /* evaluations per candidate from initial velocities scaled by
+                           nms_walk_start_factor(k), k = 0..starts-1; the score is their mean
+                           (0 or 1: one, the file's initial state) */
 } nms_walk_options;
+
+/* 1, 1.1, 0.9, 1.2, 0.8, ... for k = 0, 1, 2, ... */
+double nms_walk_start_factor(int k);
 
 void nms_walk_options_default(nms_walk_options *o);
 
