@@ -22,8 +22,9 @@
  *
  * And a pull along the walking direction, as a treadmill belt and a therapist's hands move
  * the patient on: the pelvis is drawn toward a forward speed v_a = 1.3 m/s,
- *   F_x = level C_x (v_a - v_x), clipped to +-F_max (C_x 150 N s/m, F_max 100 N at level 1),
- * so that at a high level standing still is not the easy way to stay up.
+ *   F_x = level C_x (v_a - v_x), clipped to +-F_max (C_x 150 N s/m, F_max 300 N at level 1),
+ * so that at a high level standing still is not the easy way to stay up (at 100 N the
+ * search's best stood with locked knees in a split stance for 6 s).
  *
  * Its load, a measure of how much the walk leans on the aid, in body weights:
  *   load = (|tau_pelvis| + |tau_thorax|) / (M g 1 m) + (F_z + |F_x|) / (M g)   (|tau|: 3 axes)
@@ -45,7 +46,7 @@
 #define NMS_ASSIST_HEIGHT_FRAC 0.85
 #define NMS_ASSIST_SPEED_MPS 1.3
 #define NMS_ASSIST_SPEED_C 150.0   /* N s/m */
-#define NMS_ASSIST_SPEED_FMAX 100.0 /* N at level 1 */
+#define NMS_ASSIST_SPEED_FMAX 300.0 /* N at level 1 */
 
 /* The assist torque (world) on 'body' with spring K and damper C at level 1. */
 void assist_torque(const nms_model *m, nms_data *d, int body, double K, double C, double tau[3]);
