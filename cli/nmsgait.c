@@ -32,7 +32,8 @@ static void usage(FILE *f) {
         "  --push SPEC   comma-separated key=value: t (start, s), dur (s), fx, fy, fz (N, global\n"
         "                frame), body (segment, default pelvis); e.g. \"t=10,dur=0.2,fy=80\"\n"
         "  --friction MU Coulomb limit on the ground springs (default off, as in the paper)\n"
-        "  --hold sagittal  hold the frontal and transverse DOF (the search's sagittal stage)\n"
+        "  --hold sagittal|transverse  hold the frontal and transverse DOF (the search's sagittal\n"
+        "                stage) or the transverse ones (its frontal stage)\n"
         "  --so-per-step  static optimization once per step, as the paper (default: every\n"
         "                evaluation)\n"
         "  --assist LEVEL  search aid, not the paper's model: hold the pelvis and thorax upright\n"
@@ -123,9 +124,10 @@ static int cmd_simulate(int argc, char **argv) {
     else if (!strcmp(a, "--out")) out_dir = v;
     else if (!strcmp(a, "--hold")) {
       if (!strcmp(v, "sagittal")) opt.locked = NMS_LOCK_SAGITTAL;
+      else if (!strcmp(v, "transverse")) opt.locked = NMS_LOCK_TRANSVERSE;
       else if (!strcmp(v, "none")) opt.locked = 0;
       else {
-        fprintf(stderr, "nmsgait simulate: option --hold: '%s' is not sagittal or none\n", v);
+        fprintf(stderr, "nmsgait simulate: option --hold: '%s' is not sagittal, transverse or none\n", v);
         return NMS_ERR_INPUT;
       }
     } else if (!strcmp(a, "--push")) {

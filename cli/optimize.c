@@ -36,8 +36,8 @@ static void optimize_usage(FILE *f) {
         "  --steps        heel strikes an evaluation asks for (default 6, the paper's)\n"
         "  --max-time     simulated seconds an evaluation may take (default 6)\n"
         "  --dt S, --integrator heun|rk4   the evaluations' integration (default Heun 0.4 ms)\n"
-        "  --stage sagittal|3d  hold the frontal and transverse DOF (a first stage) or not (3d,\n"
-        "                 default)\n"
+        "  --stage sagittal|frontal|3d  hold the frontal and transverse DOF (a first stage), the\n"
+        "                 transverse DOF only (frontal), or none (3d, default)\n"
         "  --assist L     search aid, not the paper's model: hold the pelvis and thorax upright\n"
         "                 at level L (default 0; the acquisition lowers it stage by stage to 0)\n"
         "  --fall-height F, --fall-tilt DEG, --fall-yaw DEG   the evaluations' fall criteria:\n"
@@ -264,8 +264,9 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
       o.walk.track.weight = d;
     } else if (!strcmp(a, "--stage")) {
       if (!strcmp(v, "sagittal")) o.walk.sim.locked = NMS_LOCK_SAGITTAL;
+      else if (!strcmp(v, "frontal")) o.walk.sim.locked = NMS_LOCK_TRANSVERSE;
       else if (!strcmp(v, "3d")) o.walk.sim.locked = 0;
-      else return opt_fail(a, v, "is not sagittal or 3d");
+      else return opt_fail(a, v, "is not sagittal, frontal or 3d");
     } else if (!strcmp(a, "--integrator")) {
       if (!strcmp(v, "heun")) o.walk.sim.integrator = NMS_HEUN;
       else if (!strcmp(v, "rk4")) o.walk.sim.integrator = NMS_RK4;

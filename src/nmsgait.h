@@ -51,6 +51,9 @@ typedef struct {
 #define NMS_LOCK_SAGITTAL                                                                     \
   ((1UL << 1) | (1UL << 2) | (1UL << 4) | (1UL << 5) | (1UL << 9) | (1UL << 10) | (1UL << 14) | \
    (1UL << 15) | (1UL << 24))
+/* q1 (pelvis yaw), q5 (lumbar rotation), q9, q14 (hip rotation): held in the frontal stage,
+ * which frees the frontal DOF after the sagittal stage and before the full model */
+#define NMS_LOCK_TRANSVERSE ((1UL << 1) | (1UL << 5) | (1UL << 9) | (1UL << 14))
 
 /* Options of one simulation: everything a run needs besides the model. */
 typedef struct {

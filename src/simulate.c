@@ -276,7 +276,11 @@ static int write_summary(const nms_model *m, const nms_controller *ctrl, const n
   cJSON_AddStringToObject(o, "integrator", opt->integrator == NMS_RK4 ? "rk4" : "heun");
   cJSON_AddNumberToObject(o, "dt_s", opt->dt_s);
   cJSON_AddStringToObject(o, "static_optimization", opt->so_per_step ? "once per step (paper 2.4)" : "every derivative evaluation");
-  if (opt->locked) cJSON_AddStringToObject(o, "held_dof", opt->locked == NMS_LOCK_SAGITTAL ? "sagittal stage: frontal and transverse DOF held" : "some DOF held");
+  if (opt->locked)
+    cJSON_AddStringToObject(o, "held_dof",
+                            opt->locked == NMS_LOCK_SAGITTAL     ? "sagittal stage: frontal and transverse DOF held"
+                            : opt->locked == NMS_LOCK_TRANSVERSE ? "frontal stage: transverse DOF held"
+                                                                 : "some DOF held");
   else cJSON_AddStringToObject(o, "held_dof", "none (full 3-D model)");
   /* a run with the search aid on is never mistaken for the paper's model */
   cJSON_AddNumberToObject(o, "assist_level", opt->assist);

@@ -169,11 +169,13 @@ static void test_locked_accelerations(void **st) {
   nms_data *d = nms_data_make(M, &err);
   mjData *ref = mj_makeData(M->mj);
   uint64_t seed = 31;
-  int lk[NMS_NQ], nl = 0;
-  for (int i = 1; i <= NMS_NQ; i++)
-    if (NMS_LOCK_SAGITTAL >> i & 1) lk[nl++] = M->coord[i - 1].qpos;
-  assert_int_equal(nl, 9);
-  for (int trial = 0; trial < 20; trial++) {
+  for (int trial = 0; trial < 40; trial++) {
+    /* the sagittal stage's 9 held DOF, then the frontal stage's 4 */
+    unsigned long mask = trial < 20 ? NMS_LOCK_SAGITTAL : NMS_LOCK_TRANSVERSE;
+    int lk[NMS_NQ], nl = 0;
+    for (int i = 1; i <= NMS_NQ; i++)
+      if (mask >> i & 1) lk[nl++] = M->coord[i - 1].qpos;
+    assert_int_equal(nl, trial < 20 ? 9 : 4);
     double q[NMS_NQ], qd[NMS_NQ], f[NMS_NQ], qdd[NMS_NQ], tau[NMS_NQ];
     random_state(&seed, q, qd, f);
     /* three ways: the tree dynamics welding the held joints (the default), the affine

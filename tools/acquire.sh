@@ -8,7 +8,8 @@
 #      the first walker of session 1, docs/acquisition.md).
 #   2. Assisted stages, as in body-weight-supported gait training: CMA-ES over all 125
 #      parameters, first in the sagittal plane (the frontal and transverse DOF held exactly)
-#      with the full aid, then in full 3-D, with the search aid of src/assist.h (a harness that
+#      with the full aid, then with the frontal DOF free too (the transverse ones held), then
+#      in full 3-D, with the search aid of src/assist.h (a harness that
 #      catches the pelvis, world-frame springs holding the pelvis and thorax upright and the
 #      heading, and a pull toward 1.3 m/s) at a level that goes
 #      down stage by stage, LEVELS, to 0.  Each stage starts from the previous stage's best.  A
@@ -55,6 +56,7 @@ done_gens() { tail -n 1 "$1/history.csv" | cut -d, -f1; }
 best_load() { # DIR LEVEL sagittal|3d
   hold=none
   [ "$3" = sagittal ] && hold=sagittal
+  [ "$3" = frontal ] && hold=transverse
   $NMS simulate --params "$1/best.par" --assist "$2" --hold "$hold" --duration 6 --fall-height 0.8 \
     --fall-tilt 45 --fall-yaw 45 --fall-flight 0.05 --out "$1/best-run" > /dev/null 2>&1 || return 0
   sed -n 's/.*"assist_mean_load":[[:space:]]*\([-0-9.eE+]*\).*/\1/p' "$1/best-run/summary.json"
@@ -131,9 +133,18 @@ if [ ! -f "$OUT/start_sagittal.par" ]; then
   } > "$OUT/start_sagittal.par"
 fi
 stage sagittal "$OUT/start_sagittal.par" 1 "$GEN_STAGE" 1 sagittal
+# then the frontal plane too (the transverse DOF held: pelvis yaw, lumbar and hip rotation),
+# with the full aid; the parameters that act only on the transverse DOF stay fixed
+if [ ! -f "$OUT/start_frontal.par" ]; then
+  { grep -v '^fixed ' "$STAGE_DIR/best.par"
+    for n in 3 4 19 20; do echo "fixed tau_$n"; echo "fixed tau2_$n"; echo "fixed lambda_$n"; done
+    for n in 7 8 9 10 51 52 55; do echo "fixed alpha_$n"; done
+  } > "$OUT/start_frontal.par"
+fi
+stage frontal "$OUT/start_frontal.par" 1 "$GEN_STAGE" 1 frontal
 # the 3-D stages search every parameter again
-[ -f "$OUT/sagittal_3d.par" ] || grep -v '^fixed ' "$STAGE_DIR/best.par" > "$OUT/sagittal_3d.par"
-prev=$OUT/sagittal_3d.par
+[ -f "$OUT/frontal_3d.par" ] || grep -v '^fixed ' "$STAGE_DIR/best.par" > "$OUT/frontal_3d.par"
+prev=$OUT/frontal_3d.par
 i=0
 for L in $LEVELS; do
   i=$((i + 1))
@@ -143,7 +154,7 @@ done
 stage final "$prev" 0 "$GEN_FINAL" 0
 end=$(date +%s)
 total=0
-for d in "$OUT"/sagittal* "$OUT"/assist* "$OUT"/final*; do
+for d in "$OUT"/sagittal* "$OUT"/frontal* "$OUT"/assist* "$OUT"/final*; do
   [ -f "$d/history.csv" ] || continue
   n=$(tail -n 1 "$d/history.csv" | cut -d, -f2)
   total=$((total + n))
