@@ -62,6 +62,18 @@ static void test_bad_inputs(void **st) {
   expect_input_error("simulate --push dur=0.2,fy=80 --out x", "'t'");
   expect_input_error("simulate --push t=1,dur=0,fy=80 --out x", "'dur'");
   expect_input_error("simulate --push t=1,dur=0.2,body=tail --out x", "tail");
+  expect_input_error("simulate --assist abc --out x", "--assist");
+  expect_input_error("simulate --assist 20 --out x", "--assist");
+  expect_input_error("simulate --fall-height 1.5 --out x", "--fall-height");
+  expect_input_error("simulate --fall-tilt 200 --out x", "--fall-tilt");
+  expect_input_error("simulate --fall-yaw -3 --out x", "--fall-yaw");
+  expect_input_error("simulate --fall-flight -1 --out x", "--fall-flight");
+  expect_input_error("simulate --hold frontal --out x", "--hold");
+  expect_input_error("optimize --starts 0 --out x", "--starts");
+  expect_input_error("optimize --assist -1 --out x", "--assist");
+  expect_input_error("optimize --stage lateral --out x", "--stage");
+  expect_input_error("optimize --track /nonexistent.csv --out x", "/nonexistent.csv");
+  expect_input_error("optimize --track data/gait-reference/grf.csv --out x", "grf.csv:1: field 'hip_flexion_r_deg'");
   expect_input_error("bogus", "bogus");
   /* nothing was written for the failed runs */
   struct stat sb;
