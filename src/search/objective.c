@@ -135,8 +135,12 @@ static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk
   ev->assist_load = r.assist_mean_load;
   if (ev->walked && o->sim.assist > 0) {
     /* an assisted stage: the walk that leans least on the aid ranks first, so that the next,
-     * weaker level finds a body that carries itself */
-    ev->score = NMS_WALK_SCORE + 1.0 / (1.0 + 10.0 * r.assist_mean_load);
+     * weaker level finds a body that carries itself; with shaping on, half of it is for
+     * human-like leg motion (a sagittal walker swung its knees to 140 deg and fell at once
+     * when the frontal DOF were freed) */
+    double lean = 1.0 / (1.0 + 10.0 * r.assist_mean_load);
+    ev->score = NMS_WALK_SCORE +
+                (o->track.on ? 0.5 * lean + 0.5 * fmin(1.0, tc.sum / o->max_time_s) : lean);
   } else if (ev->walked) {
     ev->score = NMS_WALK_SCORE + r.criterion;
   } else {

@@ -17,6 +17,7 @@
  *           same time of its cycle (a dense signal toward human-like leg motion)
  *   walked in an assisted stage (sim.assist > 0, src/assist.h: a search aid):
  *           score = 1000 + 1 / (1 + 10 load)     load: the aid's mean load, body weights
+ *           (with shaping on: 1000 + 0.5 / (1 + 10 load) + 0.5 min(1, tracking / max_time))
  * With starts > 1 the candidate runs from several initial speeds and scores their mean; it
  * walks only if it walks from all of them (robustness: a lucky run does not count).
  * The evaluations use the strict fall criteria of nms_walk_options_default (pelvis below 0.8
