@@ -34,7 +34,8 @@ static void apply_moment(const nms_model *m, nms_data *d, int body, const double
   }
 }
 
-void assist_forces(const nms_model *m, nms_data *d, double level, const double *qd, double *qfrc) {
+void assist_forces(const nms_model *m, nms_data *d, double level, const double *q, const double *qd,
+                   double *qfrc) {
   d->assist_load = 0.0;
   if (level == 0.0) return;
   const double weight_N = m->mass_kg * NMS_GRAVITY;
@@ -76,6 +77,14 @@ void assist_forces(const nms_model *m, nms_data *d, double level, const double *
     double f[3] = {fx, 0, 0};
     body_point_force(m, d, m->pelvis_body, f, pp, qfrc);
     load += fabs(fx) / weight_N;
+  }
+  /* the thighs: hip ab/adduction and rotation held toward 0 (paper q9, q10, q14, q15) */
+  static const int hip_q[4] = {9, 10, 14, 15};
+  for (int k = 0; k < 4; k++) {
+    int qi = m->coord[hip_q[k] - 1].qpos;
+    double n = -level * (NMS_ASSIST_HIP_K * q[qi] + NMS_ASSIST_HIP_C * qd[qi]);
+    qfrc[qi] += n;
+    load += fabs(n) / weight_N;
   }
   d->assist_load = load;
 }

@@ -26,8 +26,13 @@
  * so that at a high level standing still is not the easy way to stay up (at 100 N the
  * search's best stood with locked knees in a split stance for 6 s).
  *
+ * And hands on the thighs: joint springs on the hip ab/adduction and rotation DOF (q9, q10,
+ * q14, q15) toward 0, n_i = -level (K_j q_i + C_j dq_i/dt) (K_j 100 N m/rad, C_j 10 N m s/rad):
+ * freed in the frontal stage, a sagittal walker's legs splayed (one hip adducted to 46 deg,
+ * the other abducted to 43) and in 3-D its hips rotated to 79 deg, within a second.
+ *
  * Its load, a measure of how much the walk leans on the aid, in body weights:
- *   load = (|tau_pelvis| + |tau_thorax|) / (M g 1 m) + (F_z + |F_x|) / (M g)   (|tau|: 3 axes)
+ *   load = (|tau_pelvis| + |tau_thorax| + sum |n_hip|) / (M g 1 m) + (F_z + |F_x|) / (M g)
  * is kept in nms_data.assist_load at every evaluation; a run reports its time average, and the
  * assisted stages of the search rank walks by it (the less help, the better). */
 #ifndef NMS_ASSIST_H
@@ -47,12 +52,15 @@
 #define NMS_ASSIST_SPEED_MPS 1.3
 #define NMS_ASSIST_SPEED_C 150.0   /* N s/m */
 #define NMS_ASSIST_SPEED_FMAX 300.0 /* N at level 1 */
+#define NMS_ASSIST_HIP_K 100.0     /* N m/rad */
+#define NMS_ASSIST_HIP_C 10.0      /* N m s/rad */
 
 /* The assist torque (world) on 'body' with spring K and damper C at level 1. */
 void assist_torque(const nms_model *m, nms_data *d, int body, double K, double C, double tau[3]);
 
 /* qfrc += the generalized forces of the assist at 'level' (pelvis and thorax), at the
- * kinematics of the last body_set_state; qd is the state's velocity (qvel order). */
-void assist_forces(const nms_model *m, nms_data *d, double level, const double *qd, double *qfrc);
+ * kinematics of the last body_set_state; q, qd are the state (qpos, qvel order). */
+void assist_forces(const nms_model *m, nms_data *d, double level, const double *q, const double *qd,
+                   double *qfrc);
 
 #endif

@@ -42,7 +42,7 @@ static void test_generalized_forces(void **st) {
     double level = test_rand(&seed, 0.1, 1.5);
     body_set_state(M, d, q, qd);
     double qfrc[NMS_NQ] = {0};
-    assist_forces(M, d, level, qd, qfrc);
+    assist_forces(M, d, level, q, qd, qfrc);
 
     memcpy(d->mj->qpos, q, sizeof q);
     mj_kinematics(M->mj, d->mj);
@@ -75,6 +75,11 @@ static void test_generalized_forces(void **st) {
     fx = fmax(-level * NMS_ASSIST_SPEED_FMAX, fmin(level * NMS_ASSIST_SPEED_FMAX, fx));
     mj_jac(M->mj, d->mj, jacp, NULL, pp, M->pelvis_body);
     for (int i = 0; i < NMS_NQ; i++) expect[i] += jacp[i] * fx;
+    const int hip_q[4] = {9, 10, 14, 15};
+    for (int k = 0; k < 4; k++) {
+      int qi = M->coord[hip_q[k] - 1].qpos;
+      expect[qi] -= level * (NMS_ASSIST_HIP_K * q[qi] + NMS_ASSIST_HIP_C * qd[qi]);
+    }
     for (int i = 0; i < NMS_NQ; i++) assert_close(qfrc[i], expect[i], 1e-9 * (1 + fabs(expect[i])));
   }
   nms_data_free(d);
