@@ -62,6 +62,14 @@ best_load() { # DIR LEVEL sagittal|3d
   sed -n 's/.*"assist_mean_load":[[:space:]]*\([-0-9.eE+]*\).*/\1/p' "$1/best-run/summary.json"
 }
 
+# a run's best score so far, and: STAGE_DIR becomes DIR if DIR's best beats STAGE_DIR's (a
+# restart samples around the old best and may never score as well as it did)
+best_score() { tail -n 1 "$1/history.csv" | cut -d, -f3; }
+keep_better() {
+  if awk -v a="$(best_score "$1")" -v b="$(best_score "$STAGE_DIR")" 'BEGIN { exit !(a > b) }'; then
+    STAGE_DIR=$1
+  fi
+}
 # the generation at which a run's best score last changed
 last_gain() { awk -F, 'NR > 1 { if ($3 != b) { b = $3; g = $1 } } END { print g }' "$1/history.csv"; }
 
@@ -76,6 +84,7 @@ stage() {
   if [ -f "$dir/restarted_to" ]; then
     stage "$(cat "$dir/restarted_to")" "$dir/best.par" "$3" "$4" "$5" "$6" \
       "$(awk -F, 'NR == 2 { print 2 * $2 }' "$dir/history.csv")"
+    keep_better "$dir"
     return 0
   fi
   STAGE_DIR=$dir
@@ -96,6 +105,7 @@ stage() {
         echo "$1-r" > "$dir/restarted_to"
         touch "$dir/done"
         stage "$1-r" "$dir/best.par" "$3" "$4" "$5" "$6" "$pop"
+        keep_better "$dir"
         return 0
       fi
     fi
