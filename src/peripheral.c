@@ -5,6 +5,8 @@
  * joint moments commanded by the oscillators (A7).  The problem is solved through its dual:
  *
  *   s_m(lambda)  = sqrt(max(0, y_m) / 3),   y_m = a_m . lambda      (a_m: column m of A)
+ *   (with the bound s_m <= smax of peripheral_solve_hint: min(smax, ...), and the dual's
+ *   muscle term linear beyond y_m = 3 smax^2; dual_term() below)
  *   phi(lambda)  = lambda . c - (2 / (3 sqrt 3)) sum_m max(0, y_m)^(3/2)
  *                = lambda . c - (2/3) sum_m y_m s_m
  *   grad phi     = c - A s(lambda)
@@ -107,7 +109,8 @@ static void eval_y(const prob *p, const double *lam, double *y) {
   }
 }
 
-/* s = s(y): the minimizer over s_m >= 0 of s_m^3 - y_m s_m, sqrt(max(0, y_m)/3) (A10) */
+/* s = s(y): the minimizer over 0 <= s_m <= smax of s_m^3 - y_m s_m,
+ * min(smax, sqrt(max(0, y_m)/3)) (A10, A5) */
 static void eval_s(const prob *p, const double *y, double *s) {
   for (int m = 0; m < p->nm; m++)
     s[m] = y[m] <= 0.0 ? 0.0 : y[m] >= p->ysat ? p->smax : sqrt(y[m] * (1.0 / 3.0));
@@ -568,14 +571,19 @@ int peripheral_solve_hint(int ndof, int nmus, const double *A, const double *c, 
     /* Phase 2 first, from the last step's phase-2 multipliers: a command out of reach at
      * the last step usually still is, and phase 1 would only spend its iterations finding
      * that out again.  Kept when the answer is clearly out of reach (residual above
-     * P_PROX_AT of the scale, where phase 2b would not start); otherwise the normal path
+     * P_PROX_AT of the scale, where phase 2b would not start) and the regularized problem
+     * is solved (its gradient at the feasibility tolerance: after a jump of the command,
+     * the old multipliers can leave Newton's steps far from the optimum when they run out,
+     * with a large residual that would pass for out of reach); otherwise the normal path
      * from a cold start, as if there had been no hint. */
-    double zero[ND] = {0};
-    newton(&p, &it, P_RHO_REL * p.colmax2, zero, P_MAXIT2, &iters);
+    double zero[ND] = {0}, rho = P_RHO_REL * p.colmax2;
+    newton(&p, &it, rho, zero, P_MAXIT2, &iters);
     eval_y(&p, it.lam, it.y);
     eval_s(&p, it.y, it.s);
+    eval_g(&p, &it, rho, zero);
+    int solved = gmax(&p, it.g) <= it.tol_ok;
     eval_g(&p, &it, 0.0, NULL);
-    if (all_finite(ndof, it.lam) && it.resid > P_PROX_AT * it.tol / P_RTOL_TARGET) {
+    if (solved && all_finite(ndof, it.lam) && it.resid > P_PROX_AT * it.tol / P_RTOL_TARGET) {
       memcpy(s, it.s, sizeof(double) * nmus);
       memcpy(lambda, it.lam, sizeof(double) * ndof);
       res->iterations = iters;
@@ -629,7 +637,8 @@ int peripheral_solve_hint(int ndof, int nmus, const double *A, const double *c, 
     }
   }
 
-  /* Final: s from lambda exactly (s_m = sqrt(max(0, a_m.lambda)/3), A10), residual of that s */
+  /* Final: s from lambda exactly (s_m = min(smax, sqrt(max(0, a_m.lambda)/3)), A10), residual
+   * of that s */
   eval_y(&p, it.lam, it.y);
   eval_s(&p, it.y, it.s);
   eval_g(&p, &it, 0.0, NULL);

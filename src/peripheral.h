@@ -44,7 +44,7 @@ int peripheral_solve_hint(int ndof, int nmus, const double *A, const double *c, 
 
 /* Details of the contract:
  *  - Units: A_im = r_im dF_m/ds_m in N m per unit stimulus, c in N m, s dimensionless,
- *    lambda in 1/(N m).  The returned s is s_m = sqrt(max(0, a_m . lambda) / 3) for the
+ *    lambda in 1/(N m).  The returned s is s_m = min(smax, sqrt(max(0, a_m . lambda) / 3)) for the
  *    returned lambda (a_m: column m), except in the degenerate case where a muscle is held
  *    at exactly 0 (docs/peripheral.md).
  *  - Infeasible (no s >= 0 meets A s = c): s minimizes sum s^3 + |A s - c|^2 / (2 rho),

@@ -312,7 +312,7 @@ static void test_checkpoint(void **st) {
     if (mid) nms_cmaes_ask(a, XA); /* save between ask and tell */
     nms_wbuf b1, b2;
     save_bytes(a, &b1);
-    nms_rbuf r = {b1.p, b1.len, 0, 0};
+    nms_rbuf r = {b1.p, b1.len, 0, 0, 0};
     char why[200];
     assert_int_equal(nms_cmaes_load(b, &r, why, sizeof why), 0);
     assert_int_equal(r.pos, b1.len);
@@ -334,11 +334,11 @@ static void test_checkpoint(void **st) {
     assert_memory_equal(b1.p, b2.p, b1.len);
     /* truncated and damaged states are refused */
     for (size_t cut = 0; cut < b1.len; cut += b1.len / 7 + 1) {
-      nms_rbuf t = {b1.p, cut, 0, 0};
+      nms_rbuf t = {b1.p, cut, 0, 0, 0};
       assert_int_equal(nms_cmaes_load(b, &t, why, sizeof why), -1);
     }
     b1.p[0] ^= 1;
-    nms_rbuf t = {b1.p, b1.len, 0, 0};
+    nms_rbuf t = {b1.p, b1.len, 0, 0, 0};
     assert_int_equal(nms_cmaes_load(b, &t, why, sizeof why), -1);
     assert_non_null(strstr(why, "tag"));
     nms_wbuf_free(&b1);

@@ -100,7 +100,7 @@ static void test_checkpoint(void **st) {
     if (mid) nms_ga_ask(a, X);
     nms_wbuf b1, b2;
     save_bytes(a, &b1);
-    nms_rbuf r = {b1.p, b1.len, 0, 0};
+    nms_rbuf r = {b1.p, b1.len, 0, 0, 0};
     char why[200];
     assert_int_equal(nms_ga_load(b, &r, why, sizeof why), 0);
     save_bytes(b, &b2);
@@ -120,7 +120,7 @@ static void test_checkpoint(void **st) {
     save_bytes(a, &b1);
     save_bytes(b, &b2);
     assert_memory_equal(b1.p, b2.p, b1.len);
-    nms_rbuf t = {b1.p, b1.len - 3, 0, 0};
+    nms_rbuf t = {b1.p, b1.len - 3, 0, 0, 0};
     assert_int_equal(nms_ga_load(b, &t, why, sizeof why), -1);
     assert_non_null(strstr(why, "truncated"));
     nms_wbuf_free(&b1);

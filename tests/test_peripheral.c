@@ -708,10 +708,38 @@ static void hint_matches_cold(double bound) {
   assert_true(it_h < it_c);
 }
 
+/* Jumps: a command far out of reach, then at once one within reach of the box (c = A s_true),
+ * on random leg-like groups; the hinted solve must agree with the cold one on feasibility
+ * and stimuli (the review found false "out of reach" answers here when the hinted phase 2
+ * ran out of steps far from its optimum). */
+static void hint_after_jump(void) {
+  uint64_t seed = 2718;
+  int flagged = 0;
+  for (int trial = 0; trial < 400; trial++) {
+    int n = 5, nm = 18;
+    double A[ND * NM], st_[NM], c_out[ND], c_in[ND], s_h[NM], s_c[NM], lam[ND] = {0}, lc[ND] = {0};
+    random_group(&seed, n, nm, A);
+    for (int m = 0; m < nm; m++) st_[m] = test_rand(&seed, 0.0, 1.0);
+    mat_vec(n, nm, A, st_, c_in);
+    for (int i = 0; i < n; i++) c_out[i] = test_rand(&seed, -1, 1) * 5000.0;
+    peripheral_result r;
+    int rc0 = peripheral_solve_hint(n, nm, A, c_out, 1.0, s_h, lam, 0, &r);
+    int rh = peripheral_solve_hint(n, nm, A, c_in, 1.0, s_h, lam, rc0 == 1, &r);
+    int rc = peripheral_solve_hint(n, nm, A, c_in, 1.0, s_c, lc, 0, &r);
+    assert_int_equal(rc, 0);
+    assert_int_equal(rh, rc);
+    for (int m = 0; m < nm; m++) assert_close(s_h[m], s_c[m], 1e-6);
+    flagged += rc0 == 1;
+  }
+  printf("  400 jumps from out of reach (%d flagged) to within reach: hinted = cold\n", flagged);
+  assert_true(flagged > 300);
+}
+
 static void test_hint_matches_cold(void **st) {
   (void)st;
   hint_matches_cold(INFINITY);
   hint_matches_cold(1.0);
+  hint_after_jump();
 }
 
 /* ---- the bound 0 <= s <= smax ------------------------------------------------------------ */

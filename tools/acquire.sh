@@ -53,7 +53,7 @@ start=$(date +%s)
 first_walk() { awk -F, 'NR > 1 && $3 >= 1000 { print $1; exit }' "$1/history.csv"; }
 done_gens() { tail -n 1 "$1/history.csv" | cut -d, -f1; }
 # the mean aid load of a run's best at assist level $2 (a re-run of best.par, as evaluated)
-best_load() { # DIR LEVEL sagittal|3d
+best_load() { # DIR LEVEL sagittal|frontal|3d
   hold=none
   [ "$3" = sagittal ] && hold=sagittal
   [ "$3" = frontal ] && hold=transverse
@@ -73,7 +73,7 @@ keep_better() {
 # the generation at which a run's best score last changed
 last_gain() { awk -F, 'NR > 1 { if ($3 != b) { b = $3; g = $1 } } END { print g }' "$1/history.csv"; }
 
-# stage NAME START.par LEVEL MAX_GENERATIONS STOP_AFTER_WALK(1/0) [sagittal|3d] [POPULATION]
+# stage NAME START.par LEVEL MAX_GENERATIONS STOP_AFTER_WALK(1/0) [sagittal|frontal|3d] [POPULATION]
 # Sets STAGE_DIR to the directory whose best.par is the stage's result.  A stage whose best has
 # not improved for STALL generations without a walk restarts from its best with twice the
 # population (as IPOP-CMA-ES does), in NAME-r: a larger population copes better with a rugged,

@@ -49,7 +49,10 @@ static int read_csv(const char *path, char names[MAXCOL][48], int *ncol, double 
   while (n < MAXROW && fgets(line, sizeof line, f)) {
     char *p = line;
     for (int c = 0; c < *ncol; c++) {
-      rows[n][c] = strtod(p, &p);
+      char *end;
+      rows[n][c] = strtod(p, &end);
+      if (end == p) rows[n][c] = NAN; /* a blank cell: no data (moments_3d_partial.csv) */
+      p = end;
       if (*p == ',') p++;
     }
     n++;
@@ -139,11 +142,14 @@ static int fit_cpg(nms_params *p, const char *dir, double mass_kg) {
     int best_s = 0;
     for (int sh = 0; sh < N; sh += N / 200 + 1) {
       double saa = 0, sab = 0, sbb = 0, sam = 0, sbm = 0, smm = 0, sm = 0;
+      int nvalid = 0;
       for (int i = 0; i < N; i++) {
         double pct = 100.0 * i / N, f = pct - floor(pct);
         int r0 = (int)floor(pct);
         if (r0 >= nrow - 1) r0 = nrow - 2;
         double M = pr[k].sign * mass_kg * (rows[r0][col] + f * (rows[r0 + 1][col] - rows[r0][col]));
+        if (!isfinite(M)) continue; /* no data there: the sample does not enter the fit */
+        nvalid++;
         const double *x = rec[(i + sh) % N];
         double ya = x[0] > 0 ? x[0] : 0, yb = x[1] > 0 ? x[1] : 0;
         saa += ya * ya, sab += ya * yb, sbb += yb * yb, sam += ya * M, sbm += yb * M;
@@ -153,7 +159,8 @@ static int fit_cpg(nms_params *p, const char *dir, double mass_kg) {
       if (!(fabs(det) > 1e-12 * saa * sbb)) continue;
       double la = (sam * sbb - sbm * sab) / det, lb = (sbm * saa - sam * sab) / det;
       double sse = smm - 2 * (la * sam + lb * sbm) + la * la * saa + 2 * la * lb * sab + lb * lb * sbb;
-      double r2 = 1 - sse / (smm - sm * sm / N);
+      if (nvalid < N / 4) continue;
+      double r2 = 1 - sse / (smm - sm * sm / nvalid);
       if (r2 > best_r2) best_r2 = r2, best_la = la, best_lb = lb, best_s = sh;
     }
     p->p.lambda[pr[k].d - 1] = best_la; /* lambda_d */
@@ -231,6 +238,10 @@ int main(int argc, char **argv) {
       return 2;
     }
     int qi = m->coord[map[k].q - 1].qpos;
+    if (!isfinite(rows[r][c]) || !isfinite(rows[rp][c]) || !isfinite(rows[rm][c])) {
+      fprintf(stderr, "reference_init: %s: column %s has no value near row %d\n", kin, map[k].col, r + 2);
+      return 2;
+    }
     q[qi] = map[k].sign * rows[r][c] * M_PI / 180;
     qd[qi] = map[k].sign * (rows[rp][c] - rows[rm][c]) / (2 * dt) * M_PI / 180;
   }

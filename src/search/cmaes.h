@@ -57,6 +57,7 @@ typedef struct {
   const unsigned char *p;
   size_t len, pos;
   int err; /* read past the end */
+  int layout; /* a reader found a struct of another build's layout (optimize.c's options) */
 } nms_rbuf;
 
 void nms_wbuf_free(nms_wbuf *b);

@@ -184,8 +184,14 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w) {
     b->err = 1;
     return;
   }
-  if (size == sizeof *w) nms_rbuf_bytes(b, w, sizeof *w);
-  else b->pos += size; /* another build: the fields above, defaults for the rest */
+  if (size == sizeof *w) {
+    nms_rbuf_bytes(b, w, sizeof *w);
+  } else {
+    /* another build's layout: the aid, the fall criteria, the shaping and the starts would
+     * silently take this build's defaults and change the run's objective; refuse instead */
+    b->pos += size;
+    b->layout = 1;
+  }
 }
 
 #define NMS_STATE_LEN (2 * NMS_NQ + NMS_MAX_NEURAL)
@@ -273,6 +279,12 @@ static int get_run(nms_rbuf *b, run_t *r, char *why, size_t cap) {
   get_walk(b, &o->walk);
   nms_rbuf_str(b, o->model_path, sizeof o->model_path);
   nms_rbuf_str(b, o->params_path, sizeof o->params_path);
+  if (b->layout) {
+    snprintf(why, cap, "written by a build with another layout of the evaluation options "
+                       "(aid, fall criteria, shaping, starts); resume it with the build that "
+                       "wrote it (tools/acquire.sh: NMS=that binary)");
+    return -1;
+  }
   if (b->err) {
     snprintf(why, cap, "truncated or bad options section");
     return -1;
@@ -505,7 +517,7 @@ static run_t *read_checkpoint(const char *dir, nms_error *err) {
   else if (len < 28 || memcmp(data, CKPT_MAGIC, 8))
     snprintf(why, sizeof why, "not an nmsgait optimize checkpoint (bad magic or too short, %zu bytes)", len);
   else {
-    nms_rbuf h = {data, len, 8, 0};
+    nms_rbuf h = {data, len, 8, 0, 0};
     uint32_t ver = nms_rbuf_u32(&h);
     uint64_t plen = nms_rbuf_u64(&h);
     if (ver != CKPT_VERSION)
@@ -514,7 +526,7 @@ static run_t *read_checkpoint(const char *dir, nms_error *err) {
       snprintf(why, sizeof why, "truncated or padded: %zu bytes, the header says %llu",
                len, (unsigned long long)(plen + 28));
     else {
-      nms_rbuf t = {data, len, 20 + (size_t)plen, 0};
+      nms_rbuf t = {data, len, 20 + (size_t)plen, 0, 0};
       uint64_t sum = nms_rbuf_u64(&t);
       if (sum != nms_fnv1a64(data + 20, (size_t)plen))
         snprintf(why, sizeof why, "checksum mismatch (the file is damaged)");
@@ -522,7 +534,7 @@ static run_t *read_checkpoint(const char *dir, nms_error *err) {
         r = calloc(1, sizeof *r);
         if (!r) snprintf(why, sizeof why, "out of memory");
         else {
-          nms_rbuf pb = {data + 20, (size_t)plen, 0, 0};
+          nms_rbuf pb = {data + 20, (size_t)plen, 0, 0, 0};
           if (get_run(&pb, r, why, sizeof why)) {
             run_free(r);
             r = NULL;
