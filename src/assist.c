@@ -5,15 +5,18 @@
 
 #include "body.h"
 
+/* the tilt spring-damper of assist.h from the body's rotation R and angular velocity w */
+static void tilt_torque(const double *R, const double w[3], double K, double C, double tau[3]) {
+  /* b_z x e_z = (bz_y, -bz_x, 0), b_z = (R[2], R[5], R[8]) the body's z axis in the world */
+  tau[0] = K * R[5] - C * w[0];
+  tau[1] = -K * R[2] - C * w[1];
+  tau[2] = 0.0;
+}
+
 void assist_torque(const nms_model *m, nms_data *d, int body, double K, double C, double tau[3]) {
-  const double *R = body_xmat(d, body); /* row-major body-to-world rotation */
-  double bz[3] = {R[2], R[5], R[8]};    /* the body's z axis in the world */
   double w[3];
   body_angular_velocity(m, d, body, w);
-  /* b_z x e_z = (bz_y, -bz_x, 0) */
-  tau[0] = K * bz[1] - C * w[0];
-  tau[1] = -K * bz[0] - C * w[1];
-  tau[2] = 0.0;
+  tilt_torque(body_xmat(d, body), w, K, C, tau);
 }
 
 /* A pure moment as a couple of point forces (the body interface takes forces at points):
@@ -40,11 +43,12 @@ void assist_forces(const nms_model *m, nms_data *d, double level, const double *
   if (level == 0.0) return;
   const double weight_N = m->mass_kg * NMS_GRAVITY;
   double tau[3], load = 0.0;
-  assist_torque(m, d, m->pelvis_body, level * NMS_ASSIST_PELVIS_K, level * NMS_ASSIST_PELVIS_C, tau);
   {
+    /* the pelvis: tilt and heading from one rotation and one angular velocity */
     const double *R = body_xmat(d, m->pelvis_body);
     double w[3];
     body_angular_velocity(m, d, m->pelvis_body, w);
+    tilt_torque(R, w, level * NMS_ASSIST_PELVIS_K, level * NMS_ASSIST_PELVIS_C, tau);
     double psi = atan2(R[3], R[0]); /* heading of the pelvis x axis */
     tau[2] = -level * (NMS_ASSIST_YAW_K * psi + NMS_ASSIST_YAW_C * w[2]);
   }

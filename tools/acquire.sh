@@ -70,6 +70,8 @@ keep_better() {
     STAGE_DIR=$1
   fi
 }
+# twice a run's population (its evaluations after generation 1)
+double_pop() { awk -F, 'NR == 2 { print 2 * $2 }' "$1/history.csv"; }
 # the generation at which a run's best score last changed
 last_gain() { awk -F, 'NR > 1 { if ($3 != b) { b = $3; g = $1 } } END { print g }' "$1/history.csv"; }
 
@@ -83,7 +85,7 @@ stage() {
   dir=$OUT/$1
   if [ -f "$dir/restarted_to" ]; then
     stage "$(cat "$dir/restarted_to")" "$dir/best.par" "$3" "$4" "$5" "$6" \
-      "$(awk -F, 'NR == 2 { print 2 * $2 }' "$dir/history.csv")"
+      "$(double_pop "$dir")"
     keep_better "$dir"
     return 0
   fi
@@ -99,7 +101,7 @@ stage() {
     g=$(done_gens "$dir")
     w=$(first_walk "$dir")
     if [ -z "$w" ] && [ $((g - $(last_gain "$dir"))) -ge "$STALL" ]; then
-      pop=$(awk -F, 'NR == 2 { print 2 * $2 }' "$dir/history.csv")
+      pop=$(double_pop "$dir")
       if [ "$pop" -le 512 ]; then
         echo "acquire: stage $1 stalled at generation $g; restarting from its best with population $pop"
         echo "$1-r" > "$dir/restarted_to"
