@@ -33,7 +33,7 @@
  *    not positively span): see polish().
  *
  * Phase 2, only when phase 1 ends without convergence: the regularized problem
- *   min sum s^3 + |A s - c|^2 / (2 rho),  rho = P_RHO_REL max_m |a_m|^2,
+ *   min sum s^3 + |A s - c|^2 / (2 rho),  rho = PERIPHERAL_RHO_REL max_m |a_m|^2,
  * whose dual phi(lambda) - (rho/2)|lambda|^2 is strongly concave, solved by the same Newton
  * iteration; then, if that leaves c nearly met, proximal steps (the method of multipliers)
  * take the residual to zero.  Otherwise c is infeasible and this s is the best effort.
@@ -65,7 +65,6 @@
 #define P_TINY 1e-6         /* ... holding muscles with s < P_TINY s_max at 0, ... */
 #define P_POLISH_IT 10      /* ... for at most this many Newton steps, ... */
 #define P_KKT_SLACK 1e-9    /* ... if they keep y_m <= P_KKT_SLACK 3 s_max^2 */
-#define P_RHO_REL 1e-8      /* phase 2: rho = P_RHO_REL max_m |a_m|^2 */
 #define P_MAXIT2 40         /* Newton steps per phase-2 solve */
 #define P_PROX_AT 1e-4      /* proximal steps when the residual is below this times scale */
 #define P_OUTER 20          /* proximal steps */
@@ -576,7 +575,7 @@ int peripheral_solve_hint(int ndof, int nmus, const double *A, const double *c, 
      * the old multipliers can leave Newton's steps far from the optimum when they run out,
      * with a large residual that would pass for out of reach); otherwise the normal path
      * from a cold start, as if there had been no hint. */
-    double zero[ND] = {0}, rho = P_RHO_REL * p.colmax2;
+    double zero[ND] = {0}, rho = PERIPHERAL_RHO_REL * p.colmax2;
     newton(&p, &it, rho, zero, P_MAXIT2, &iters);
     eval_y(&p, it.lam, it.y);
     eval_s(&p, it.y, it.s);
@@ -600,7 +599,7 @@ int peripheral_solve_hint(int ndof, int nmus, const double *A, const double *c, 
 
   if (st == ST_CERTIFICATE || (st == ST_FAILED && !(it.resid <= it.tol_ok))) {
     /* Phase 2: a regularized problem that is always solvable. */
-    double rho = P_RHO_REL * p.colmax2;
+    double rho = PERIPHERAL_RHO_REL * p.colmax2;
     p.excl = 0;
     /* start from phase 1's multipliers only when they nearly made it (a hard feasible case) */
     if (st == ST_CERTIFICATE || !all_finite(ndof, it.lam) || !(it.resid <= 1e-3 * cmax))

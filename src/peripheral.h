@@ -12,6 +12,15 @@
  * figure only matters for degenerate groups (docs/peripheral.md). */
 #define PERIPHERAL_RTOL 1e-10
 
+/* A command out of reach gets the minimizer of sum s^3 + |A s - c|^2 / (2 rho),
+ * rho = PERIPHERAL_RHO_REL max_m |a_m|^2 (docs/peripheral.md, "Out of reach").  A s is then
+ * the reachable moment nearest c to about this relative size; a smaller rho is closer but
+ * stretches the dual (the multipliers grow as 1/rho) and costs the solver line-search trials
+ * (1e-8: 5.1 trials a Newton step on a walk, 1e-6: 2.6). */
+#ifndef PERIPHERAL_RHO_REL
+#define PERIPHERAL_RHO_REL 1e-6
+#endif
+
 /* The bound on the normalized stimulus the controller solves with (A5). */
 #define NMS_STIM_MAX 1.0
 

@@ -443,9 +443,9 @@ static void test_infeasible_not_spanning(void **st) {
   assert_int_equal(rc, 1);
   assert_int_equal(res.feasible, 0);
   assert_all_finite_nonneg(3, s);
-  /* to 1e-6 relative: the best effort is regularized (rho = 1e-8 max |a_m|^2, a bias of
-   * ~1e-9 here), and its multipliers hold the large (c - A s)/rho, so their small share
-   * along the columns, which sets s, carries rounding of about eps/1e-8 relative */
+  /* to 1e-6 relative: the best effort is regularized (rho = PERIPHERAL_RHO_REL max |a_m|^2,
+   * 1e-6: a bias of ~3e-7 here), and its multipliers hold the large (c - A s)/rho, so their
+   * small share along the columns, which sets s, carries rounding of about eps/rho_rel */
   printf("  s = (%.10f, %.10f, %.10f), closed form (%.10f, %.10f, %.10f), |As - c| = %.10f\n",
          s[0], s[1], s[2], sqrt(b[0]) * 20 / sum, sqrt(b[1]) * 20 / sum, sqrt(b[2]) * 20 / sum,
          res.residual);
@@ -454,10 +454,10 @@ static void test_infeasible_not_spanning(void **st) {
 }
 
 /* Random 5x18 groups whose first row is >= 0, with c_0 < 0: infeasible.  The best effort is
- * documented as the minimizer of G(s) = sum s^3 + |A s - c|^2 / (2 rho), rho = 1e-8 max_m
- * |a_m|^2.  Against the independent NNLS point x: |A s - c| >= |A x - c| (nothing is closer
- * than the NNLS distance), G(s) <= G(x), and where x needs no large stimuli (max x <= 1) the
- * two distances agree to 1e-6. */
+ * documented as the minimizer of G(s) = sum s^3 + |A s - c|^2 / (2 rho), rho =
+ * PERIPHERAL_RHO_REL max_m |a_m|^2.  Against the independent NNLS point x: |A s - c| >=
+ * |A x - c| (nothing is closer than the NNLS distance), G(s) <= G(x), and where x needs no
+ * large stimuli (max x <= 1) the distance exceeds NNLS's by at most the bias bound below. */
 static void test_infeasible_random(void **st) {
   (void)st;
   uint64_t seed = 77;
@@ -485,14 +485,19 @@ static void test_infeasible_random(void **st) {
       for (int i = 0; i < n; i++) v += A[i * nm + m] * A[i * nm + m];
       colmax2 = fmax(colmax2, v);
     }
-    double rho = 1e-8 * colmax2;
+    double rho = PERIPHERAL_RHO_REL * colmax2;
     double G = cubic_cost(nm, s) + ours * ours / (2 * rho);
     double Gx = cubic_cost(nm, x) + dist * dist / (2 * rho);
     assert_true(G <= Gx * (1 + 1e-9));
     double xmax = 0;
     for (int m = 0; m < nm; m++) xmax = fmax(xmax, x[m]);
     if (xmax <= 1.0) {
-      assert_close(ours, dist, 1e-6 * dist);
+      /* G(s) <= G(x) gives |r_s|^2 - |r_x|^2 <= 2 rho (sum x^3 - sum s^3) <= 2 rho sum x^3,
+       * so |r_s| - |r_x| <= rho sum x^3 / |r_x|: the regularization's bias, bounded by hand */
+      double bias = rho * cubic_cost(nm, x) / dist;
+      if (!(ours - dist <= bias * (1 + 1e-6) + 1e-12 * dist))
+        printf("ERROR: |As-c| %.12g, NNLS distance %.12g, bias bound %.3g\n", ours, dist, bias);
+      assert_true(ours - dist <= bias * (1 + 1e-6) + 1e-12 * dist);
       worst = fmax(worst, (ours - dist) / dist);
       compared++;
     }

@@ -9,7 +9,7 @@
 #   2. Assisted stages, as in body-weight-supported gait training: CMA-ES over all 125
 #      parameters, first in the sagittal plane (the frontal and transverse DOF held exactly)
 #      with the full aid, then with the frontal DOF free too (the transverse ones held), then
-#      in full 3-D, with the search aid of src/assist.h (a harness that
+#      in full 3-D (first only the rotation pairs' parameters, then all), with the search aid of src/assist.h (a harness that
 #      catches the pelvis, world-frame springs holding the pelvis and thorax upright and the
 #      heading, and a pull toward 1.3 m/s) at a level that goes
 #      down stage by stage, LEVELS, to 0.  Each stage starts from the previous stage's best.  A
@@ -154,9 +154,33 @@ if [ ! -f "$OUT/start_frontal.par" ]; then
   } > "$OUT/start_frontal.par"
 fi
 stage frontal "$OUT/start_frontal.par" 1 "$GEN_STAGE" 1 frontal
+# then full 3-D with the full aid, searching first only the 19 parameters that act on the
+# transverse DOF alone (held until now, so never searched): the lumbar and hip rotation pairs
+# and their feedback terms.  Those pairs start with the hip flexion pair's time constants, as
+# the fit gave every leg pair (the sagittal stage has changed the hip pair's since, and a
+# rotation pair left at the old ones would beat at its own rhythm): pelvis and hip rotation
+# follow the stride.  Every other parameter is fixed at the frontal stage's best.
+if [ ! -f "$OUT/start_transverse.par" ]; then
+  awk 'FNR == NR { if ($1 ~ /^tau2?_1[12]$/) v[$1] = $2; next }
+    $1 == "fixed" { next }
+    { src = ""
+      if ($1 == "tau_3" || $1 == "tau_19") src = "tau_11"
+      if ($1 == "tau_4" || $1 == "tau_20") src = "tau_12"
+      if ($1 == "tau2_3" || $1 == "tau2_19") src = "tau2_11"
+      if ($1 == "tau2_4" || $1 == "tau2_20") src = "tau2_12"
+      if (src != "") $2 = v[src]
+      print
+      if ($1 ~ /^(tau|tau2|lambda|alpha)_[0-9]+$|^beta$|^u0$/ &&
+          $1 !~ /^(tau|tau2|lambda)_(3|4|19|20)$/ && $1 !~ /^alpha_(7|8|9|10|51|52|55)$/)
+        fixed[++nf] = $1 }
+    END { for (k = 1; k <= nf; k++) print "fixed " fixed[k] }' \
+    "$STAGE_DIR/best.par" "$STAGE_DIR/best.par" > "$OUT/start_transverse.par.tmp"
+  mv "$OUT/start_transverse.par.tmp" "$OUT/start_transverse.par"
+fi
+stage transverse "$OUT/start_transverse.par" 1 "$GEN_STAGE" 1 3d 16
 # the 3-D stages search every parameter again
-[ -f "$OUT/frontal_3d.par" ] || grep -v '^fixed ' "$STAGE_DIR/best.par" > "$OUT/frontal_3d.par"
-prev=$OUT/frontal_3d.par
+[ -f "$OUT/transverse_3d.par" ] || grep -v '^fixed ' "$STAGE_DIR/best.par" > "$OUT/transverse_3d.par"
+prev=$OUT/transverse_3d.par
 i=0
 for L in $LEVELS; do
   i=$((i + 1))
