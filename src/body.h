@@ -28,6 +28,16 @@ static inline const double *body_joint_axis(const nms_data *d, int jnt) {
 static inline const double *body_joint_anchor(const nms_data *d, int jnt) {
   return d->fd ? fd_joint_anchor(d->fd, jnt) : d->mj->xanchor + 3 * jnt;
 }
+/* the arrays whole, 3 doubles per id: body_site_pos(d, i) is body_site_pos_all(d) + 3 i */
+static inline const double *body_site_pos_all(const nms_data *d) {
+  return d->fd ? fd_site_pos_all(d->fd) : d->mj->site_xpos;
+}
+static inline const double *body_joint_axis_all(const nms_data *d) {
+  return d->fd ? fd_joint_axis_all(d->fd) : d->mj->xaxis;
+}
+static inline const double *body_joint_anchor_all(const nms_data *d) {
+  return d->fd ? fd_joint_anchor_all(d->fd) : d->mj->xanchor;
+}
 static inline const double *body_xpos(const nms_data *d, int body) {
   return d->fd ? fd_body_xpos(d->fd, body) : d->mj->xpos + 3 * body;
 }

@@ -534,6 +534,9 @@ const double *fd_body_xmat(const fd_data *fd, int body) { return fd->xmat[body];
 const double *fd_body_xipos(const fd_data *fd, int body) { return fd->xipos[body]; }
 const double *fd_joint_axis(const fd_data *fd, int jnt) { return fd->xaxis[jnt]; }
 const double *fd_joint_anchor(const fd_data *fd, int jnt) { return fd->xanchor[jnt]; }
+const double *fd_site_pos_all(const fd_data *fd) { return fd->site_xpos; }
+const double *fd_joint_axis_all(const fd_data *fd) { return &fd->xaxis[0][0]; }
+const double *fd_joint_anchor_all(const fd_data *fd) { return &fd->xanchor[0][0]; }
 
 void fd_body_angvel(const fd_data *fd, int body, double w[3]) {
   memcpy(w, fd->vel[body], sizeof(double) * 3);

@@ -41,6 +41,11 @@ const double *fd_body_xmat(const fd_data *fd, int body);  /* 3x3 row-major, like
 const double *fd_body_xipos(const fd_data *fd, int body); /* COM, like d->xipos */
 const double *fd_joint_axis(const fd_data *fd, int jnt);  /* world, like d->xaxis */
 const double *fd_joint_anchor(const fd_data *fd, int jnt); /* world, like d->xanchor */
+/* the same three arrays whole (3 doubles per id, like MuJoCo's): for loops over many ids,
+ * which then need no call per id */
+const double *fd_site_pos_all(const fd_data *fd);
+const double *fd_joint_axis_all(const fd_data *fd);
+const double *fd_joint_anchor_all(const fd_data *fd);
 void fd_body_angvel(const fd_data *fd, int body, double w[3]); /* world frame */
 /* velocity of a world point p fixed to body */
 void fd_point_velocity(const fd_data *fd, int body, const double p[3], double v[3]);

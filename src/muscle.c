@@ -21,33 +21,33 @@ double muscle_fv(double l, double v) {
 
 void muscle_path(const nms_model *m, const nms_data *d, int i, double *length, double *arm) {
   const nms_muscle *mu = &m->muscle[i];
+  const double *site = body_site_pos_all(d), *axis = body_joint_axis_all(d),
+               *anchor = body_joint_anchor_all(d);
+  const double *pt[NMS_MAX_POINT];
+  for (int k = 0; k < mu->npoint; k++) pt[k] = site + 3 * mu->site[k];
   /* w_k: derivative of the length with respect to the position of point k */
   double w[NMS_MAX_POINT][3];
-  memset(w, 0, sizeof w);
+  w[0][0] = w[0][1] = w[0][2] = 0.0;
   double L = 0;
   for (int k = 0; k + 1 < mu->npoint; k++) {
-    const double *a = body_site_pos(d, mu->site[k]);
-    const double *b = body_site_pos(d, mu->site[k + 1]);
+    const double *a = pt[k], *b = pt[k + 1];
     double e[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
     double len = sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
     L += len;
-    if (len > 0) {
-      for (int c = 0; c < 3; c++) {
-        double u = e[c] / len;
-        w[k][c] -= u;
-        w[k + 1][c] += u;
-      }
+    for (int c = 0; c < 3; c++) {
+      double u = len > 0 ? e[c] / len : 0.0;
+      w[k][c] -= u;
+      w[k + 1][c] = u;
     }
   }
   *length = L;
   /* dL/dq_j = axis_j . sum_{k moved by j} (p_k - anchor_j) x w_k ; r = -dL/dq */
   for (int c = 0; c < mu->ncross; c++) {
-    const double *ax = body_joint_axis(d, mu->cross_jnt[c]);
-    const double *o = body_joint_anchor(d, mu->cross_jnt[c]);
+    const double *ax = axis + 3 * mu->cross_jnt[c], *o = anchor + 3 * mu->cross_jnt[c];
     double s[3] = {0, 0, 0};
-    for (int k = 0; k < mu->npoint; k++) {
-      if (!(mu->cross_moves[c] & (1u << k))) continue;
-      const double *p = body_site_pos(d, mu->site[k]);
+    for (unsigned bits = mu->cross_moves[c] & ((1u << mu->npoint) - 1); bits; bits &= bits - 1) {
+      int k = __builtin_ctz(bits);
+      const double *p = pt[k];
       double r[3] = {p[0] - o[0], p[1] - o[1], p[2] - o[2]};
       s[0] += r[1] * w[k][2] - r[2] * w[k][1];
       s[1] += r[2] * w[k][0] - r[0] * w[k][2];
