@@ -22,7 +22,8 @@ static void usage(FILE *f) {
         "                        [--integrator heun|rk4] [--dt S] [--friction MU]\n"
         "                        [--output-rate HZ] [--hold sagittal] [--so-per-step] [--report]\n"
         "                        [--assist LEVEL] [--fall-height FRAC] [--fall-tilt DEG]\n"
-        "                        [--fall-yaw DEG] [--fall-flight S] --out DIR\n"
+        "                        [--fall-yaw DEG] [--fall-flight S] [--assist-thorax on|off]\n"
+        "                        --out DIR\n"
         "       nmsgait bench [--json] [--accuracy] [--model FILE] [--params FILE] [--sim-seconds S]\n"
         "       nmsgait optimize [--params START.par] [--algorithm cmaes|ga] ... --out DIR  (optimize --help)\n"
         "       nmsgait report RUN_DIR   (figures, gait table, 3-D playback of a run)\n"
@@ -41,7 +42,9 @@ static void usage(FILE *f) {
         "  --fall-height FRAC  a fall is the pelvis below FRAC of its standing height (default 0.5)\n"
         "  --fall-tilt DEG  a fall is also the thorax tilted over DEG from vertical (default off)\n"
         "  --fall-yaw DEG  ... or the pelvis heading over DEG from +X (default off)\n"
-        "  --fall-flight S  ... or both feet off the ground for over S seconds (default off)\n",
+        "  --fall-flight S  ... or both feet off the ground for over S seconds (default off)\n"
+        "  --assist-thorax on|off  with --assist: the thorax spring (default on); off: the\n"
+        "                trunk holds itself up on the held pelvis\n",
         f);
 }
 
@@ -109,7 +112,8 @@ static int cmd_simulate(int argc, char **argv) {
                 !strcmp(a, "--push") || !strcmp(a, "--out") || !strcmp(a, "--integrator") ||
                 !strcmp(a, "--dt") || !strcmp(a, "--friction") || !strcmp(a, "--output-rate") ||
                 !strcmp(a, "--hold") || !strcmp(a, "--assist") || !strcmp(a, "--fall-height") ||
-                !strcmp(a, "--fall-tilt") || !strcmp(a, "--fall-yaw") || !strcmp(a, "--fall-flight");
+                !strcmp(a, "--fall-tilt") || !strcmp(a, "--fall-yaw") || !strcmp(a, "--fall-flight") ||
+                !strcmp(a, "--assist-thorax");
     if (!known) {
       fprintf(stderr, "nmsgait simulate: unknown option '%s' (see nmsgait --help)\n", a);
       return NMS_ERR_INPUT;
@@ -128,6 +132,13 @@ static int cmd_simulate(int argc, char **argv) {
       else if (!strcmp(v, "none")) opt.locked = 0;
       else {
         fprintf(stderr, "nmsgait simulate: option --hold: '%s' is not sagittal, transverse or none\n", v);
+        return NMS_ERR_INPUT;
+      }
+    } else if (!strcmp(a, "--assist-thorax")) {
+      if (!strcmp(v, "on")) opt.assist_free_thorax = 0;
+      else if (!strcmp(v, "off")) opt.assist_free_thorax = 1;
+      else {
+        fprintf(stderr, "nmsgait simulate: option --assist-thorax: '%s' is not on or off\n", v);
         return NMS_ERR_INPUT;
       }
     } else if (!strcmp(a, "--push")) {

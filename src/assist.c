@@ -37,8 +37,8 @@ static void apply_moment(const nms_model *m, nms_data *d, int body, const double
   }
 }
 
-void assist_forces(const nms_model *m, nms_data *d, double level, const double *q, const double *qd,
-                   double *qfrc) {
+void assist_forces(const nms_model *m, nms_data *d, double level, int free_thorax, const double *q,
+                   const double *qd, double *qfrc) {
   d->assist_load = 0.0;
   if (level == 0.0) return;
   const double weight_N = m->mass_kg * NMS_GRAVITY;
@@ -54,7 +54,7 @@ void assist_forces(const nms_model *m, nms_data *d, double level, const double *
   }
   apply_moment(m, d, m->pelvis_body, tau, qfrc);
   load += sqrt(tau[0] * tau[0] + tau[1] * tau[1] + tau[2] * tau[2]) / weight_N;
-  if (m->thorax_body > 0) {
+  if (m->thorax_body > 0 && !free_thorax) {
     assist_torque(m, d, m->thorax_body, level * NMS_ASSIST_THORAX_K, level * NMS_ASSIST_THORAX_C,
                   tau);
     apply_moment(m, d, m->thorax_body, tau, qfrc);

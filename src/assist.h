@@ -59,9 +59,9 @@
 void assist_torque(const nms_model *m, nms_data *d, int body, double K, double C, double tau[3]);
 
 /* qfrc += the generalized forces of the assist at 'level' (the pelvis and thorax springs, the
- * harness, the pull and the hip springs), at the
- * kinematics of the last body_set_state; q, qd are the state (qpos, qvel order). */
-void assist_forces(const nms_model *m, nms_data *d, double level, const double *q, const double *qd,
-                   double *qfrc);
+ * harness, the pull and the hip springs; free_thorax: no thorax spring), at the kinematics of
+ * the last body_set_state; q, qd are the state (qpos, qvel order). */
+void assist_forces(const nms_model *m, nms_data *d, double level, int free_thorax, const double *q,
+                   const double *qd, double *qfrc);
 
 #endif

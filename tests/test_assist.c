@@ -40,9 +40,10 @@ static void test_generalized_forces(void **st) {
     q[M->coord[24].qpos] = M->q_stand[M->coord[24].qpos] + (trial % 2 ? -0.25 : 0.1);
     if (trial % 2) qd[M->coord[24].qpos] = -0.5; /* sinking: the harness pulls */
     double level = test_rand(&seed, 0.1, 1.5);
+    int free_thorax = trial % 4 >= 2; /* every other pair of trials without the thorax spring */
     body_set_state(M, d, q, qd);
     double qfrc[NMS_NQ] = {0};
-    assist_forces(M, d, level, q, qd, qfrc);
+    assist_forces(M, d, level, free_thorax, q, qd, qfrc);
 
     memcpy(d->mj->qpos, q, sizeof q);
     mj_kinematics(M->mj, d->mj);
@@ -51,7 +52,7 @@ static void test_generalized_forces(void **st) {
     const int bodies[2] = {M->pelvis_body, M->thorax_body};
     const double K[2] = {NMS_ASSIST_PELVIS_K, NMS_ASSIST_THORAX_K};
     const double C[2] = {NMS_ASSIST_PELVIS_C, NMS_ASSIST_THORAX_C};
-    for (int b = 0; b < 2; b++) {
+    for (int b = 0; b < 2 - free_thorax; b++) {
       hand_torque(d->mj, bodies[b], qd, level * K[b], level * C[b], tau, jacr);
       if (b == 0) { /* the pelvis heading spring */
         const double *R = d->mj->xmat + 9 * bodies[0];

@@ -9,10 +9,12 @@
 #   2. Assisted stages, as in body-weight-supported gait training: CMA-ES over all 125
 #      parameters, first in the sagittal plane (the frontal and transverse DOF held exactly)
 #      with the full aid, then with the frontal DOF free too (the transverse ones held), then
-#      in full 3-D (first only the rotation pairs' parameters, then all), with the search aid of src/assist.h (a harness that
-#      catches the pelvis, world-frame springs holding the pelvis and thorax upright and the
-#      heading, and a pull toward 1.3 m/s) at a level that goes
-#      down stage by stage, LEVELS, to 0.  Each stage starts from the previous stage's best.  A
+#      in full 3-D: first only the rotation pairs' parameters, then only the upper body's
+#      without the aid's thorax spring (the trunk must hold itself up), then all.  The search
+#      aid of src/assist.h is a harness that catches the pelvis, world-frame springs holding
+#      the pelvis and thorax upright and the heading, a pull toward 1.3 m/s and springs on the
+#      hips' ab/adduction and rotation; its level goes down stage by stage, LEVELS, to 0.
+#      Each stage starts from the previous stage's best.  A
 #      walk is six alternating heel strikes and no fall in the 6 s evaluation, with the
 #      search's strict fall criteria (pelvis below 0.8 of its standing height or thorax over
 #      45 deg, pelvis heading over 45 deg, both feet off the ground for over 0.05 s); in an
@@ -29,6 +31,8 @@
 # Heun at the paper's 0.4 ms.  Resumable: run it again and each stage continues from its
 # checkpoint; a finished stage has a file 'done'.
 # Environment: LEVELS ("1 0.7 0.5 0.35 0.25 0.15 0.08 0.04"), GEN_STAGE (400), EXTRA (30),
+# GEN_TRANSVERSE (80: the transverse stage hands on its best after this many generations,
+# walking or not; the trunk stage that follows searches the rotation pairs too),
 # LOAD_OK (0.05),
 # GEN_FINAL (3000), SEED (1), THREADS (0 = all cores), OUT (runs/acquire), CHUNK (10), STALL
 # (60: generations without a better best before a stage restarts with twice the population), NMS
@@ -37,6 +41,7 @@ set -e
 cd "$(dirname "$0")/.."
 LEVELS=${LEVELS:-"1 0.7 0.5 0.35 0.25 0.15 0.08 0.04"}
 GEN_STAGE=${GEN_STAGE:-400}
+GEN_TRANSVERSE=${GEN_TRANSVERSE:-80}
 EXTRA=${EXTRA:-30}
 LOAD_OK=${LOAD_OK:-0.05}
 GEN_FINAL=${GEN_FINAL:-3000}
@@ -53,11 +58,12 @@ start=$(date +%s)
 first_walk() { awk -F, 'NR > 1 && $3 >= 1000 { print $1; exit }' "$1/history.csv"; }
 done_gens() { tail -n 1 "$1/history.csv" | cut -d, -f1; }
 # the mean aid load of a run's best at assist level $2 (a re-run of best.par, as evaluated)
-best_load() { # DIR LEVEL sagittal|frontal|3d
+best_load() { # DIR LEVEL sagittal|frontal|3d [THORAX on|off]
   hold=none
   [ "$3" = sagittal ] && hold=sagittal
   [ "$3" = frontal ] && hold=transverse
-  $NMS simulate --params "$1/best.par" --assist "$2" --hold "$hold" --duration 6 --fall-height 0.8 \
+  $NMS simulate --params "$1/best.par" --assist "$2" --assist-thorax "${4:-on}" --hold "$hold" \
+    --duration 6 --fall-height 0.8 \
     --fall-tilt 45 --fall-yaw 45 --fall-flight 0.05 --out "$1/best-run" > /dev/null 2>&1 || return 0
   sed -n 's/.*"assist_mean_load":[[:space:]]*\([-0-9.eE+]*\).*/\1/p' "$1/best-run/summary.json"
 }
@@ -75,7 +81,11 @@ double_pop() { awk -F, 'NR == 2 { print 2 * $2 }' "$1/history.csv"; }
 # the generation at which a run's best score last changed
 last_gain() { awk -F, 'NR > 1 { if ($3 != b) { b = $3; g = $1 } } END { print g }' "$1/history.csv"; }
 
-# stage NAME START.par LEVEL MAX_GENERATIONS STOP_AFTER_WALK(1/0) [sagittal|frontal|3d] [POPULATION]
+# stage NAME START.par LEVEL MAX_GENERATIONS STOP_AFTER_WALK [sagittal|frontal|3d] [POPULATION]
+#       [THORAX on|off: the aid's thorax spring, default on]
+# STOP_AFTER_WALK: 1, the stage ends once it walks (see below) and the script stops if it has
+# not walked by MAX_GENERATIONS; 2, the same, but at MAX_GENERATIONS its best goes on
+# whether or not it walked; 0, it runs MAX_GENERATIONS.
 # Sets STAGE_DIR to the directory whose best.par is the stage's result.  A stage whose best has
 # not improved for STALL generations without a walk restarts from its best with twice the
 # population (as IPOP-CMA-ES does), in NAME-r: a larger population copes better with a rugged,
@@ -85,7 +95,7 @@ stage() {
   dir=$OUT/$1
   if [ -f "$dir/restarted_to" ]; then
     stage "$(cat "$dir/restarted_to")" "$dir/best.par" "$3" "$4" "$5" "$6" \
-      "$(double_pop "$dir")"
+      "$(double_pop "$dir")" "$8"
     keep_better "$dir"
     return 0
   fi
@@ -93,6 +103,7 @@ stage() {
   [ -f "$dir/done" ] && return 0
   if [ ! -f "$dir/checkpoint" ]; then
     $NMS optimize --params "$2" --algorithm cmaes --sigma 0.01 --assist "$3" --stage "${6:-3d}" \
+      --assist-thorax "${8:-on}" \
       --track data/gait-reference/kinematics.csv --track-cycle 1.1 --track-weight 2 --starts 3 \
       ${7:+--population "$7"} --seed "$SEED" --generations "$CHUNK" --threads "$THREADS" \
       --out "$dir"
@@ -106,14 +117,14 @@ stage() {
         echo "acquire: stage $1 stalled at generation $g; restarting from its best with population $pop"
         echo "$1-r" > "$dir/restarted_to"
         touch "$dir/done"
-        stage "$1-r" "$dir/best.par" "$3" "$4" "$5" "$6" "$pop"
+        stage "$1-r" "$dir/best.par" "$3" "$4" "$5" "$6" "$pop" "$8"
         keep_better "$dir"
         return 0
       fi
     fi
-    if [ "$5" = 1 ] && [ -n "$w" ]; then
+    if [ "$5" != 0 ] && [ -n "$w" ]; then
       [ "$g" -ge $((w + EXTRA)) ] && break
-      l=$(best_load "$dir" "$3" "${6:-3d}")
+      l=$(best_load "$dir" "$3" "${6:-3d}" "${8:-on}")
       [ -n "$l" ] && awk -v l="$l" -v ok="$LOAD_OK" 'BEGIN { exit !(l < ok) }' && break
     fi
     # a stage that has not walked does not hand its best to a weaker level
@@ -177,14 +188,31 @@ if [ ! -f "$OUT/start_transverse.par" ]; then
     "$STAGE_DIR/best.par" "$STAGE_DIR/best.par" > "$OUT/start_transverse.par.tmp"
   mv "$OUT/start_transverse.par.tmp" "$OUT/start_transverse.par"
 fi
-stage transverse "$OUT/start_transverse.par" 1 "$GEN_STAGE" 1 3d 16
+stage transverse "$OUT/start_transverse.par" 1 "$GEN_TRANSVERSE" 2 3d 16
+# then the trunk holds itself up: the aid's thorax spring goes (the pelvis stays held), and
+# only the upper body's parameters are searched (the spine's and the arms' oscillator pairs
+# and feedback, alpha_1..22 and 53..57, and the rotation pairs, whose hips turn the trunk);
+# the legs' are fixed.  Without its spring the transverse stage's best fell within 0.5 s,
+# its thorax tilted 45 deg, and every assist level below 0.5 failed the same way: the
+# trunk, whose gains no stage had needed, was what held the body back.  From here on the
+# thorax spring stays off.
+if [ ! -f "$OUT/start_trunk.par" ]; then
+  awk '$1 == "fixed" { next }
+    { print
+      if ($1 ~ /^(tau|tau2|lambda)_(1[1-8])$|^alpha_(2[3-9]|3[0-9]|4[0-9]|50)$|^beta$|^u0$/)
+        fixed[++nf] = $1 }
+    END { for (k = 1; k <= nf; k++) print "fixed " fixed[k] }' \
+    "$STAGE_DIR/best.par" > "$OUT/start_trunk.par.tmp"
+  mv "$OUT/start_trunk.par.tmp" "$OUT/start_trunk.par"
+fi
+stage trunk "$OUT/start_trunk.par" 1 "$GEN_STAGE" 1 3d "" off
 # the 3-D stages search every parameter again
-[ -f "$OUT/transverse_3d.par" ] || grep -v '^fixed ' "$STAGE_DIR/best.par" > "$OUT/transverse_3d.par"
-prev=$OUT/transverse_3d.par
+[ -f "$OUT/trunk_3d.par" ] || grep -v '^fixed ' "$STAGE_DIR/best.par" > "$OUT/trunk_3d.par"
+prev=$OUT/trunk_3d.par
 i=0
 for L in $LEVELS; do
   i=$((i + 1))
-  stage "assist$i-$L" "$prev" "$L" "$GEN_STAGE" 1
+  stage "assist$i-$L" "$prev" "$L" "$GEN_STAGE" 1 3d "" off
   prev=$STAGE_DIR/best.par
 done
 stage final "$prev" 0 "$GEN_FINAL" 0
