@@ -7,6 +7,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "assist.h"
 #include "bench.h"
 #include "common.h"
 #include "nmsgait.h"
@@ -22,7 +23,7 @@ static void usage(FILE *f) {
         "                        [--integrator heun|rk4] [--dt S] [--friction MU]\n"
         "                        [--output-rate HZ] [--hold sagittal] [--so-per-step] [--report]\n"
         "                        [--assist LEVEL] [--fall-height FRAC] [--fall-tilt DEG]\n"
-        "                        [--fall-yaw DEG] [--fall-flight S] [--assist-thorax on|off]\n"
+        "                        [--fall-yaw DEG] [--fall-flight S] [--assist-off PARTS]\n"
         "                        --out DIR\n"
         "       nmsgait bench [--json] [--accuracy] [--model FILE] [--params FILE] [--sim-seconds S]\n"
         "       nmsgait optimize [--params START.par] [--algorithm cmaes|ga] ... --out DIR  (optimize --help)\n"
@@ -43,8 +44,8 @@ static void usage(FILE *f) {
         "  --fall-tilt DEG  a fall is also the thorax tilted over DEG from vertical (default off)\n"
         "  --fall-yaw DEG  ... or the pelvis heading over DEG from +X (default off)\n"
         "  --fall-flight S  ... or both feet off the ground for over S seconds (default off)\n"
-        "  --assist-thorax on|off  with --assist: the thorax spring (default on); off: the\n"
-        "                trunk holds itself up on the held pelvis\n",
+        "  --assist-off PARTS  with --assist: these parts of the aid off, comma-separated:\n"
+        "                thorax, pelvis, heading, harness, pull, hips (default none)\n",
         f);
 }
 
@@ -113,7 +114,7 @@ static int cmd_simulate(int argc, char **argv) {
                 !strcmp(a, "--dt") || !strcmp(a, "--friction") || !strcmp(a, "--output-rate") ||
                 !strcmp(a, "--hold") || !strcmp(a, "--assist") || !strcmp(a, "--fall-height") ||
                 !strcmp(a, "--fall-tilt") || !strcmp(a, "--fall-yaw") || !strcmp(a, "--fall-flight") ||
-                !strcmp(a, "--assist-thorax");
+                !strcmp(a, "--assist-off");
     if (!known) {
       fprintf(stderr, "nmsgait simulate: unknown option '%s' (see nmsgait --help)\n", a);
       return NMS_ERR_INPUT;
@@ -134,11 +135,10 @@ static int cmd_simulate(int argc, char **argv) {
         fprintf(stderr, "nmsgait simulate: option --hold: '%s' is not sagittal, transverse or none\n", v);
         return NMS_ERR_INPUT;
       }
-    } else if (!strcmp(a, "--assist-thorax")) {
-      if (!strcmp(v, "on")) opt.assist_free_thorax = 0;
-      else if (!strcmp(v, "off")) opt.assist_free_thorax = 1;
-      else {
-        fprintf(stderr, "nmsgait simulate: option --assist-thorax: '%s' is not on or off\n", v);
+    } else if (!strcmp(a, "--assist-off")) {
+      nms_error aerr = {0};
+      if (assist_parse_off(v, &opt.assist_off, &aerr)) {
+        fprintf(stderr, "nmsgait simulate: option --assist-off: %s\n", aerr.msg);
         return NMS_ERR_INPUT;
       }
     } else if (!strcmp(a, "--push")) {

@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "assist.h"
 #include "io/params.h"
 #include "common.h"
 #include "nmsgait.h"
@@ -40,7 +41,8 @@ static void optimize_usage(FILE *f) {
         "                 transverse DOF only (frontal), or none (3d, default)\n"
         "  --assist L     search aid, not the paper's model: hold the pelvis and thorax upright\n"
         "                 at level L (default 0; the acquisition lowers it stage by stage to 0);\n"
-        "                 --assist-thorax off: without the thorax spring (the trunk holds itself)\n"
+        "                 --assist-off PARTS: these parts off (thorax, pelvis, heading, harness,\n"
+        "                 pull, hips; comma-separated)\n"
         "  --fall-height F, --fall-tilt DEG, --fall-yaw DEG   the evaluations' fall criteria:\n"
         "                 pelvis below F of its standing height (default 0.8), thorax over DEG\n"
         "                 from vertical (45), pelvis heading over DEG from +X (45); --fall-flight S:\n"
@@ -178,7 +180,7 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                         "--dt", "--integrator", "--stage", "--assist",
                                         "--fall-height", "--fall-tilt", "--fall-yaw",
                                         "--fall-flight", "--track", "--track-cycle",
-                                        "--track-weight", "--starts", "--assist-thorax"};
+                                        "--track-weight", "--starts", "--assist-off"};
     int ok = 0;
     for (size_t k = 0; k < sizeof known / sizeof *known; k++) ok |= !strcmp(a, known[k]);
     if (!ok) {
@@ -245,10 +247,12 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                      : !strcmp(a, "--fall-height") ? "is not in [0, 1)"
                                      : !strcmp(a, "--fall-flight") ? "is not a time >= 0 s"
                                                                    : "is not in [0, 180] deg");
-    } else if (!strcmp(a, "--assist-thorax")) {
-      if (!strcmp(v, "on")) o.walk.sim.assist_free_thorax = 0;
-      else if (!strcmp(v, "off")) o.walk.sim.assist_free_thorax = 1;
-      else return opt_fail(a, v, "is not on or off");
+    } else if (!strcmp(a, "--assist-off")) {
+      nms_error aerr = {0};
+      if (assist_parse_off(v, &o.walk.sim.assist_off, &aerr)) {
+        fprintf(stderr, "nmsgait optimize: option --assist-off: %s\n", aerr.msg);
+        return NMS_ERR_INPUT;
+      }
     } else if (!strcmp(a, "--track")) {
       nms_error terr = {0};
       double cyc = o.walk.track.cycle_s, w = o.walk.track.weight;

@@ -81,9 +81,10 @@ typedef struct {
    * by this level (0 = off, the paper's model; 1 = full: it can hold up a stiff-legged body);
    * the acquisition lowers it to 0 stage by stage */
   double assist;
-  /* 1: no thorax spring in the aid (the trunk holds itself up on the held pelvis; the
-   * acquisition's trunk stage and the stages after it); 0: the thorax spring at the level */
-  int assist_free_thorax;
+  /* parts of the aid switched off (bit NMS_ASSIST_<PART>, assist.h; 0: the whole aid at
+   * the level): the acquisition takes them away one by one, e.g. the thorax spring first,
+   * so that the trunk holds itself up on the held pelvis */
+  unsigned assist_off;
   /* fall criteria: the pelvis below fall_height_frac of its standing height (0 = the model's
    * default, one half), or the thorax tilted more than fall_tilt_deg from the vertical (0 =
    * not checked); the search uses stricter ones than a plain simulation, so that a crouch or

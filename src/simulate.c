@@ -7,6 +7,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "assist.h"
 #include "body.h"
 #include "contact.h"
 #include "controller.h"
@@ -284,7 +285,11 @@ static int write_summary(const nms_model *m, const nms_controller *ctrl, const n
   else cJSON_AddStringToObject(o, "held_dof", "none (full 3-D model)");
   /* a run with the search aid on is never mistaken for the paper's model */
   cJSON_AddNumberToObject(o, "assist_level", opt->assist);
-  cJSON_AddBoolToObject(o, "assist_thorax", opt->assist > 0 && !opt->assist_free_thorax);
+  {
+    char off[128];
+    assist_format_off(opt->assist_off, off, sizeof off);
+    cJSON_AddStringToObject(o, "assist_off", off);
+  }
   cJSON_AddNumberToObject(o, "assist_mean_load", r->assist_mean_load);
   json_num(o, "fall_height_frac", opt->fall_height_frac > 0 ? opt->fall_height_frac : 0.5);
   json_num(o, "fall_tilt_deg", opt->fall_tilt_deg > 0 ? opt->fall_tilt_deg : NAN);

@@ -9,12 +9,14 @@
 #   2. Assisted stages, as in body-weight-supported gait training: CMA-ES over all 125
 #      parameters, first in the sagittal plane (the frontal and transverse DOF held exactly)
 #      with the full aid, then with the frontal DOF free too (the transverse ones held), then
-#      in full 3-D: first only the rotation pairs' parameters, then only the upper body's
-#      without the aid's thorax spring (the trunk must hold itself up), then all.  The search
-#      aid of src/assist.h is a harness that catches the pelvis, world-frame springs holding
-#      the pelvis and thorax upright and the heading, a pull toward 1.3 m/s and springs on the
-#      hips' ab/adduction and rotation; its level goes down stage by stage, LEVELS, to 0.
-#      Each stage starts from the previous stage's best.  A
+#      in full 3-D.  The search aid of src/assist.h is a harness that catches the pelvis,
+#      world-frame springs holding the pelvis and thorax upright and the heading, a pull
+#      toward 1.3 m/s and springs on the hips' ab/adduction and rotation.  In 3-D its parts
+#      go one after another, each stage searching the parameters of what must now hold
+#      itself: first the rotation pairs (full aid), then the upper body (thorax spring off),
+#      then all but the legs' sagittal pairs (hip, heading springs and harness off too),
+#      then all (the pull off too), and last the pelvis spring, lowered level by level
+#      (LEVELS) to 0.  Each stage starts from the previous stage's best.  A
 #      walk is six alternating heel strikes and no fall in the 6 s evaluation, with the
 #      search's strict fall criteria (pelvis below 0.8 of its standing height or thorax over
 #      45 deg, pelvis heading over 45 deg, both feet off the ground for over 0.05 s); in an
@@ -30,7 +32,8 @@
 #      criterion stage once it walks).  Only its walkers count.
 # Heun at the paper's 0.4 ms.  Resumable: run it again and each stage continues from its
 # checkpoint; a finished stage has a file 'done'.
-# Environment: LEVELS ("1 0.7 0.5 0.35 0.25 0.15 0.08 0.04"), GEN_STAGE (400), EXTRA (30),
+# Environment: LEVELS (the pelvis spring's, "1 0.7 0.5 0.35 0.25 0.15 0.08 0.04"), GEN_STAGE
+# (400), EXTRA (30),
 # GEN_TRANSVERSE (80: the transverse stage hands on its best after this many generations,
 # walking or not; the trunk stage that follows searches the rotation pairs too),
 # LOAD_OK (0.05),
@@ -58,11 +61,11 @@ start=$(date +%s)
 first_walk() { awk -F, 'NR > 1 && $3 >= 1000 { print $1; exit }' "$1/history.csv"; }
 done_gens() { tail -n 1 "$1/history.csv" | cut -d, -f1; }
 # the mean aid load of a run's best at assist level $2 (a re-run of best.par, as evaluated)
-best_load() { # DIR LEVEL sagittal|frontal|3d [THORAX on|off]
+best_load() { # DIR LEVEL sagittal|frontal|3d [PARTS_OFF]
   hold=none
   [ "$3" = sagittal ] && hold=sagittal
   [ "$3" = frontal ] && hold=transverse
-  $NMS simulate --params "$1/best.par" --assist "$2" --assist-thorax "${4:-on}" --hold "$hold" \
+  $NMS simulate --params "$1/best.par" --assist "$2" --assist-off "${4:-none}" --hold "$hold" \
     --duration 6 --fall-height 0.8 \
     --fall-tilt 45 --fall-yaw 45 --fall-flight 0.05 --out "$1/best-run" > /dev/null 2>&1 || return 0
   sed -n 's/.*"assist_mean_load":[[:space:]]*\([-0-9.eE+]*\).*/\1/p' "$1/best-run/summary.json"
@@ -82,7 +85,7 @@ double_pop() { awk -F, 'NR == 2 { print 2 * $2 }' "$1/history.csv"; }
 last_gain() { awk -F, 'NR > 1 { if ($3 != b) { b = $3; g = $1 } } END { print g }' "$1/history.csv"; }
 
 # stage NAME START.par LEVEL MAX_GENERATIONS STOP_AFTER_WALK [sagittal|frontal|3d] [POPULATION]
-#       [THORAX on|off: the aid's thorax spring, default on]
+#       [PARTS_OFF: the parts of the aid switched off, --assist-off; default none]
 # STOP_AFTER_WALK: 1, the stage ends once it walks (see below) and the script stops if it has
 # not walked by MAX_GENERATIONS; 2, the same, but at MAX_GENERATIONS its best goes on
 # whether or not it walked; 0, it runs MAX_GENERATIONS.
@@ -103,7 +106,7 @@ stage() {
   [ -f "$dir/done" ] && return 0
   if [ ! -f "$dir/checkpoint" ]; then
     $NMS optimize --params "$2" --algorithm cmaes --sigma 0.01 --assist "$3" --stage "${6:-3d}" \
-      --assist-thorax "${8:-on}" \
+      --assist-off "${8:-none}" \
       --track data/gait-reference/kinematics.csv --track-cycle 1.1 --track-weight 2 --starts 3 \
       ${7:+--population "$7"} --seed "$SEED" --generations "$CHUNK" --threads "$THREADS" \
       --out "$dir"
@@ -124,7 +127,7 @@ stage() {
     fi
     if [ "$5" != 0 ] && [ -n "$w" ]; then
       [ "$g" -ge $((w + EXTRA)) ] && break
-      l=$(best_load "$dir" "$3" "${6:-3d}" "${8:-on}")
+      l=$(best_load "$dir" "$3" "${6:-3d}" "${8:-none}")
       [ -n "$l" ] && awk -v l="$l" -v ok="$LOAD_OK" 'BEGIN { exit !(l < ok) }' && break
     fi
     # a stage that has not walked does not hand its best to a weaker level
@@ -193,8 +196,8 @@ stage transverse "$OUT/start_transverse.par" 1 "$GEN_TRANSVERSE" 2 3d 16
 # only the upper body's parameters are searched (the spine's and the arms' oscillator pairs
 # and feedback, alpha_1..22 and 53..57, and the rotation pairs, whose hips turn the trunk);
 # the legs' are fixed.  Without its spring the transverse stage's best fell within 0.5 s,
-# its thorax tilted 45 deg, and every assist level below 0.5 failed the same way: the
-# trunk, whose gains no stage had needed, was what held the body back.  From here on the
+# its thorax tilted 45 deg, and with the whole aid at levels 0.35 and 0.2 it fell the same
+# way: the trunk, whose gains no stage had needed, held the body back.  From here on the
 # thorax spring stays off.
 if [ ! -f "$OUT/start_trunk.par" ]; then
   awk '$1 == "fixed" { next }
@@ -205,20 +208,43 @@ if [ ! -f "$OUT/start_trunk.par" ]; then
     "$STAGE_DIR/best.par" > "$OUT/start_trunk.par.tmp"
   mv "$OUT/start_trunk.par.tmp" "$OUT/start_trunk.par"
 fi
-stage trunk "$OUT/start_trunk.par" 1 "$GEN_STAGE" 1 3d "" off
-# the 3-D stages search every parameter again
-[ -f "$OUT/trunk_3d.par" ] || grep -v '^fixed ' "$STAGE_DIR/best.par" > "$OUT/trunk_3d.par"
-prev=$OUT/trunk_3d.par
+stage trunk "$OUT/start_trunk.par" 1 "$GEN_STAGE" 1 3d "" thorax
+# then the hips and the heading hold themselves too: the hip springs, the heading spring and
+# the harness go, and the parameters of everything but the legs' sagittal pairs are searched
+# (the lumbar and hip rotation and hip ab/adduction pairs, their feedback with the foot
+# placement terms alpha_44..52, the trunk and the arms).  Measured on the trunk stage's best
+# at generation 45 (full aid less the thorax spring, 12 steps in 6 s): without the hip
+# springs it fell at 1.5 s, without the heading spring at 3.0 s, without the harness not at
+# all earlier (the walk did not lean on it), without the pull at 1.7 s, and without the
+# pelvis spring at 0.24 s.
+if [ ! -f "$OUT/start_hips.par" ]; then
+  awk '$1 == "fixed" { next }
+    { print
+      if ($1 ~ /^(tau|tau2|lambda)_(1[1-6])$|^alpha_(2[3-9]|3[0-9]|4[0-3])$|^beta$|^u0$/)
+        fixed[++nf] = $1 }
+    END { for (k = 1; k <= nf; k++) print "fixed " fixed[k] }' \
+    "$STAGE_DIR/best.par" > "$OUT/start_hips.par.tmp"
+  mv "$OUT/start_hips.par.tmp" "$OUT/start_hips.par"
+fi
+stage hips "$OUT/start_hips.par" 1 "$GEN_STAGE" 1 3d "" thorax,hips,heading,harness
+# then the pull toward 1.3 m/s goes (the walk must propel itself), with every parameter
+# searched again
+[ -f "$OUT/hips_3d.par" ] || grep -v '^fixed ' "$STAGE_DIR/best.par" > "$OUT/hips_3d.par"
+stage pull "$OUT/hips_3d.par" 1 "$GEN_STAGE" 1 3d "" thorax,hips,heading,harness,pull
+# and last the pelvis spring, the one part without which every candidate fell at once,
+# lowered level by level (LEVELS) to 0
+prev=$STAGE_DIR/best.par
 i=0
 for L in $LEVELS; do
   i=$((i + 1))
-  stage "assist$i-$L" "$prev" "$L" "$GEN_STAGE" 1 3d "" off
+  stage "pelvis$i-$L" "$prev" "$L" "$GEN_STAGE" 1 3d "" thorax,hips,heading,harness,pull
   prev=$STAGE_DIR/best.par
 done
 stage final "$prev" 0 "$GEN_FINAL" 0
 end=$(date +%s)
 total=0
-for d in "$OUT"/sagittal* "$OUT"/frontal* "$OUT"/assist* "$OUT"/final*; do
+for d in "$OUT"/sagittal* "$OUT"/frontal* "$OUT"/transverse* "$OUT"/trunk* "$OUT"/hips* \
+  "$OUT"/pull* "$OUT"/pelvis* "$OUT"/final*; do
   [ -f "$d/history.csv" ] || continue
   n=$(tail -n 1 "$d/history.csv" | cut -d, -f2)
   total=$((total + n))
