@@ -29,7 +29,8 @@
 #      generations after its first walk, or after GEN_STAGE generations if it has walked (if
 #      not, the script stops: run it again with a larger GEN_STAGE to go on).
 #   3. The last stage, level 0, is the paper's model; it runs GEN_FINAL generations (the
-#      criterion stage once it walks).  Only its walkers count.
+#      criterion stage once it walks), with omega reset so that omega D = S for the walk
+#      handed on.  Only its walkers count.
 # Heun at the paper's 0.4 ms.  Resumable: run it again and each stage continues from its
 # checkpoint; a finished stage has a file 'done'.
 # Environment: LEVELS (the pelvis spring's, "1 0.7 0.5 0.35 0.25 0.15 0.08 0.04"), GEN_STAGE
@@ -240,6 +241,25 @@ for L in $LEVELS; do
   stage "pelvis$i-$L" "$prev" "$L" "$GEN_STAGE" 1 3d "" thorax,hips,heading,harness,pull
   prev=$STAGE_DIR/best.par
 done
+# The paper does not give omega.  Before the criterion stage it is set so that omega D = S
+# for the walk handed on (its run at the last level, best-run/summary.json), so that the two
+# terms of C = 1/(S + omega D) start with equal weight; the start's 4e-22 was set that way
+# from a falling run of session 1 (D 1e22), and the assisted walkers have D near 5e16, for
+# which it makes omega D negligible.
+if [ ! -f "$OUT/final_start.par" ]; then
+  sum="$(dirname "$prev")/best-run/summary.json"
+  S=$(sed -n 's/.*"specific_power":[[:space:]]*\([-0-9.eE+]*\).*/\1/p' "$sum" 2>/dev/null)
+  D=$(sed -n 's/.*"tension_rate":[[:space:]]*\([-0-9.eE+]*\).*/\1/p' "$sum" 2>/dev/null)
+  w=$(awk -v s="$S" -v d="$D" 'BEGIN { if (s > 0 && d > 0) printf "%.6g", s / d }')
+  if [ -n "$w" ]; then
+    { grep -v '^omega ' "$prev"; echo "omega $w"; } > "$OUT/final_start.par.tmp"
+    echo "acquire: omega = $w (S $S, D $D of the walk handed on)"
+  else
+    cp "$prev" "$OUT/final_start.par.tmp"
+  fi
+  mv "$OUT/final_start.par.tmp" "$OUT/final_start.par"
+fi
+prev=$OUT/final_start.par
 stage final "$prev" 0 "$GEN_FINAL" 0
 end=$(date +%s)
 total=0
