@@ -211,23 +211,17 @@ if [ ! -f "$OUT/start_trunk.par" ]; then
 fi
 stage trunk "$OUT/start_trunk.par" 1 "$GEN_STAGE" 1 3d "" thorax
 # then the hips and the heading hold themselves too: the hip springs, the heading spring and
-# the harness go, and the parameters of everything but the legs' sagittal pairs are searched
-# (the lumbar and hip rotation and hip ab/adduction pairs, their feedback with the foot
-# placement terms alpha_44..52, the trunk and the arms).  Measured on the trunk stage's best
-# at generation 45 (full aid less the thorax spring, 12 steps in 6 s): without the hip
-# springs it fell at 1.5 s, without the heading spring at 3.0 s, without the harness not at
-# all earlier (the walk did not lean on it), without the pull at 1.7 s, and without the
-# pelvis spring at 0.24 s.
-if [ ! -f "$OUT/start_hips.par" ]; then
-  awk '$1 == "fixed" { next }
-    { print
-      if ($1 ~ /^(tau|tau2|lambda)_(1[1-6])$|^alpha_(2[3-9]|3[0-9]|4[0-3])$|^beta$|^u0$/)
-        fixed[++nf] = $1 }
-    END { for (k = 1; k <= nf; k++) print "fixed " fixed[k] }' \
-    "$STAGE_DIR/best.par" > "$OUT/start_hips.par.tmp"
-  mv "$OUT/start_hips.par.tmp" "$OUT/start_hips.par"
-fi
-stage hips "$OUT/start_hips.par" 1 "$GEN_STAGE" 1 3d "" thorax,hips,heading,harness
+# the harness go, with every parameter searched.  Measured on the trunk stage's best (full
+# aid less the thorax spring, 12 steps in 6 s): without the hip springs it fell at 0.8 s,
+# without the heading spring at 1.9 s, without the harness not earlier (the walk did not lean
+# on it), without the pull at 1.2 s, and without the pelvis spring at 0.22 s; with the hip,
+# heading and harness parts off, its pelvis turned 45 deg in 0.28 s while its left knee
+# flexed to 155 deg and its hip abducted to 59 deg: the swing leg, flung up by the legs'
+# sagittal pairs, twists the body once the hips are free.  (A first try that searched only
+# the 84 parameters other than the legs' sagittal pairs got from 1.2 s to 2.3 s in 100
+# generations.)
+[ -f "$OUT/trunk_3d.par" ] || grep -v '^fixed ' "$STAGE_DIR/best.par" > "$OUT/trunk_3d.par"
+stage hips "$OUT/trunk_3d.par" 1 "$GEN_STAGE" 1 3d "" thorax,hips,heading,harness
 # then the pull toward 1.3 m/s goes (the walk must propel itself), with every parameter
 # searched again
 [ -f "$OUT/hips_3d.par" ] || grep -v '^fixed ' "$STAGE_DIR/best.par" > "$OUT/hips_3d.par"
