@@ -45,7 +45,8 @@ static void usage(FILE *f) {
         "  --fall-yaw DEG  ... or the pelvis heading over DEG from +X (default off)\n"
         "  --fall-flight S  ... or both feet off the ground for over S seconds (default off)\n"
         "  --assist-off PARTS  with --assist: these parts of the aid off, comma-separated:\n"
-        "                thorax, pelvis, heading, harness, pull, hips (default none)\n",
+        "                thorax, pelvis, heading, harness, pull, hips (default none); NAME=F\n"
+        "                takes away the share F of a part (hips=0.5: the hip springs at half)\n",
         f);
 }
 
@@ -137,7 +138,7 @@ static int cmd_simulate(int argc, char **argv) {
       }
     } else if (!strcmp(a, "--assist-off")) {
       nms_error aerr = {0};
-      if (assist_parse_off(v, &opt.assist_off, &aerr)) {
+      if (assist_parse_off(v, opt.assist_cut, &aerr)) {
         fprintf(stderr, "nmsgait simulate: option --assist-off: %s\n", aerr.msg);
         return NMS_ERR_INPUT;
       }

@@ -42,7 +42,7 @@ static void optimize_usage(FILE *f) {
         "  --assist L     search aid, not the paper's model: hold the pelvis and thorax upright\n"
         "                 at level L (default 0; the acquisition lowers it stage by stage to 0);\n"
         "                 --assist-off PARTS: these parts off (thorax, pelvis, heading, harness,\n"
-        "                 pull, hips; comma-separated)\n"
+        "                 pull, hips; comma-separated; NAME=F takes away the share F of a part)\n"
         "  --fall-height F, --fall-tilt DEG, --fall-yaw DEG   the evaluations' fall criteria:\n"
         "                 pelvis below F of its standing height (default 0.8), thorax over DEG\n"
         "                 from vertical (45), pelvis heading over DEG from +X (45); --fall-flight S:\n"
@@ -249,7 +249,7 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                                                    : "is not in [0, 180] deg");
     } else if (!strcmp(a, "--assist-off")) {
       nms_error aerr = {0};
-      if (assist_parse_off(v, &o.walk.sim.assist_off, &aerr)) {
+      if (assist_parse_off(v, o.walk.sim.assist_cut, &aerr)) {
         fprintf(stderr, "nmsgait optimize: option --assist-off: %s\n", aerr.msg);
         return NMS_ERR_INPUT;
       }

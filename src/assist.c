@@ -3,6 +3,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "body.h"
@@ -39,36 +40,39 @@ static void apply_moment(const nms_model *m, nms_data *d, int body, const double
   }
 }
 
-void assist_forces(const nms_model *m, nms_data *d, double level, unsigned off, const double *q,
-                   const double *qd, double *qfrc) {
+void assist_forces(const nms_model *m, nms_data *d, double level, const double *cut,
+                   const double *q, const double *qd, double *qfrc) {
   d->assist_load = 0.0;
   if (level == 0.0) return;
+  double lv[NMS_ASSIST_NPART]; /* each part's level */
+  for (int k = 0; k < NMS_ASSIST_NPART; k++) lv[k] = cut ? level * (1.0 - cut[k]) : level;
   const double weight_N = m->mass_kg * NMS_GRAVITY;
   double tau[3], load = 0.0;
-  if ((off & (NMS_ASSIST_pelvis | NMS_ASSIST_heading)) != (NMS_ASSIST_pelvis | NMS_ASSIST_heading)) {
+  const double lt = lv[NMS_ASSIST_pelvis], ly = lv[NMS_ASSIST_heading];
+  if (lt != 0.0 || ly != 0.0) {
     /* the pelvis: tilt and heading from one rotation and one angular velocity */
     const double *R = body_xmat(d, m->pelvis_body);
     double w[3];
     body_angular_velocity(m, d, m->pelvis_body, w);
-    double lt = off & NMS_ASSIST_pelvis ? 0.0 : level, ly = off & NMS_ASSIST_heading ? 0.0 : level;
     tilt_torque(R, w, lt * NMS_ASSIST_PELVIS_K, lt * NMS_ASSIST_PELVIS_C, tau);
     double psi = atan2(R[3], R[0]); /* heading of the pelvis x axis */
     tau[2] = -ly * (NMS_ASSIST_YAW_K * psi + NMS_ASSIST_YAW_C * w[2]);
     apply_moment(m, d, m->pelvis_body, tau, qfrc);
     load += sqrt(tau[0] * tau[0] + tau[1] * tau[1] + tau[2] * tau[2]) / weight_N;
   }
-  if (m->thorax_body > 0 && !(off & NMS_ASSIST_thorax)) {
-    assist_torque(m, d, m->thorax_body, level * NMS_ASSIST_THORAX_K, level * NMS_ASSIST_THORAX_C,
-                  tau);
+  const double lth = lv[NMS_ASSIST_thorax];
+  if (m->thorax_body > 0 && lth != 0.0) {
+    assist_torque(m, d, m->thorax_body, lth * NMS_ASSIST_THORAX_K, lth * NMS_ASSIST_THORAX_C, tau);
     apply_moment(m, d, m->thorax_body, tau, qfrc);
     load += hypot(tau[0], tau[1]) / weight_N;
   }
   /* the harness: the pelvis origin's height and rate come straight from its vertical slide */
   const double *pp = body_xpos(d, m->pelvis_body);
   double sink = NMS_ASSIST_HEIGHT_FRAC * m->stand_height_m - pp[2];
-  if (sink > 0 && !(off & NMS_ASSIST_harness)) {
+  const double lh = lv[NMS_ASSIST_harness];
+  if (sink > 0 && lh != 0.0) {
     double vz = qd[m->coord[24].qpos];
-    double fz = level * (NMS_ASSIST_HEIGHT_K * sink - NMS_ASSIST_HEIGHT_C * vz);
+    double fz = lh * (NMS_ASSIST_HEIGHT_K * sink - NMS_ASSIST_HEIGHT_C * vz);
     if (fz > 0) {
       double f[3] = {0, 0, fz};
       body_point_force(m, d, m->pelvis_body, f, pp, qfrc);
@@ -76,10 +80,11 @@ void assist_forces(const nms_model *m, nms_data *d, double level, unsigned off, 
     }
   }
   /* the pull toward the walking speed; the pelvis origin's forward rate is its x slide's */
-  if (!(off & NMS_ASSIST_pull)) {
+  const double lp = lv[NMS_ASSIST_pull];
+  if (lp != 0.0) {
     double vx = qd[m->coord[22].qpos];
-    double fx = level * NMS_ASSIST_SPEED_C * (NMS_ASSIST_SPEED_MPS - vx);
-    double fmax = level * NMS_ASSIST_SPEED_FMAX;
+    double fx = lp * NMS_ASSIST_SPEED_C * (NMS_ASSIST_SPEED_MPS - vx);
+    double fmax = lp * NMS_ASSIST_SPEED_FMAX;
     fx = fx > fmax ? fmax : fx < -fmax ? -fmax : fx;
     if (fx != 0.0) {
       double f[3] = {fx, 0, 0};
@@ -88,11 +93,12 @@ void assist_forces(const nms_model *m, nms_data *d, double level, unsigned off, 
     }
   }
   /* the thighs: hip ab/adduction and rotation held toward 0 (paper q9, q10, q14, q15) */
-  if (!(off & NMS_ASSIST_hips)) {
+  const double lj = lv[NMS_ASSIST_hips];
+  if (lj != 0.0) {
     static const int hip_q[4] = {9, 10, 14, 15};
     for (int k = 0; k < 4; k++) {
       int qi = m->coord[hip_q[k] - 1].qpos;
-      double n = -level * (NMS_ASSIST_HIP_K * q[qi] + NMS_ASSIST_HIP_C * qd[qi]);
+      double n = -lj * (NMS_ASSIST_HIP_K * q[qi] + NMS_ASSIST_HIP_C * qd[qi]);
       qfrc[qi] += n;
       load += fabs(n) / weight_N;
     }
@@ -100,48 +106,66 @@ void assist_forces(const nms_model *m, nms_data *d, double level, unsigned off, 
   d->assist_load = load;
 }
 
-static const struct {
-  const char *name;
-  unsigned bit;
-} assist_part[] = {
-#define X(name, bit, what) {#name, NMS_ASSIST_##name},
+static const char *const assist_part_name[NMS_ASSIST_NPART] = {
+#define X(name, index, what) [index] = #name,
     NMS_ASSIST_PARTS(X)
 #undef X
 };
-#define NPART (sizeof assist_part / sizeof *assist_part)
 
-int assist_parse_off(const char *list, unsigned *mask, nms_error *err) {
-  unsigned m = 0;
+int assist_parse_off(const char *list, double cut[NMS_ASSIST_NPART], nms_error *err) {
+  double c[NMS_ASSIST_NPART] = {0};
   const char *p = list ? list : "";
   if (!strcmp(p, "none")) p = "";
   while (*p) {
-    size_t n = strcspn(p, ",");
-    unsigned bit = 0;
-    for (size_t k = 0; k < NPART; k++)
-      if (strlen(assist_part[k].name) == n && !strncmp(p, assist_part[k].name, n))
-        bit = assist_part[k].bit;
-    if (!bit) {
-      char known[128];
-      assist_format_off(~0u, known, sizeof known);
-      nms_error_set(err, NMS_ERR_INPUT, "'%.*s' is not a part of the aid (%s, or none)", (int)n, p,
-                    known);
+    size_t n = strcspn(p, ","), nn = strcspn(p, ",=");
+    int k = -1;
+    for (int j = 0; j < NMS_ASSIST_NPART; j++)
+      if (strlen(assist_part_name[j]) == nn && !strncmp(p, assist_part_name[j], nn)) k = j;
+    if (k < 0) {
+      char known[128] = "";
+      for (int j = 0; j < NMS_ASSIST_NPART; j++)
+        snprintf(known + strlen(known), sizeof known - strlen(known), "%s%s", j ? ", " : "",
+                 assist_part_name[j]);
+      nms_error_set(err, NMS_ERR_INPUT, "'%.*s' is not a part of the aid (%s, or none)", (int)nn,
+                    p, known);
       return -1;
     }
-    m |= bit;
+    double f = 1.0;
+    if (nn < n) { /* name=F */
+      char num[64], *end;
+      size_t len = n - nn - 1;
+      if (len == 0 || len >= sizeof num) f = NAN;
+      else {
+        memcpy(num, p + nn + 1, len);
+        num[len] = '\0';
+        f = strtod(num, &end);
+        if (*end) f = NAN;
+      }
+      if (!(f >= 0.0 && f <= 1.0)) {
+        nms_error_set(err, NMS_ERR_INPUT, "'%.*s': the share taken away must be a number in [0, 1]",
+                      (int)n, p);
+        return -1;
+      }
+    }
+    c[k] = f;
     p += n;
     if (*p == ',') p++;
   }
-  *mask = m;
+  memcpy(cut, c, sizeof c);
   return 0;
 }
 
-void assist_format_off(unsigned mask, char *buf, size_t cap) {
+void assist_format_off(const double cut[NMS_ASSIST_NPART], char *buf, size_t cap) {
   size_t len = 0;
   if (cap == 0) return;
   buf[0] = '\0';
-  for (size_t k = 0; k < NPART; k++)
-    if (mask & assist_part[k].bit)
-      len += (size_t)snprintf(buf + (len < cap ? len : cap - 1), len < cap ? cap - len : 1, "%s%s",
-                              len ? "," : "", assist_part[k].name);
+  for (int k = 0; k < NMS_ASSIST_NPART; k++) {
+    if (!(cut[k] != 0.0)) continue;
+    int w = cut[k] == 1.0 ? snprintf(buf + len, cap - len, "%s%s", len ? "," : "", assist_part_name[k])
+                          : snprintf(buf + len, cap - len, "%s%s=%g", len ? "," : "",
+                                     assist_part_name[k], cut[k]);
+    if (w < 0 || (size_t)w >= cap - len) break;
+    len += (size_t)w;
+  }
   if (!len) snprintf(buf, cap, "none");
 }

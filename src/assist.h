@@ -55,8 +55,8 @@
 #define NMS_ASSIST_HIP_K 100.0     /* N m/rad */
 #define NMS_ASSIST_HIP_C 10.0      /* N m s/rad */
 
-/* The aid's parts, which can be switched off one by one (nms_options.assist_off, option
- * --assist-off): X(name, bit, what) */
+/* The aid's parts, which can be taken away one by one, wholly or in part
+ * (nms_options.assist_cut, option --assist-off): X(name, index, what) */
 #define NMS_ASSIST_PARTS(X)                                          \
   X(thorax, 0, "the thorax spring")                                  \
   X(pelvis, 1, "the pelvis tilt spring")                             \
@@ -65,24 +65,27 @@
   X(pull, 4, "the forward pull")                                     \
   X(hips, 5, "the hip ab/adduction and rotation springs")
 enum {
-#define X(name, bit, what) NMS_ASSIST_##name = 1u << (bit),
+#define X(name, index, what) NMS_ASSIST_##name = index,
   NMS_ASSIST_PARTS(X)
 #undef X
 };
 
-/* Parses a comma-separated list of part names ("thorax,hips"; "none" or "" for none) into a
- * mask; on an unknown name, returns -1 with a message that names it and the known ones. */
-int assist_parse_off(const char *list, unsigned *mask, nms_error *err);
-/* The comma-separated names of the parts in mask ("none" for 0), into buf. */
-void assist_format_off(unsigned mask, char *buf, size_t cap);
+/* Parses a comma-separated list of parts to take away, each "name" (wholly) or "name=F"
+ * (the share F in [0, 1]), e.g. "thorax,hips=0.5"; "none" or "" for none.  Fills
+ * cut[NMS_ASSIST_NPART] (parts not named: 0); on an unknown name or a bad share, returns -1
+ * with a message that names it, leaving cut unchanged. */
+int assist_parse_off(const char *list, double cut[NMS_ASSIST_NPART], nms_error *err);
+/* The list form of cut ("none" when nothing is cut), into buf. */
+void assist_format_off(const double cut[NMS_ASSIST_NPART], char *buf, size_t cap);
 
 /* The assist torque (world) on 'body' with spring K and damper C at level 1. */
 void assist_torque(const nms_model *m, nms_data *d, int body, double K, double C, double tau[3]);
 
 /* qfrc += the generalized forces of the assist at 'level' (the pelvis and thorax springs, the
- * harness, the pull and the hip springs; those in 'off', NMS_ASSIST_* bits, left out), at the
- * kinematics of the last body_set_state; q, qd are the state (qpos, qvel order). */
-void assist_forces(const nms_model *m, nms_data *d, double level, unsigned off, const double *q,
-                   const double *qd, double *qfrc);
+ * harness, the pull and the hip springs; part k at level (1 - cut[k]); cut may be NULL, none
+ * cut), at the kinematics of the last body_set_state; q, qd are the state (qpos, qvel
+ * order). */
+void assist_forces(const nms_model *m, nms_data *d, double level, const double *cut,
+                   const double *q, const double *qd, double *qfrc);
 
 #endif

@@ -20,6 +20,7 @@
 #define NMS_NCONTACT 8       /* 4 points per foot (A.4) */
 #define NMS_MAX_FALLCHECK 16
 #define NMS_MAX_PUSH 16
+#define NMS_ASSIST_NPART 6   /* parts of the search aid (assist.h, NMS_ASSIST_PARTS) */
 #define NMS_MAX_NEURAL 64    /* neural states integrated with the body (issue: CPG) */
 
 /* Exit codes of the command-line tool, and error codes of the library. */
@@ -81,10 +82,11 @@ typedef struct {
    * by this level (0 = off, the paper's model; 1 = full: it can hold up a stiff-legged body);
    * the acquisition lowers it to 0 stage by stage */
   double assist;
-  /* parts of the aid switched off (bit NMS_ASSIST_<PART>, assist.h; 0: the whole aid at
-   * the level): the acquisition takes them away one by one, e.g. the thorax spring first,
-   * so that the trunk holds itself up on the held pelvis */
-  unsigned assist_off;
+  /* the share of each part of the aid taken away (index NMS_ASSIST_<part>, assist.h): 0, the
+   * part at the level (the default); 1, off.  The acquisition takes the parts away one after
+   * another, e.g. the thorax spring first, so that the trunk holds itself up on the held
+   * pelvis */
+  double assist_cut[NMS_ASSIST_NPART];
   /* fall criteria: the pelvis below fall_height_frac of its standing height (0 = the model's
    * default, one half), or the thorax tilted more than fall_tilt_deg from the vertical (0 =
    * not checked); the search uses stricter ones than a plain simulation, so that a crouch or

@@ -287,7 +287,7 @@ static int write_summary(const nms_model *m, const nms_controller *ctrl, const n
   cJSON_AddNumberToObject(o, "assist_level", opt->assist);
   {
     char off[128];
-    assist_format_off(opt->assist_off, off, sizeof off);
+    assist_format_off(opt->assist_cut, off, sizeof off);
     cJSON_AddStringToObject(o, "assist_off", off);
   }
   cJSON_AddNumberToObject(o, "assist_mean_load", r->assist_mean_load);

@@ -40,12 +40,17 @@ static void test_generalized_forces(void **st) {
     q[M->coord[24].qpos] = M->q_stand[M->coord[24].qpos] + (trial % 2 ? -0.25 : 0.1);
     if (trial % 2) qd[M->coord[24].qpos] = -0.5; /* sinking: the harness pulls */
     double level = test_rand(&seed, 0.1, 1.5);
-    /* the parts switched off: every subset of the six once over the 64 trials */
+    /* the parts taken away: every subset of the six once over the 64 trials, wholly or (odd
+     * trials) by a random share; lv: each part's level */
     unsigned off = (unsigned)(trial * 37) % 64u;
-    int on_tilt = !(off & NMS_ASSIST_pelvis), on_yaw = !(off & NMS_ASSIST_heading);
+    double cut[NMS_ASSIST_NPART], lv[NMS_ASSIST_NPART];
+    for (int k = 0; k < NMS_ASSIST_NPART; k++) {
+      cut[k] = off >> k & 1u ? (trial % 2 ? test_rand(&seed, 0, 1) : 1.0) : 0.0;
+      lv[k] = level * (1.0 - cut[k]);
+    }
     body_set_state(M, d, q, qd);
     double qfrc[NMS_NQ] = {0};
-    assist_forces(M, d, level, off, q, qd, qfrc);
+    assist_forces(M, d, level, cut, q, qd, qfrc);
 
     memcpy(d->mj->qpos, q, sizeof q);
     mj_kinematics(M->mj, d->mj);
@@ -55,13 +60,13 @@ static void test_generalized_forces(void **st) {
     const double K[2] = {NMS_ASSIST_PELVIS_K, NMS_ASSIST_THORAX_K};
     const double C[2] = {NMS_ASSIST_PELVIS_C, NMS_ASSIST_THORAX_C};
     for (int b = 0; b < 2; b++) {
-      double lb = b == 0 ? (on_tilt ? level : 0.0) : (off & NMS_ASSIST_thorax ? 0.0 : level);
+      double lb = b == 0 ? lv[NMS_ASSIST_pelvis] : lv[NMS_ASSIST_thorax];
       hand_torque(d->mj, bodies[b], qd, lb * K[b], lb * C[b], tau, jacr);
       if (b == 0) { /* the pelvis heading spring */
         const double *R = d->mj->xmat + 9 * bodies[0];
         double wz = 0;
         for (int i = 0; i < NMS_NQ; i++) wz += jacr[2 * NMS_NQ + i] * qd[i];
-        tau[2] = -(on_yaw ? level : 0.0) *
+        tau[2] = -lv[NMS_ASSIST_heading] *
                  (NMS_ASSIST_YAW_K * atan2(R[3], R[0]) + NMS_ASSIST_YAW_C * wz);
       }
       for (int i = 0; i < NMS_NQ; i++)
@@ -69,22 +74,22 @@ static void test_generalized_forces(void **st) {
     }
     const double *pp = d->mj->xpos + 3 * M->pelvis_body;
     double sink = NMS_ASSIST_HEIGHT_FRAC * M->stand_height_m - pp[2];
-    double fz = sink > 0 && !(off & NMS_ASSIST_harness) ? level * (NMS_ASSIST_HEIGHT_K * sink -
+    double fz = sink > 0 ? lv[NMS_ASSIST_harness] * (NMS_ASSIST_HEIGHT_K * sink -
                                     NMS_ASSIST_HEIGHT_C * qd[M->coord[24].qpos]) : 0.0;
     if (fz > 0) {
       mj_jac(M->mj, d->mj, jacp, NULL, pp, M->pelvis_body);
       for (int i = 0; i < NMS_NQ; i++) expect[i] += jacp[2 * NMS_NQ + i] * fz;
     }
-    if (trial % 2 && !(off & NMS_ASSIST_harness)) assert_true(fz > 0); /* harness exercised */
-    double lp = off & NMS_ASSIST_pull ? 0.0 : level;
+    if (trial % 2 && lv[NMS_ASSIST_harness] > 0) assert_true(fz > 0); /* harness exercised */
+    double lp = lv[NMS_ASSIST_pull];
     double fx = lp * NMS_ASSIST_SPEED_C * (NMS_ASSIST_SPEED_MPS - qd[M->coord[22].qpos]);
-    fx = fmax(-level * NMS_ASSIST_SPEED_FMAX, fmin(level * NMS_ASSIST_SPEED_FMAX, fx));
+    fx = fmax(-lp * NMS_ASSIST_SPEED_FMAX, fmin(lp * NMS_ASSIST_SPEED_FMAX, fx));
     mj_jac(M->mj, d->mj, jacp, NULL, pp, M->pelvis_body);
     for (int i = 0; i < NMS_NQ; i++) expect[i] += jacp[i] * fx;
     const int hip_q[4] = {9, 10, 14, 15};
-    for (int k = 0; k < 4 && !(off & NMS_ASSIST_hips); k++) {
+    for (int k = 0; k < 4; k++) {
       int qi = M->coord[hip_q[k] - 1].qpos;
-      expect[qi] -= level * (NMS_ASSIST_HIP_K * q[qi] + NMS_ASSIST_HIP_C * qd[qi]);
+      expect[qi] -= lv[NMS_ASSIST_hips] * (NMS_ASSIST_HIP_K * q[qi] + NMS_ASSIST_HIP_C * qd[qi]);
     }
     for (int i = 0; i < NMS_NQ; i++) assert_close(qfrc[i], expect[i], 1e-9 * (1 + fabs(expect[i])));
   }
@@ -95,25 +100,35 @@ static void test_generalized_forces(void **st) {
  * that names it */
 static void test_parts_parse(void **st) {
   (void)st;
-  unsigned m = 99;
+  double c[NMS_ASSIST_NPART];
   nms_error err = {0};
-  assert_int_equal(assist_parse_off("thorax,hips", &m, &err), 0);
-  assert_int_equal(m, NMS_ASSIST_thorax | NMS_ASSIST_hips);
   char buf[128];
-  assist_format_off(m, buf, sizeof buf);
+  assert_int_equal(assist_parse_off("thorax,hips", c, &err), 0);
+  for (int k = 0; k < NMS_ASSIST_NPART; k++)
+    assert_true(c[k] == (k == NMS_ASSIST_thorax || k == NMS_ASSIST_hips ? 1.0 : 0.0));
+  assist_format_off(c, buf, sizeof buf);
   assert_string_equal(buf, "thorax,hips");
-  assert_int_equal(assist_parse_off("none", &m, &err), 0);
-  assert_int_equal(m, 0);
-  assist_format_off(0, buf, sizeof buf);
+  assert_int_equal(assist_parse_off("hips=0.25,thorax", c, &err), 0);
+  assert_true(c[NMS_ASSIST_hips] == 0.25 && c[NMS_ASSIST_thorax] == 1.0 && c[NMS_ASSIST_pull] == 0.0);
+  assist_format_off(c, buf, sizeof buf);
+  assert_string_equal(buf, "thorax,hips=0.25");
+  assert_int_equal(assist_parse_off("none", c, &err), 0);
+  for (int k = 0; k < NMS_ASSIST_NPART; k++) assert_true(c[k] == 0.0);
+  assist_format_off(c, buf, sizeof buf);
   assert_string_equal(buf, "none");
-  assert_int_equal(assist_parse_off("pelvis,heading,harness,pull", &m, &err), 0);
-  assert_int_equal(m, NMS_ASSIST_pelvis | NMS_ASSIST_heading | NMS_ASSIST_harness | NMS_ASSIST_pull);
-  m = 7;
-  assert_int_equal(assist_parse_off("thorax,thorx", &m, &err), -1);
-  assert_int_equal(m, 7); /* unchanged on error */
+  assert_int_equal(assist_parse_off("pelvis,heading,harness,pull", c, &err), 0);
+  assert_true(c[NMS_ASSIST_pelvis] == 1.0 && c[NMS_ASSIST_pull] == 1.0 && c[NMS_ASSIST_hips] == 0.0);
+  /* errors leave cut unchanged and name what is wrong */
+  assert_int_equal(assist_parse_off("thorax,thorx", c, &err), -1);
+  assert_true(c[NMS_ASSIST_pelvis] == 1.0 && c[NMS_ASSIST_thorax] == 0.0);
   assert_int_equal(err.code, NMS_ERR_INPUT);
   assert_non_null(strstr(err.msg, "'thorx'"));
-  assert_int_equal(assist_parse_off("hip", &m, &err), -1); /* a prefix is not a name */
+  assert_int_equal(assist_parse_off("hip", c, &err), -1); /* a prefix is not a name */
+  assert_int_equal(assist_parse_off("hips=1.5", c, &err), -1);
+  assert_non_null(strstr(err.msg, "'hips=1.5'"));
+  assert_int_equal(assist_parse_off("hips=", c, &err), -1);
+  assert_int_equal(assist_parse_off("hips=0.5x", c, &err), -1);
+  assert_int_equal(assist_parse_off("hips=nan", c, &err), -1);
 }
 
 /* standing upright and at rest: no torque; a pelvis rolled by theta alone: K sin(theta) */

@@ -14,8 +14,8 @@
 #      toward 1.3 m/s and springs on the hips' ab/adduction and rotation.  In 3-D its parts
 #      go one after another, each stage searching the parameters of what must now hold
 #      itself: first the rotation pairs (full aid), then the upper body (thorax spring off),
-#      then all but the legs' sagittal pairs (hip, heading springs and harness off too),
-#      then all (the pull off too), and last the pelvis spring, lowered level by level
+#      then all with the hip and heading springs lowered in three steps (and the harness
+#      off), then the pull off too, and last the pelvis spring, lowered level by level
 #      (LEVELS) to 0.  Each stage starts from the previous stage's best.  A
 #      walk is six alternating heel strikes and no fall in the 6 s evaluation, with the
 #      search's strict fall criteria (pelvis below 0.8 of its standing height or thorax over
@@ -210,22 +210,26 @@ if [ ! -f "$OUT/start_trunk.par" ]; then
   mv "$OUT/start_trunk.par.tmp" "$OUT/start_trunk.par"
 fi
 stage trunk "$OUT/start_trunk.par" 1 "$GEN_STAGE" 1 3d "" thorax
-# then the hips and the heading hold themselves too: the hip springs, the heading spring and
-# the harness go, with every parameter searched.  Measured on the trunk stage's best (full
-# aid less the thorax spring, 12 steps in 6 s): without the hip springs it fell at 0.8 s,
-# without the heading spring at 1.9 s, without the harness not earlier (the walk did not lean
-# on it), without the pull at 1.2 s, and without the pelvis spring at 0.22 s; with the hip,
-# heading and harness parts off, its pelvis turned 45 deg in 0.28 s while its left knee
-# flexed to 155 deg and its hip abducted to 59 deg: the swing leg, flung up by the legs'
-# sagittal pairs, twists the body once the hips are free.  (A first try that searched only
-# the 84 parameters other than the legs' sagittal pairs got from 1.2 s to 2.3 s in 100
-# generations.)
+# then the hips and the heading hold themselves too: the hip springs and the heading spring
+# go, in three steps (half, a fifth left, none; the harness goes at once), with every
+# parameter searched.  Measured on the trunk stage's best (full aid less the thorax spring,
+# 12 steps in 6 s): without the hip springs it fell at 0.8 s, without the heading spring at
+# 1.9 s, without the harness not earlier (the walk did not lean on it), without the pull at
+# 1.2 s, and without the pelvis spring at 0.22 s; with the hip, heading and harness parts off
+# together, its pelvis turned 45 deg in 0.28 s while its left knee flexed to 155 deg and its
+# hip abducted to 59 deg: the swing leg, flung up by the legs' sagittal pairs, twists the
+# body once the hips are free.  Taking the three away at once, 80 generations over all 125
+# parameters stayed at 1.4 s, and 100 over the 84 other than the legs' sagittal pairs got
+# from 1.2 s to 2.3 s.
 [ -f "$OUT/trunk_3d.par" ] || grep -v '^fixed ' "$STAGE_DIR/best.par" > "$OUT/trunk_3d.par"
-stage hips "$OUT/trunk_3d.par" 1 "$GEN_STAGE" 1 3d "" thorax,hips,heading,harness
+prev=$OUT/trunk_3d.par
+for cut in 0.5 0.8 1; do
+  stage "hips-$cut" "$prev" 1 "$GEN_STAGE" 1 3d "" "thorax,harness,hips=$cut,heading=$cut"
+  prev=$STAGE_DIR/best.par
+done
 # then the pull toward 1.3 m/s goes (the walk must propel itself), with every parameter
 # searched again
-[ -f "$OUT/hips_3d.par" ] || grep -v '^fixed ' "$STAGE_DIR/best.par" > "$OUT/hips_3d.par"
-stage pull "$OUT/hips_3d.par" 1 "$GEN_STAGE" 1 3d "" thorax,hips,heading,harness,pull
+stage pull "$prev" 1 "$GEN_STAGE" 1 3d "" thorax,hips,heading,harness,pull
 # and last the pelvis spring, the one part without which every candidate fell at once,
 # lowered level by level (LEVELS) to 0
 prev=$STAGE_DIR/best.par
