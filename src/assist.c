@@ -114,6 +114,7 @@ static const char *const assist_part_name[NMS_ASSIST_NPART] = {
 
 int assist_parse_off(const char *list, double cut[NMS_ASSIST_NPART], nms_error *err) {
   double c[NMS_ASSIST_NPART] = {0};
+  int named[NMS_ASSIST_NPART] = {0};
   const char *p = list ? list : "";
   if (!strcmp(p, "none")) p = "";
   while (*p) {
@@ -126,15 +127,23 @@ int assist_parse_off(const char *list, double cut[NMS_ASSIST_NPART], nms_error *
       for (int j = 0; j < NMS_ASSIST_NPART; j++)
         snprintf(known + strlen(known), sizeof known - strlen(known), "%s%s", j ? ", " : "",
                  assist_part_name[j]);
-      nms_error_set(err, NMS_ERR_INPUT, "'%.*s' is not a part of the aid (%s, or none)", (int)nn,
-                    p, known);
+      if (nn == 0)
+        nms_error_set(err, NMS_ERR_INPUT, "an empty item in '%s' (parts: %s, or none)", list, known);
+      else
+        nms_error_set(err, NMS_ERR_INPUT, "'%.*s' is not a part of the aid (%s, or none)", (int)nn,
+                      p, known);
       return -1;
     }
+    if (named[k]) {
+      nms_error_set(err, NMS_ERR_INPUT, "'%s' is named twice", assist_part_name[k]);
+      return -1;
+    }
+    named[k] = 1;
     double f = 1.0;
     if (nn < n) { /* name=F */
       char num[64], *end;
       size_t len = n - nn - 1;
-      if (len == 0 || len >= sizeof num) f = NAN;
+      if (len == 0 || len >= sizeof num || p[nn + 1] == ' ') f = NAN;
       else {
         memcpy(num, p + nn + 1, len);
         num[len] = '\0';
@@ -149,7 +158,13 @@ int assist_parse_off(const char *list, double cut[NMS_ASSIST_NPART], nms_error *
     }
     c[k] = f;
     p += n;
-    if (*p == ',') p++;
+    if (*p == ',') {
+      p++;
+      if (!*p) { /* a trailing comma: an empty last item */
+        nms_error_set(err, NMS_ERR_INPUT, "an empty item at the end of '%s'", list);
+        return -1;
+      }
+    }
   }
   memcpy(cut, c, sizeof c);
   return 0;
@@ -161,11 +176,23 @@ void assist_format_off(const double cut[NMS_ASSIST_NPART], char *buf, size_t cap
   buf[0] = '\0';
   for (int k = 0; k < NMS_ASSIST_NPART; k++) {
     if (!(cut[k] != 0.0)) continue;
-    int w = cut[k] == 1.0 ? snprintf(buf + len, cap - len, "%s%s", len ? "," : "", assist_part_name[k])
-                          : snprintf(buf + len, cap - len, "%s%s=%g", len ? "," : "",
-                                     assist_part_name[k], cut[k]);
-    if (w < 0 || (size_t)w >= cap - len) break;
-    len += (size_t)w;
+    char item[64];
+    if (cut[k] == 1.0) {
+      snprintf(item, sizeof item, "%s", assist_part_name[k]);
+    } else {
+      /* the shortest form that reads back as the same share (0.5, not 0.50000000000000000) */
+      int prec = 6;
+      snprintf(item, sizeof item, "%s=%.*g", assist_part_name[k], prec, cut[k]);
+      while (prec < 17 && strtod(strchr(item, '=') + 1, NULL) != cut[k])
+        snprintf(item, sizeof item, "%s=%.*g", assist_part_name[k], ++prec, cut[k]);
+    }
+    size_t need = strlen(item) + (len ? 1 : 0);
+    if (len + need + 4 > cap) { /* no room: say so rather than end on a part of an item */
+      if (len + 4 <= cap) memcpy(buf + len, "...", 4);
+      return;
+    }
+    snprintf(buf + len, cap - len, "%s%s", len ? "," : "", item);
+    len += need;
   }
   if (!len) snprintf(buf, cap, "none");
 }

@@ -72,10 +72,11 @@ enum {
 
 /* Parses a comma-separated list of parts to take away, each "name" (wholly) or "name=F"
  * (the share F in [0, 1]), e.g. "thorax,hips=0.5"; "none" or "" for none.  Fills
- * cut[NMS_ASSIST_NPART] (parts not named: 0); on an unknown name or a bad share, returns -1
- * with a message that names it, leaving cut unchanged. */
+ * cut[NMS_ASSIST_NPART] (parts not named: 0); on an unknown name, a bad share, an empty item
+ * or a part named twice, returns -1 with a message that names it, leaving cut unchanged. */
 int assist_parse_off(const char *list, double cut[NMS_ASSIST_NPART], nms_error *err);
-/* The list form of cut ("none" when nothing is cut), into buf. */
+/* The list form of cut ("none" when nothing is cut; each share in the shortest form that
+ * reads back exactly; "..." ends a list that did not fit), into buf. */
 void assist_format_off(const double cut[NMS_ASSIST_NPART], char *buf, size_t cap);
 
 /* The assist torque (world) on 'body' with spring K and damper C at level 1. */

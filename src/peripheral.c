@@ -67,6 +67,7 @@
 #define P_KKT_SLACK 1e-9    /* ... if they keep y_m <= P_KKT_SLACK 3 s_max^2 */
 #define P_MAXIT2 40         /* Newton steps per phase-2 solve */
 #define P_PROX_AT 1e-4      /* proximal steps when the residual is below this times scale */
+#define P_RHO_PROX_REL 1e-8 /* ... with rho' = this max_m |a_m|^2 */
 #define P_OUTER 20          /* proximal steps */
 
 /* The problem, with A stored by columns and only its nonzeros: a muscle crosses a few of
@@ -619,13 +620,16 @@ int peripheral_solve_hint(int ndof, int nmus, const double *A, const double *c, 
       eval_y(&p, it.lam, it.y);
       eval_s(&p, it.y, it.s);
       eval_g(&p, &it, 0.0, NULL);
-      /* 2b: nearly feasible: proximal steps (rho |lambda - lambda_k|^2) remove the residual
-       * that the regularization leaves, converging fast as rho is small */
+      /* 2b: nearly feasible: proximal steps (rho' |lambda - lambda_k|^2) remove the residual
+       * that the regularization leaves, converging fast as rho' is small; rho' is the
+       * smaller P_RHO_PROX_REL (the problem is feasible here, so the dual is not stretched:
+       * with rho' = rho = 1e-6 the degenerate cases of the tests stopped 30 times further
+       * from c) */
       if (it.resid <= P_PROX_AT * it.tol / P_RTOL_TARGET) {
-        double center[ND], rprev = INFINITY;
+        double center[ND], rprev = INFINITY, rho_prox = P_RHO_PROX_REL * p.colmax2;
         for (int k = 0; k < P_OUTER && it.resid > it.tol; k++) {
           memcpy(center, it.lam, sizeof center);
-          newton(&p, &it, rho, center, P_MAXIT2, &iters);
+          newton(&p, &it, rho_prox, center, P_MAXIT2, &iters);
           eval_y(&p, it.lam, it.y);
           eval_s(&p, it.y, it.s);
           eval_g(&p, &it, 0.0, NULL);

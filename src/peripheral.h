@@ -57,9 +57,9 @@ int peripheral_solve_hint(int ndof, int nmus, const double *A, const double *c, 
  *    returned lambda (a_m: column m), except in the degenerate case where a muscle is held
  *    at exactly 0 (docs/peripheral.md).
  *  - Infeasible (no s >= 0 meets A s = c): s minimizes sum s^3 + |A s - c|^2 / (2 rho),
- *    rho = 1e-8 max_m |a_m|^2, i.e. A s is the point of the cone of the columns nearest to
- *    c and the cubic cost picks among the s that reach it; residual is that distance (max
- *    norm).  lambda then holds that problem's multipliers (c - A s) / rho, which are large;
+ *    rho = PERIPHERAL_RHO_REL max_m |a_m|^2, i.e. A s is nearly the point of the cone of the
+ *    columns (of the box, with smax) nearest to c, and the cubic cost picks among the s that
+ *    reach it; residual is that distance (max norm).  lambda then holds that problem's multipliers (c - A s) / rho, which are large;
  *    a later call detects such a warm start (its residual is worse than s = 0) and starts
  *    cold instead.
  *  - c = 0 gives s = 0, lambda = 0.  Zero columns get s_m = 0.

@@ -286,7 +286,7 @@ static int write_summary(const nms_model *m, const nms_controller *ctrl, const n
   /* a run with the search aid on is never mistaken for the paper's model */
   cJSON_AddNumberToObject(o, "assist_level", opt->assist);
   {
-    char off[128];
+    char off[256];
     assist_format_off(opt->assist_cut, off, sizeof off);
     cJSON_AddStringToObject(o, "assist_off", off);
   }

@@ -29,7 +29,7 @@ static void test_generalized_forces(void **st) {
   nms_error err;
   nms_data *d = nms_data_make(M, &err);
   uint64_t seed = 21;
-  for (int trial = 0; trial < 64; trial++) {
+  for (int trial = 0; trial < 128; trial++) {
     double q[NMS_NQ], qd[NMS_NQ];
     memcpy(q, M->q_stand, sizeof q);
     for (int i = 0; i < NMS_NQ; i++) {
@@ -40,12 +40,12 @@ static void test_generalized_forces(void **st) {
     q[M->coord[24].qpos] = M->q_stand[M->coord[24].qpos] + (trial % 2 ? -0.25 : 0.1);
     if (trial % 2) qd[M->coord[24].qpos] = -0.5; /* sinking: the harness pulls */
     double level = test_rand(&seed, 0.1, 1.5);
-    /* the parts taken away: every subset of the six once over the 64 trials, wholly or (odd
-     * trials) by a random share; lv: each part's level */
-    unsigned off = (unsigned)(trial * 37) % 64u;
+    /* the parts taken away: every subset of the six, wholly (trials 0-63) and by random
+     * shares (64-127); lv: each part's level */
+    unsigned off = (unsigned)trial % 64u;
     double cut[NMS_ASSIST_NPART], lv[NMS_ASSIST_NPART];
     for (int k = 0; k < NMS_ASSIST_NPART; k++) {
-      cut[k] = off >> k & 1u ? (trial % 2 ? test_rand(&seed, 0, 1) : 1.0) : 0.0;
+      cut[k] = off >> k & 1u ? (trial >= 64 ? test_rand(&seed, 0, 1) : 1.0) : 0.0;
       lv[k] = level * (1.0 - cut[k]);
     }
     body_set_state(M, d, q, qd);
@@ -92,6 +92,12 @@ static void test_generalized_forces(void **st) {
       expect[qi] -= lv[NMS_ASSIST_hips] * (NMS_ASSIST_HIP_K * q[qi] + NMS_ASSIST_HIP_C * qd[qi]);
     }
     for (int i = 0; i < NMS_NQ; i++) assert_close(qfrc[i], expect[i], 1e-9 * (1 + fabs(expect[i])));
+    /* no cut (NULL) is the same as all shares 0, to the bit */
+    if (off == 0) {
+      double q0[NMS_NQ] = {0};
+      assist_forces(M, d, level, NULL, q, qd, q0);
+      assert_memory_equal(q0, qfrc, sizeof q0);
+    }
   }
   nms_data_free(d);
 }
@@ -129,6 +135,24 @@ static void test_parts_parse(void **st) {
   assert_int_equal(assist_parse_off("hips=", c, &err), -1);
   assert_int_equal(assist_parse_off("hips=0.5x", c, &err), -1);
   assert_int_equal(assist_parse_off("hips=nan", c, &err), -1);
+  assert_int_equal(assist_parse_off("hips= 0.5", c, &err), -1);
+  assert_int_equal(assist_parse_off("thorax,", c, &err), -1); /* empty items */
+  assert_non_null(strstr(err.msg, "empty"));
+  assert_int_equal(assist_parse_off("thorax,,hips", c, &err), -1);
+  assert_int_equal(assist_parse_off(",thorax", c, &err), -1);
+  assert_int_equal(assist_parse_off("hips,hips=0.5", c, &err), -1); /* named twice */
+  assert_non_null(strstr(err.msg, "twice"));
+  /* a share formats so that it reads back exactly */
+  double d3[NMS_ASSIST_NPART] = {0};
+  d3[NMS_ASSIST_pull] = 0.1 + 0.2;
+  assist_format_off(d3, buf, sizeof buf);
+  assert_int_equal(assist_parse_off(buf, c, &err), 0);
+  assert_true(c[NMS_ASSIST_pull] == 0.1 + 0.2);
+  assert_string_equal(buf, "pull=0.30000000000000004");
+  d3[NMS_ASSIST_hips] = 0.5;
+  char small[12];
+  assist_format_off(d3, small, sizeof small); /* does not fit: says so */
+  assert_non_null(strstr(small, "..."));
 }
 
 /* standing upright and at rest: no torque; a pelvis rolled by theta alone: K sin(theta) */

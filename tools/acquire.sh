@@ -89,7 +89,7 @@ last_gain() { awk -F, 'NR > 1 { if ($3 != b) { b = $3; g = $1 } } END { print g 
 #       [PARTS_OFF: the parts of the aid switched off, --assist-off; default none]
 # STOP_AFTER_WALK: 1, the stage ends once it walks (see below) and the script stops if it has
 # not walked by MAX_GENERATIONS; 2, the same, but at MAX_GENERATIONS its best goes on
-# whether or not it walked; 0, it runs MAX_GENERATIONS.
+# whether or not it walked (and it does not restart); 0, it runs MAX_GENERATIONS.
 # Sets STAGE_DIR to the directory whose best.par is the stage's result.  A stage whose best has
 # not improved for STALL generations without a walk restarts from its best with twice the
 # population (as IPOP-CMA-ES does), in NAME-r: a larger population copes better with a rugged,
@@ -115,7 +115,7 @@ stage() {
   while :; do
     g=$(done_gens "$dir")
     w=$(first_walk "$dir")
-    if [ -z "$w" ] && [ $((g - $(last_gain "$dir"))) -ge "$STALL" ]; then
+    if [ "$5" != 2 ] && [ -z "$w" ] && [ $((g - $(last_gain "$dir"))) -ge "$STALL" ]; then
       pop=$(double_pop "$dir")
       if [ "$pop" -le 512 ]; then
         echo "acquire: stage $1 stalled at generation $g; restarting from its best with population $pop"
@@ -220,7 +220,7 @@ stage trunk "$OUT/start_trunk.par" 1 "$GEN_STAGE" 1 3d "" thorax
 # hip abducted to 59 deg: the swing leg, flung up by the legs' sagittal pairs, twists the
 # body once the hips are free.  Taking the three away at once, 80 generations over all 125
 # parameters stayed at 1.4 s, and 100 over the 84 other than the legs' sagittal pairs got
-# from 1.2 s to 2.3 s.
+# from 1.2 s to 2.3 s; hence the steps, and all 125, since the swing must change too.
 [ -f "$OUT/trunk_3d.par" ] || grep -v '^fixed ' "$STAGE_DIR/best.par" > "$OUT/trunk_3d.par"
 prev=$OUT/trunk_3d.par
 for cut in 0.5 0.8 1; do
@@ -240,14 +240,19 @@ for L in $LEVELS; do
   prev=$STAGE_DIR/best.par
 done
 # The paper does not give omega.  Before the criterion stage it is set so that omega D = S
-# for the walk handed on (its run at the last level, best-run/summary.json), so that the two
-# terms of C = 1/(S + omega D) start with equal weight; the start's 4e-22 was set that way
-# from a falling run of session 1 (D 1e22), and the assisted walkers have D near 5e16, for
-# which it makes omega D negligible.
+# for the walk handed on (a run of it at the last level), so that the two terms of
+# C = 1/(S + omega D) start with equal weight; the start's 4e-22 was set that way from a
+# falling run of session 1 (D 1e22), and the assisted walkers have D near 5e16, for which
+# it makes omega D negligible.
 if [ ! -f "$OUT/final_start.par" ]; then
-  sum="$(dirname "$prev")/best-run/summary.json"
-  S=$(sed -n 's/.*"specific_power":[[:space:]]*\([-0-9.eE+]*\).*/\1/p' "$sum" 2>/dev/null)
-  D=$(sed -n 's/.*"tension_rate":[[:space:]]*\([-0-9.eE+]*\).*/\1/p' "$sum" 2>/dev/null)
+  lastL=0
+  for L in $LEVELS; do lastL=$L; done
+  $NMS simulate --params "$prev" --assist "$lastL" --assist-off thorax,hips,heading,harness,pull \
+    --duration 6 --fall-height 0.8 --fall-tilt 45 --fall-yaw 45 --fall-flight 0.05 \
+    --out "$OUT/omega-run" > /dev/null 2>&1 || true
+  sum=$OUT/omega-run/summary.json
+  S=$(sed -n 's/.*"specific_power":[[:space:]]*\([-0-9.eE+]*\).*/\1/p' "$sum" 2>/dev/null || true)
+  D=$(sed -n 's/.*"tension_rate":[[:space:]]*\([-0-9.eE+]*\).*/\1/p' "$sum" 2>/dev/null || true)
   w=$(awk -v s="$S" -v d="$D" 'BEGIN { if (s > 0 && d > 0) printf "%.6g", s / d }')
   if [ -n "$w" ]; then
     { grep -v '^omega ' "$prev"; echo "omega $w"; } > "$OUT/final_start.par.tmp"
