@@ -33,8 +33,8 @@
 #      handed on.  Only its walkers count.
 # Heun at the paper's 0.4 ms.  Resumable: run it again and each stage continues from its
 # checkpoint; a finished stage has a file 'done'.
-# Environment: LEVELS (the pelvis spring's, "1 0.7 0.5 0.35 0.25 0.15 0.08 0.04"), GEN_STAGE
-# (400), EXTRA (30),
+# Environment: LEVELS (the pelvis spring's after the pull stage, which has it at 1:
+# "0.7 0.5 0.35 0.25 0.15 0.08 0.04"), GEN_STAGE (400), EXTRA (30),
 # GEN_TRANSVERSE (80: the transverse stage hands on its best after this many generations,
 # walking or not; the trunk stage that follows searches the rotation pairs too),
 # LOAD_OK (0.05),
@@ -43,7 +43,7 @@
 # (the binary, build/nmsgait).
 set -e
 cd "$(dirname "$0")/.."
-LEVELS=${LEVELS:-"1 0.7 0.5 0.35 0.25 0.15 0.08 0.04"}
+LEVELS=${LEVELS:-"0.7 0.5 0.35 0.25 0.15 0.08 0.04"}
 GEN_STAGE=${GEN_STAGE:-400}
 GEN_TRANSVERSE=${GEN_TRANSVERSE:-80}
 EXTRA=${EXTRA:-30}

@@ -1,0 +1,102 @@
+#!/bin/sh
+# The acquisition recipe's control flow (tools/acquire.sh), with a stand-in for nmsgait: the
+# stages run in the documented order, each with its aid level, its parts of the aid off and
+# its held DOF; the parameter subsets fixed in the transverse and trunk stages have the
+# documented sizes; omega is set to S/D of the walk handed to the final stage; and a stage
+# that never walks stops the script with an error.  No simulation runs: the stand-in writes
+# a history whose best walks from the third generation (or never, FAKE_NOWALK=1).
+set -u
+here=$(cd "$(dirname "$0")/.." && pwd)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+check() { # DESCRIPTION COMMAND...
+  d=$1; shift
+  if "$@"; then echo "  ok: $d"; else echo "  FAILED: $d"; fails=$((fails + 1)); fi
+}
+cat > "$tmp/nmsgait" <<'FAKE'
+#!/bin/sh
+echo "$*" >> "$FAKE_LOG"
+cmd=$1; shift
+out=""; params=""; resume=""; gens=10
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --out) out=$2; shift ;;
+    --params) params=$2; shift ;;
+    --resume) resume=$2; shift ;;
+    --generations) gens=$2; shift ;;
+    --*) shift ;;
+  esac
+  shift
+done
+if [ "$cmd" = optimize ]; then
+  dir=${resume:-$out}
+  mkdir -p "$dir"
+  [ -n "$params" ] && cp "$params" "$dir/best.par"
+  [ -f "$dir/history.csv" ] || echo "generation,evaluations,best_score" > "$dir/history.csv"
+  g=$(tail -n 1 "$dir/history.csv" | cut -d, -f1)
+  [ "$g" = generation ] && g=0
+  while [ "$g" -lt "$gens" ]; do
+    g=$((g + 1))
+    sc=5
+    [ "$g" -ge 3 ] && [ -z "${FAKE_NOWALK:-}" ] && sc=1000.2
+    echo "$g,$((g * 16)),$sc" >> "$dir/history.csv"
+  done
+  touch "$dir/checkpoint"
+elif [ "$cmd" = simulate ]; then
+  mkdir -p "$out"
+  printf '{\n\t"specific_power":\t4.5,\n\t"tension_rate":\t5e16,\n\t"assist_mean_load":\t0.3\n}\n' \
+    > "$out/summary.json"
+fi
+exit 0
+FAKE
+chmod +x "$tmp/nmsgait"
+start() { # OUT: the recipe's start without running reference_init
+  mkdir -p "$1"
+  { grep -v '^omega ' "$here/params/taga.par"; echo "omega 4e-22"; } > "$1/start.par"
+}
+
+echo "acquire flow: a run that walks at every stage"
+start "$tmp/a"
+FAKE_LOG=$tmp/a.log OUT=$tmp/a NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_TRANSVERSE=8 \
+  GEN_FINAL=5 LEVELS="0.5 0.25" STALL=60 sh "$here/tools/acquire.sh" > "$tmp/a.out" 2>&1
+check "the script ends with 0" [ $? -eq 0 ]
+# the stages that were started, in order, with level, held DOF and parts off
+grep '^optimize --params' "$tmp/a.log" |
+  sed 's/.*--assist \([^ ]*\) --stage \([^ ]*\) --assist-off \([^ ]*\).*--out .*\/\([^/ ]*\)$/\4 \1 \2 \3/' \
+  > "$tmp/a.stages"
+cat > "$tmp/a.expect" <<'EXP'
+sagittal 1 sagittal none
+frontal 1 frontal none
+transverse 1 3d none
+trunk 1 3d thorax
+hips-0.5 1 3d thorax,harness,hips=0.5,heading=0.5
+hips-0.8 1 3d thorax,harness,hips=0.8,heading=0.8
+hips-1 1 3d thorax,harness,hips=1,heading=1
+pull 1 3d thorax,hips,heading,harness,pull
+pelvis1-0.5 0.5 3d thorax,hips,heading,harness,pull
+pelvis2-0.25 0.25 3d thorax,hips,heading,harness,pull
+final 0 3d none
+EXP
+check "stages, levels, held DOF and parts off as documented" cmp -s "$tmp/a.stages" "$tmp/a.expect"
+cmp -s "$tmp/a.stages" "$tmp/a.expect" || { echo "    got:"; sed 's/^/      /' "$tmp/a.stages"; }
+check "transverse stage: 106 of 125 fixed" [ "$(grep -c '^fixed ' "$tmp/a/start_transverse.par")" -eq 106 ]
+check "trunk stage: 54 of 125 fixed" [ "$(grep -c '^fixed ' "$tmp/a/start_trunk.par")" -eq 54 ]
+check "the rotation pairs start with the hip pair's time constants" \
+  [ "$(awk '$1 == "tau_11" { a = $2 } $1 == "tau_19" { b = $2 } END { print (a == b) }' \
+       "$tmp/a/start_transverse.par")" = 1 ]
+check "the 3-D stages after the trunk search all parameters" \
+  [ "$(grep -c '^fixed ' "$tmp/a/trunk_3d.par")" -eq 0 ]
+check "omega = S / D = 4.5 / 5e16 before the final stage" \
+  [ "$(awk '$1 == "omega" { print $2 }' "$tmp/a/final_start.par")" = 9e-17 ]
+check "each stage ends marked done" [ "$(ls -d "$tmp"/a/*/done | wc -l)" -eq 11 ]
+
+echo "acquire flow: a first stage that never walks"
+start "$tmp/b"
+FAKE_NOWALK=1 FAKE_LOG=$tmp/b.log OUT=$tmp/b NMS=$tmp/nmsgait GEN_STAGE=20 STALL=100 \
+  sh "$here/tools/acquire.sh" > "$tmp/b.out" 2>&1
+check "the script stops with an error" [ $? -ne 0 ]
+check "and says which stage found no walk" grep -q "stage sagittal (assist 1) found no walk" "$tmp/b.out"
+check "and starts no later stage" [ ! -d "$tmp/b/frontal" ]
+
+[ "$fails" -eq 0 ]
