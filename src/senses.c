@@ -35,11 +35,18 @@ static int segment_body(const nms_model *m, int i) {
 static void fill(const nms_model *m, nms_data *d, const double *q, const double *qd,
                  nms_senses *s) {
   memset(s, 0, sizeof *s);
-  for (int i = 1; i <= 22; i++) {
+  for (int i = 1, prev = -1; i <= 22; i++) {
     int qi = m->coord[i - 1].qpos;
     s->q[i] = q[qi];
     s->qd[i] = qd[qi];
     int b = segment_body(m, i);
+    if (b == prev) { /* the segments of a multi-DOF joint share a body, listed in a row */
+      memcpy(s->theta[i], s->theta[i - 1], sizeof s->theta[i]);
+      memcpy(s->thetad[i], s->thetad[i - 1], sizeof s->thetad[i]);
+      memcpy(s->p[i], s->p[i - 1], sizeof s->p[i]);
+      continue;
+    }
+    prev = b;
     const double *R = body_xmat(d, b);
     double w[3];
     body_angular_velocity(m, d, b, w);
