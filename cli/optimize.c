@@ -49,7 +49,9 @@ static void optimize_usage(FILE *f) {
         "                 both feet off the ground for over S (0.05)\n"
         "  --track CSV    shape the score of falls toward the sagittal leg angles of measured\n"
         "                 walking (data/gait-reference/kinematics.csv), tracked in time;\n"
-        "                 --track-cycle S (1.1), --track-weight W (1 per second of tracking)\n"
+        "                 --track-cycle S (1.1), --track-weight W (1 per second of tracking;\n"
+        "                 among assisted walks tracking has the share W / (W + 2) of the rank),\n"
+        "                 --track-sigma RAD (0.3: the RMS error at which a sample earns 1/e)\n"
         "  --starts K     evaluate each candidate from K initial speeds (x1, 1.1, 0.9, ...) and\n"
         "                 score the mean; a walk must walk from all (default 1)\n"
         "  --sigma        initial step (CMA-ES), or spread and mutation step (GA), in normalized\n"
@@ -180,7 +182,8 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                         "--dt", "--integrator", "--stage", "--assist",
                                         "--fall-height", "--fall-tilt", "--fall-yaw",
                                         "--fall-flight", "--track", "--track-cycle",
-                                        "--track-weight", "--starts", "--assist-off"};
+                                        "--track-weight", "--track-sigma", "--starts",
+                                        "--assist-off"};
     int ok = 0;
     for (size_t k = 0; k < sizeof known / sizeof *known; k++) ok |= !strcmp(a, known[k]);
     if (!ok) {
@@ -255,13 +258,14 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
       }
     } else if (!strcmp(a, "--track")) {
       nms_error terr = {0};
-      double cyc = o.walk.track.cycle_s, w = o.walk.track.weight;
+      double cyc = o.walk.track.cycle_s, w = o.walk.track.weight, sg = o.walk.track.sigma_rad;
       if (nms_track_read(v, &o.walk.track, &terr)) {
         fprintf(stderr, "nmsgait optimize: option --track: %s\n", terr.msg);
         return NMS_ERR_INPUT;
       }
       if (cyc > 0) o.walk.track.cycle_s = cyc;
       if (w > 0) o.walk.track.weight = w;
+      if (sg > 0) o.walk.track.sigma_rad = sg;
     } else if (!strcmp(a, "--starts")) {
       if (parse_long(a, v, 1, 9, &x)) return NMS_ERR_INPUT;
       o.walk.starts = (int)x;
@@ -271,6 +275,9 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     } else if (!strcmp(a, "--track-weight")) {
       if (parse_pos(a, v, 100, &d)) return NMS_ERR_INPUT;
       o.walk.track.weight = d;
+    } else if (!strcmp(a, "--track-sigma")) {
+      if (parse_pos(a, v, 10, &d)) return NMS_ERR_INPUT;
+      o.walk.track.sigma_rad = d;
     } else if (!strcmp(a, "--stage")) {
       if (!strcmp(v, "sagittal")) o.walk.sim.locked = NMS_LOCK_SAGITTAL;
       else if (!strcmp(v, "frontal")) o.walk.sim.locked = NMS_LOCK_TRANSVERSE;

@@ -62,6 +62,20 @@ static void test_initial_state_update(void **st) {
  * sigma every sample earns its full 10 ms, so the integral is the number of output samples
  * times 10 ms; with a tiny sigma and a reference far from any posture, nothing.  The score of
  * the fall differs from the unshaped one by exactly weight times the integral. */
+/* An assisted walk's rank, by hand: without shaping 1/(1 + 10 load); with it, tracking has
+ * the share W/(W + 2): one half at W = 2, four fifths at W = 8. */
+static void test_assisted_rank(void **st) {
+  (void)st;
+  nms_track t = {0};
+  assert_close(nms_assisted_walk_rank(0.3, 3.0, 6.0, &t), 0.25, 1e-15);
+  t.on = 1;
+  t.weight = 2.0;
+  assert_close(nms_assisted_walk_rank(0.3, 3.0, 6.0, &t), 0.5 * 0.25 + 0.5 * 0.5, 1e-15);
+  t.weight = 8.0;
+  assert_close(nms_assisted_walk_rank(0.3, 3.0, 6.0, &t), 0.2 * 0.25 + 0.8 * 0.5, 1e-15);
+  assert_close(nms_assisted_walk_rank(0.0, 9.0, 6.0, &t), 1.0, 1e-15); /* tracking capped at 1 */
+}
+
 static void test_tracking(void **st) {
   nms_error err;
   nms_model *m = nms_model_load(TEST_MODEL, &err);
@@ -133,6 +147,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_fall_score),
       cmocka_unit_test(test_tracking),
+      cmocka_unit_test(test_assisted_rank),
       cmocka_unit_test(test_starts),
       cmocka_unit_test(test_initial_state_update),
   };

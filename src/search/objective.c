@@ -81,6 +81,15 @@ done:
   return rc;
 }
 
+double nms_assisted_walk_rank(double load, double tracking_s, double max_time_s,
+                              const nms_track *t) {
+  double lean = 1.0 / (1.0 + 10.0 * load);
+  if (!t->on) return lean;
+  /* the tracking's share grows with its weight: W / (W + 2), one half at the recipe's W = 2 */
+  double share = t->weight / (t->weight + 2.0);
+  return (1.0 - share) * lean + share * fmin(1.0, tracking_s / max_time_s);
+}
+
 typedef struct {
   const nms_model *m;
   const nms_track *t;
@@ -139,9 +148,8 @@ static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk
      * weaker level finds a body that carries itself; with shaping on, half of it is for
      * human-like leg motion (a sagittal walker swung its knees to 140 deg and fell at once
      * when the frontal DOF were freed) */
-    double lean = 1.0 / (1.0 + 10.0 * r.assist_mean_load);
     ev->score = NMS_WALK_SCORE +
-                (o->track.on ? 0.5 * lean + 0.5 * fmin(1.0, tc.sum / o->max_time_s) : lean);
+                nms_assisted_walk_rank(r.assist_mean_load, tc.sum, o->max_time_s, &o->track);
   } else if (ev->walked) {
     ev->score = NMS_WALK_SCORE + r.criterion;
   } else {

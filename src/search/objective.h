@@ -17,7 +17,8 @@
  *           same time of its cycle (a dense signal toward human-like leg motion)
  *   walked in an assisted stage (sim.assist > 0, src/assist.h: a search aid):
  *           score = 1000 + 1 / (1 + 10 load)     load: the aid's mean load, body weights
- *           (with shaping on: 1000 + 0.5 / (1 + 10 load) + 0.5 min(1, tracking / max_time))
+ *           (with shaping on: 1000 + (1 - f) / (1 + 10 load) + f min(1, tracking / max_time),
+ *           f = weight / (weight + 2): one half at weight 2)
  * With starts > 1 the candidate runs from several initial speeds and scores their mean; it
  * walks only if it walks from all of them (robustness: a lucky run does not count).
  * The evaluations use the strict fall criteria of nms_walk_options_default (pelvis below 0.8
@@ -48,6 +49,12 @@ typedef struct {
 
 /* Reads the reference (data/gait-reference/kinematics.csv); err names the file, line, field. */
 int nms_track_read(const char *csv_path, nms_track *t, nms_error *err);
+
+/* An assisted walk's score above NMS_WALK_SCORE, in [0, 1]: 1 / (1 + 10 load) without
+ * shaping; with it, (1 - f) / (1 + 10 load) + f min(1, tracking_s / max_time_s), f =
+ * weight / (weight + 2). */
+double nms_assisted_walk_rank(double load, double tracking_s, double max_time_s,
+                              const nms_track *t);
 
 typedef struct {
   int steps;            /* heel strikes an evaluation asks for (the paper: six) */
