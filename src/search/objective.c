@@ -145,9 +145,9 @@ static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk
   ev->assist_load = r.assist_mean_load;
   if (ev->walked && o->sim.assist > 0) {
     /* an assisted stage: the walk that leans least on the aid ranks first, so that the next,
-     * weaker level finds a body that carries itself; with shaping on, half of it is for
-     * human-like leg motion (a sagittal walker swung its knees to 140 deg and fell at once
-     * when the frontal DOF were freed) */
+     * weaker level finds a body that carries itself; with shaping on, a share of it (half at
+     * the recipe's weight) is for human-like leg motion (a sagittal walker swung its knees to
+     * 140 deg and fell at once when the frontal DOF were freed) */
     ev->score = NMS_WALK_SCORE +
                 nms_assisted_walk_rank(r.assist_mean_load, tc.sum, o->max_time_s, &o->track);
   } else if (ev->walked) {
