@@ -19,16 +19,8 @@ void body_set_state(const nms_model *m, nms_data *d, const double *q, const doub
 typedef enum { NMS_BACKEND_FAST = 0, NMS_BACKEND_MUJOCO = 1 } nms_backend;
 void body_use_backend(nms_data *d, nms_backend b);
 
-static inline const double *body_site_pos(const nms_data *d, int site) {
-  return d->fd ? fd_site_pos(d->fd, site) : d->mj->site_xpos + 3 * site;
-}
-static inline const double *body_joint_axis(const nms_data *d, int jnt) {
-  return d->fd ? fd_joint_axis(d->fd, jnt) : d->mj->xaxis + 3 * jnt;
-}
-static inline const double *body_joint_anchor(const nms_data *d, int jnt) {
-  return d->fd ? fd_joint_anchor(d->fd, jnt) : d->mj->xanchor + 3 * jnt;
-}
-/* the arrays whole, 3 doubles per id: body_site_pos(d, i) is body_site_pos_all(d) + 3 i */
+/* World site positions, joint axes and anchors, 3 doubles per id (as in MuJoCo's mjData), whole
+ * or one id */
 static inline const double *body_site_pos_all(const nms_data *d) {
   return d->fd ? fd_site_pos_all(d->fd) : d->mj->site_xpos;
 }
@@ -37,6 +29,15 @@ static inline const double *body_joint_axis_all(const nms_data *d) {
 }
 static inline const double *body_joint_anchor_all(const nms_data *d) {
   return d->fd ? fd_joint_anchor_all(d->fd) : d->mj->xanchor;
+}
+static inline const double *body_site_pos(const nms_data *d, int site) {
+  return body_site_pos_all(d) + 3 * site;
+}
+static inline const double *body_joint_axis(const nms_data *d, int jnt) {
+  return body_joint_axis_all(d) + 3 * jnt;
+}
+static inline const double *body_joint_anchor(const nms_data *d, int jnt) {
+  return body_joint_anchor_all(d) + 3 * jnt;
 }
 static inline const double *body_xpos(const nms_data *d, int body) {
   return d->fd ? fd_body_xpos(d->fd, body) : d->mj->xpos + 3 * body;

@@ -13,13 +13,11 @@
 #define PERIPHERAL_RTOL 1e-10
 
 /* A command out of reach gets the minimizer of sum s^3 + |A s - c|^2 / (2 rho),
- * rho = PERIPHERAL_RHO_REL max_m |a_m|^2 (docs/peripheral.md, "Out of reach").  A s is then
- * the reachable moment nearest c to about this relative size; a smaller rho is closer but
- * stretches the dual (the multipliers grow as 1/rho) and costs the solver line-search trials
- * (1e-8: 5.1 trials a Newton step on a walk, 1e-6: 2.6). */
-#ifndef PERIPHERAL_RHO_REL
+ * rho = PERIPHERAL_RHO_REL max_m |a_m|^2 (docs/peripheral.md, "Infeasible groups").  A s is
+ * then the reachable moment nearest c to about this relative size; a smaller rho is closer
+ * but stretches the dual (the multipliers grow as 1/rho) and costs the solver line-search
+ * trials (1e-8: 5.1 trials a Newton step on a walk, 1e-6: 2.6). */
 #define PERIPHERAL_RHO_REL 1e-6
-#endif
 
 /* The bound on the normalized stimulus the controller solves with (A5). */
 #define NMS_STIM_MAX 1.0
@@ -59,7 +57,8 @@ int peripheral_solve_hint(int ndof, int nmus, const double *A, const double *c, 
  *  - Infeasible (no s >= 0 meets A s = c): s minimizes sum s^3 + |A s - c|^2 / (2 rho),
  *    rho = PERIPHERAL_RHO_REL max_m |a_m|^2, i.e. A s is nearly the point of the cone of the
  *    columns (of the box, with smax) nearest to c, and the cubic cost picks among the s that
- *    reach it; residual is that distance (max norm).  lambda then holds that problem's multipliers (c - A s) / rho, which are large;
+ *    reach it; residual is that distance (max norm).  lambda then holds that problem's
+ *    multipliers (c - A s) / rho, which are large;
  *    a later call detects such a warm start (its residual is worse than s = 0) and starts
  *    cold instead.
  *  - c = 0 gives s = 0, lambda = 0.  Zero columns get s_m = 0.

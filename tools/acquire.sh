@@ -61,7 +61,9 @@ start=$(date +%s)
 # the generation of a run's first walk (best score >= 1000), or nothing
 first_walk() { awk -F, 'NR > 1 && $3 >= 1000 { print $1; exit }' "$1/history.csv"; }
 done_gens() { tail -n 1 "$1/history.csv" | cut -d, -f1; }
-# the mean aid load of a run's best at assist level $2 (a re-run of best.par, as evaluated)
+# a number field of a summary.json, or nothing
+json_field() { sed -n "s/.*\"$2\":[[:space:]]*\([-0-9.eE+]*\).*/\1/p" "$1" 2>/dev/null || true; }
+# the mean aid load of a run's best (a re-run of best.par, as evaluated, into DIR/best-run)
 best_load() { # DIR LEVEL sagittal|frontal|3d [PARTS_OFF]
   hold=none
   [ "$3" = sagittal ] && hold=sagittal
@@ -69,7 +71,7 @@ best_load() { # DIR LEVEL sagittal|frontal|3d [PARTS_OFF]
   $NMS simulate --params "$1/best.par" --assist "$2" --assist-off "${4:-none}" --hold "$hold" \
     --duration 6 --fall-height 0.8 \
     --fall-tilt 45 --fall-yaw 45 --fall-flight 0.05 --out "$1/best-run" > /dev/null 2>&1 || return 0
-  sed -n 's/.*"assist_mean_load":[[:space:]]*\([-0-9.eE+]*\).*/\1/p' "$1/best-run/summary.json"
+  json_field "$1/best-run/summary.json" assist_mean_load
 }
 
 # a run's best score so far, and: STAGE_DIR becomes DIR if DIR's best beats STAGE_DIR's (a
@@ -247,12 +249,10 @@ done
 if [ ! -f "$OUT/final_start.par" ]; then
   lastL=0
   for L in $LEVELS; do lastL=$L; done
-  $NMS simulate --params "$prev" --assist "$lastL" --assist-off thorax,hips,heading,harness,pull \
-    --duration 6 --fall-height 0.8 --fall-tilt 45 --fall-yaw 45 --fall-flight 0.05 \
-    --out "$OUT/omega-run" > /dev/null 2>&1 || true
-  sum=$OUT/omega-run/summary.json
-  S=$(sed -n 's/.*"specific_power":[[:space:]]*\([-0-9.eE+]*\).*/\1/p' "$sum" 2>/dev/null || true)
-  D=$(sed -n 's/.*"tension_rate":[[:space:]]*\([-0-9.eE+]*\).*/\1/p' "$sum" 2>/dev/null || true)
+  rm -f "$STAGE_DIR/best-run/summary.json"
+  best_load "$STAGE_DIR" "$lastL" 3d thorax,hips,heading,harness,pull > /dev/null || true
+  S=$(json_field "$STAGE_DIR/best-run/summary.json" specific_power)
+  D=$(json_field "$STAGE_DIR/best-run/summary.json" tension_rate)
   w=$(awk -v s="$S" -v d="$D" 'BEGIN { if (s > 0 && d > 0) printf "%.6g", s / d }')
   if [ -n "$w" ]; then
     { grep -v '^omega ' "$prev"; echo "omega $w"; } > "$OUT/final_start.par.tmp"
