@@ -4,7 +4,10 @@
 # its held DOF; the parameter subsets fixed in the transverse and trunk stages have the
 # documented sizes; omega is set to S/D of the walk handed to the final stage; and a stage
 # that never walks stops the script with an error.  No simulation runs: the stand-in writes
-# a history whose best walks from the third generation (or never, FAKE_NOWALK=1).
+# a history whose best walks from the third generation (or never, FAKE_NOWALK=1, or never in
+# the stages named in FAKE_NOWALK_DIR).  The hips stages' step control: a stage that stalls
+# gives up, the step halves, doubles back after a walk, and below HIPS_MIN_STEP the script
+# stops.
 set -u
 here=$(cd "$(dirname "$0")/.." && pwd)
 tmp=$(mktemp -d)
@@ -40,6 +43,7 @@ if [ "$cmd" = optimize ]; then
     g=$((g + 1))
     sc=5
     [ "$g" -ge 3 ] && [ -z "${FAKE_NOWALK:-}" ] && sc=1000.2
+    for n in ${FAKE_NOWALK_DIR:-}; do [ "$(basename "$dir")" = "$n" ] && sc=5; done
     echo "$g,$((g * 16)),$sc" >> "$dir/history.csv"
   done
   touch "$dir/checkpoint"
@@ -71,7 +75,10 @@ frontal 1 frontal none
 transverse 1 3d none
 trunk 1 3d thorax
 hips-0.5 1 3d thorax,harness,hips=0.5,heading=0.5
+hips-0.6 1 3d thorax,harness,hips=0.6,heading=0.6
+hips-0.7 1 3d thorax,harness,hips=0.7,heading=0.7
 hips-0.8 1 3d thorax,harness,hips=0.8,heading=0.8
+hips-0.9 1 3d thorax,harness,hips=0.9,heading=0.9
 hips-1 1 3d thorax,harness,hips=1,heading=1
 pull 1 3d thorax,hips,heading,harness,pull
 pelvis1-0.5 0.5 3d thorax,hips,heading,harness,pull
@@ -89,7 +96,40 @@ check "the 3-D stages after the trunk search all parameters" \
   [ "$(grep -c '^fixed ' "$tmp/a/trunk_3d.par")" -eq 0 ]
 check "omega = S / D = 4.5 / 5e16 before the final stage" \
   [ "$(awk '$1 == "omega" { print $2 }' "$tmp/a/final_start.par")" = 9e-17 ]
-check "each stage ends marked done" [ "$(ls -d "$tmp"/a/*/done | wc -l)" -eq 11 ]
+check "each stage ends marked done" [ "$(ls -d "$tmp"/a/*/done | wc -l)" -eq 14 ]
+# each hips stage starts from the one before it
+check "hips-0.7 starts from hips-0.6's best" \
+  grep -q "^optimize --params $tmp/a/hips-0.6/best.par .*--out $tmp/a/hips-0.7\$" "$tmp/a.log"
+
+echo "acquire flow: a hips step that never walks"
+start "$tmp/c"
+FAKE_NOWALK_DIR=hips-0.7 FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 \
+  GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
+check "the script ends with 0" [ $? -eq 0 ]
+grep '^optimize --params' "$tmp/c.log" | sed -n 's/.*--out .*\/\(hips-[^/ ]*\)$/\1/p' | tr '\n' ' ' \
+  > "$tmp/c.hips"
+check "the step halves after the stall and doubles back after a walk" \
+  [ "$(cat "$tmp/c.hips")" = "hips-0.5 hips-0.6 hips-0.7 hips-0.65 hips-0.75 hips-0.85 hips-0.95 hips-1 " ]
+cat "$tmp/c.hips"; echo
+check "the stalled step is marked gave_up after STALL generations" \
+  [ -f "$tmp/c/hips-0.7/gave_up" ] && [ "$(tail -n 1 "$tmp/c/hips-0.7/history.csv" | cut -d, -f1)" -le 10 ]
+check "hips-0.65 starts from hips-0.6's best, not the stalled step's" \
+  grep -q "^optimize --params $tmp/c/hips-0.6/best.par .*--out $tmp/c/hips-0.65\$" "$tmp/c.log"
+# a rerun replays the same decisions from the marks and starts nothing new
+n=$(wc -l < "$tmp/c.log")
+FAKE_NOWALK_DIR=hips-0.7 FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 \
+  GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 sh "$here/tools/acquire.sh" > "$tmp/c2.out" 2>&1
+check "a rerun of a finished acquisition starts no optimization" \
+  [ "$(sed -n "$((n + 1)),\$p" "$tmp/c.log" | grep -c '^optimize')" -eq 0 ]
+
+echo "acquire flow: hips steps that never walk below the smallest step"
+start "$tmp/d"
+FAKE_NOWALK_DIR="hips-0.6 hips-0.55" FAKE_LOG=$tmp/d.log OUT=$tmp/d NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 \
+  GEN_TRANSVERSE=8 HIPS_STEP=0.1 HIPS_MIN_STEP=0.05 STALL=6 sh "$here/tools/acquire.sh" \
+  > "$tmp/d.out" 2>&1
+check "the script stops with an error once the step would fall below HIPS_MIN_STEP" [ $? -ne 0 ]
+check "and says where the springs stand" grep -q "could not go below a share of 0.5 cut" "$tmp/d.out"
+check "after trying 0.6 and 0.55" [ -f "$tmp/d/hips-0.6/gave_up" ] && [ -f "$tmp/d/hips-0.55/gave_up" ]
 
 echo "acquire flow: a first stage that never walks"
 start "$tmp/b"

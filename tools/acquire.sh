@@ -14,7 +14,7 @@
 #      toward 1.3 m/s and springs on the hips' ab/adduction and rotation.  In 3-D its parts
 #      go one after another, each stage searching the parameters of what must now hold
 #      itself: first the rotation pairs (full aid), then the upper body (thorax spring off),
-#      then all with the hip and heading springs lowered in three steps (and the harness
+#      then all with the hip and heading springs lowered step by step (and the harness
 #      off), then the pull off too, and last the pelvis spring, lowered level by level
 #      (LEVELS) to 0.  Each stage starts from the previous stage's best.  A
 #      walk is six alternating heel strikes and no fall in the 6 s evaluation, with the
@@ -39,8 +39,9 @@
 # walking or not; the trunk stage that follows searches the rotation pairs too),
 # LOAD_OK (0.05),
 # GEN_FINAL (3000), SEED (1), THREADS (0 = all cores), OUT (runs/acquire), CHUNK (10), STALL
-# (60: generations without a better best before a stage restarts with twice the population), NMS
-# (the binary, build/nmsgait).
+# (60: generations without a better best before a stage restarts with twice the population),
+# HIPS_STEP (0.1) and HIPS_MIN_STEP (0.02): the largest and smallest steps by which the hip
+# and heading springs are taken away after the first half, NMS (the binary, build/nmsgait).
 set -e
 cd "$(dirname "$0")/.."
 LEVELS=${LEVELS:-"0.7 0.5 0.35 0.25 0.15 0.08 0.04"}
@@ -54,6 +55,8 @@ THREADS=${THREADS:-0}
 OUT=${OUT:-runs/acquire}
 CHUNK=${CHUNK:-10}
 STALL=${STALL:-60}
+HIPS_STEP=${HIPS_STEP:-0.1}
+HIPS_MIN_STEP=${HIPS_MIN_STEP:-0.02}
 NMS=${NMS:-./build/nmsgait}  # a frozen copy keeps a long run on one binary
 mkdir -p "$OUT"
 start=$(date +%s)
@@ -91,7 +94,9 @@ last_gain() { awk -F, 'NR > 1 { if ($3 != b) { b = $3; g = $1 } } END { print g 
 #       [PARTS_OFF: the parts of the aid switched off, --assist-off; default none]
 # STOP_AFTER_WALK: 1, the stage ends once it walks (see below) and the script stops if it has
 # not walked by MAX_GENERATIONS; 2, the same, but at MAX_GENERATIONS its best goes on
-# whether or not it walked (and it does not restart); 0, it runs MAX_GENERATIONS.
+# whether or not it walked (and it does not restart); 3, the same as 1, but a stage that
+# stalls (below) or has not walked by MAX_GENERATIONS gives up: it is marked 'gave_up' and
+# returns 1, and the caller takes a smaller step; 0, it runs MAX_GENERATIONS.
 # Sets STAGE_DIR to the directory whose best.par is the stage's result.  A stage whose best has
 # not improved for STALL generations without a walk restarts from its best with twice the
 # population (as IPOP-CMA-ES does), in NAME-r: a larger population copes better with a rugged,
@@ -106,18 +111,24 @@ stage() {
     return 0
   fi
   STAGE_DIR=$dir
+  [ -f "$dir/gave_up" ] && return 1
   [ -f "$dir/done" ] && return 0
   if [ ! -f "$dir/checkpoint" ]; then
     $NMS optimize --params "$2" --algorithm cmaes --sigma 0.01 --assist "$3" --stage "${6:-3d}" \
       --assist-off "${8:-none}" \
       --track data/gait-reference/kinematics.csv --track-cycle 1.1 --track-weight 2 --starts 3 \
       ${7:+--population "$7"} --seed "$SEED" --generations "$CHUNK" --threads "$THREADS" \
-      --out "$dir"
+      --out "$dir" || { echo "acquire: stage $1 failed to start"; exit 1; }
   fi
   while :; do
     g=$(done_gens "$dir")
     w=$(first_walk "$dir")
     if [ "$5" != 2 ] && [ -z "$w" ] && [ $((g - $(last_gain "$dir"))) -ge "$STALL" ]; then
+      if [ "$5" = 3 ]; then
+        echo "acquire: stage $1 stalled at generation $g without a walk; giving up on this step"
+        touch "$dir/gave_up"
+        return 1
+      fi
       pop=$(double_pop "$dir")
       if [ "$pop" -le 512 ]; then
         echo "acquire: stage $1 stalled at generation $g; restarting from its best with population $pop"
@@ -135,12 +146,14 @@ stage() {
     fi
     # a stage that has not walked does not hand its best to a weaker level
     if [ "$g" -ge "$4" ]; then
+      [ "$5" = 3 ] && [ -z "$w" ] && { echo "acquire: stage $1 found no walk in $g generations; giving up on this step"; touch "$dir/gave_up"; return 1; }
       [ "$5" = 1 ] && [ -z "$w" ] && { echo "acquire: stage $1 (assist $3) found no walk in $g generations; stopping (raise GEN_STAGE and run again to continue it)"; exit 1; }
       break
     fi
     next=$((g + CHUNK))
     [ "$next" -gt "$4" ] && next=$4
-    $NMS optimize --resume "$dir" --generations "$next" --threads "$THREADS"
+    $NMS optimize --resume "$dir" --generations "$next" --threads "$THREADS" ||
+      { echo "acquire: stage $1 failed at generation $g"; exit 1; }
   done
   echo "acquire: stage $1 (assist $3): $(done_gens "$dir") generations, first walk at generation ${w:-none}, best's aid load ${l:-?}"
   touch "$dir/done"
@@ -213,8 +226,8 @@ if [ ! -f "$OUT/start_trunk.par" ]; then
 fi
 stage trunk "$OUT/start_trunk.par" 1 "$GEN_STAGE" 1 3d "" thorax
 # then the hips and the heading hold themselves too: the hip springs and the heading spring
-# go, in three steps (half, a fifth left, none; the harness goes at once), with every
-# parameter searched.  Measured on the trunk stage's best (full aid less the thorax spring,
+# go step by step (first half of each, then in steps of at most HIPS_STEP; the harness goes
+# at once), with every parameter searched.  Measured on the trunk stage's best (full aid less the thorax spring,
 # 12 steps in 6 s): without the hip springs it fell at 0.8 s, without the heading spring at
 # 1.9 s, without the harness not earlier (the walk did not lean on it), without the pull at
 # 1.2 s, and without the pelvis spring at 0.22 s; with the hip, heading and harness parts off
@@ -223,11 +236,31 @@ stage trunk "$OUT/start_trunk.par" 1 "$GEN_STAGE" 1 3d "" thorax
 # body once the hips are free.  Taking the three away at once, 80 generations over all 125
 # parameters stayed at 1.4 s, and 100 over the 84 other than the legs' sagittal pairs got
 # from 1.2 s to 2.3 s; hence the steps, and all 125, since the swing must change too.
+# The first step, to half, is taken as one stage (with restarts); after it the share cut grows
+# by HIPS_STEP per stage, and a stage that stalls without a walk gives up: the step halves
+# (down to HIPS_MIN_STEP; below it the script stops), and after a step that walked it doubles
+# again, up to HIPS_STEP.  Measured in session 4 on hips-0.5's best (12 steps in 6 s with
+# half cut): with 0.6 cut it fell after 7 steps, with 0.8 after 4; one stage straight to 0.8
+# ran 300 generations over three restarts (populations 18, 36, 72) and walked from only one of
+# its three starts.
 [ -f "$OUT/trunk_3d.par" ] || grep -v '^fixed ' "$STAGE_DIR/best.par" > "$OUT/trunk_3d.par"
-prev=$OUT/trunk_3d.par
-for cut in 0.5 0.8 1; do
-  stage "hips-$cut" "$prev" 1 "$GEN_STAGE" 1 3d "" "thorax,harness,hips=$cut,heading=$cut"
-  prev=$STAGE_DIR/best.par
+stage hips-0.5 "$OUT/trunk_3d.par" 1 "$GEN_STAGE" 1 3d "" "thorax,harness,hips=0.5,heading=0.5"
+prev=$STAGE_DIR/best.par
+reached=0.5
+step=$HIPS_STEP
+while awk -v r="$reached" 'BEGIN { exit !(r < 1) }'; do
+  cut=$(awk -v r="$reached" -v s="$step" 'BEGIN { c = r + s; if (c > 0.999) c = 1; printf "%g", c }')
+  if stage "hips-$cut" "$prev" 1 "$GEN_STAGE" 3 3d "" "thorax,harness,hips=$cut,heading=$cut"; then
+    prev=$STAGE_DIR/best.par
+    reached=$cut
+    step=$(awk -v s="$step" -v m="$HIPS_STEP" 'BEGIN { s *= 2; if (s > m) s = m; printf "%g", s }')
+  else
+    step=$(awk -v s="$step" 'BEGIN { printf "%g", s / 2 }')
+    if awk -v s="$step" -v m="$HIPS_MIN_STEP" 'BEGIN { exit !(s < m) }'; then
+      echo "acquire: the hip and heading springs could not go below a share of $reached cut (the step fell below $HIPS_MIN_STEP); stopping"
+      exit 1
+    fi
+  fi
 done
 # then the pull toward 1.3 m/s goes (the walk must propel itself), with every parameter
 # searched again
