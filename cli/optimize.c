@@ -51,7 +51,9 @@ static void optimize_usage(FILE *f) {
         "                 walking (data/gait-reference/kinematics.csv), tracked in time;\n"
         "                 --track-cycle S (1.1), --track-weight W (1 per second of tracking;\n"
         "                 among assisted walks tracking has the share W / (W + 2) of the rank),\n"
-        "                 --track-sigma RAD (0.3: the RMS error at which a sample earns 1/e)\n"
+        "                 --track-sigma RAD (0.3: the RMS error at which a sample earns 1/e),\n"
+        "                 --track-limit L (off: a sample's credit is divided by 1 + J / L, J\n"
+        "                 the posture's joint-limit load in body weights m, passive.h)\n"
         "  --starts K     evaluate each candidate from K initial speeds (x1, 1.1, 0.9, ...) and\n"
         "                 score the mean; a walk must walk from all (default 1)\n"
         "  --sigma        initial step (CMA-ES), or spread and mutation step (GA), in normalized\n"
@@ -182,7 +184,8 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                         "--dt", "--integrator", "--stage", "--assist",
                                         "--fall-height", "--fall-tilt", "--fall-yaw",
                                         "--fall-flight", "--track", "--track-cycle",
-                                        "--track-weight", "--track-sigma", "--starts",
+                                        "--track-weight", "--track-sigma", "--track-limit",
+                                        "--starts",
                                         "--assist-off"};
     int ok = 0;
     for (size_t k = 0; k < sizeof known / sizeof *known; k++) ok |= !strcmp(a, known[k]);
@@ -278,6 +281,9 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     } else if (!strcmp(a, "--track-sigma")) {
       if (parse_pos(a, v, 10, &d)) return NMS_ERR_INPUT;
       o.walk.track.sigma_rad = d;
+    } else if (!strcmp(a, "--track-limit")) {
+      if (parse_pos(a, v, 100, &d)) return NMS_ERR_INPUT;
+      o.walk.limit_ref_bw_m = d;
     } else if (!strcmp(a, "--stage")) {
       if (!strcmp(v, "sagittal")) o.walk.sim.locked = NMS_LOCK_SAGITTAL;
       else if (!strcmp(v, "frontal")) o.walk.sim.locked = NMS_LOCK_TRANSVERSE;
@@ -297,6 +303,11 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     nms_walk_options_default(&def);
     o.walk.min_distance_m = def.min_distance_m / def.steps * o.walk.steps;
     o.walk.min_time_s = def.min_time_s / def.steps * o.walk.steps;
+  }
+  if (o.walk.limit_ref_bw_m > 0 && !o.walk.track.on) {
+    fprintf(stderr, "nmsgait optimize: option --track-limit: it divides the tracking credit, so "
+                    "it needs --track CSV\n");
+    return NMS_ERR_INPUT;
   }
   nms_error err = {0};
   nms_optimize_result res;

@@ -143,6 +143,7 @@ typedef struct {
   double realtime_factor;
   long n_eval;              /* derivative evaluations */
   double assist_mean_load;  /* time average of the search aid's load (assist.h); 0 when off */
+  double limit_mean_load;   /* time average of the joint-limit load (passive.h), body weights m */
   long infeasible[NMS_NGROUP]; /* evaluations whose group command no stimulus could meet */
   int captured;             /* the state at the right heel strike asked for was kept */
   double captured_t_s;

@@ -25,6 +25,16 @@ double passive_moment(const double k[7], double q, double qd) {
   return passive_moment_capped(k, xc, q, qd);
 }
 
+double passive_limit_load(const nms_model *m, const double *q) {
+  double sum = 0.0;
+  for (int i = 0; i < NMS_NQ; i++) {
+    const nms_coord *c = &m->coord[i];
+    if (c->paper_index >= 4 && c->paper_index <= 22)
+      sum += fabs(passive_moment_capped(c->passive, c->passive_xcap, q[c->qpos], 0.0));
+  }
+  return sum / (m->mass_kg * NMS_GRAVITY);
+}
+
 void passive_moments(const nms_model *m, const double *q, const double *qd, double *n) {
   for (int i = 0; i < NMS_NQ; i++) {
     const nms_coord *c = &m->coord[i];

@@ -291,6 +291,7 @@ static int write_summary(const nms_model *m, const nms_controller *ctrl, const n
     cJSON_AddStringToObject(o, "assist_off", off);
   }
   cJSON_AddNumberToObject(o, "assist_mean_load", r->assist_mean_load);
+  cJSON_AddNumberToObject(o, "limit_mean_load", r->limit_mean_load);
   json_num(o, "fall_height_frac", opt->fall_height_frac > 0 ? opt->fall_height_frac : 0.5);
   json_num(o, "fall_tilt_deg", opt->fall_tilt_deg > 0 ? opt->fall_tilt_deg : NAN);
   json_num(o, "fall_yaw_deg", opt->fall_yaw_deg > 0 ? opt->fall_yaw_deg : NAN);
@@ -473,7 +474,7 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
   const double h = opt->dt_s;
   const long nsteps = (long)floor(opt->duration_s / h + 0.5);
   const long out_every = (long)floor(opt->output_dt_s / h + 0.5);
-  double energy_J = 0, tension_int = 0, assist_int = 0, x0 = 0, flight_s = 0;
+  double energy_J = 0, tension_int = 0, assist_int = 0, limit_int = 0, x0 = 0, flight_s = 0;
   const double basal_W = energy_basal_rate(m->mass_kg);
   double t0_wall = now_s();
   long step;
@@ -510,6 +511,17 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
     /* eq. 2 and 3: energy and tension-rate integrals over this step */
     energy_J += (energy_muscles_rate(m, d) + basal_W) * h;
     assist_int += d->assist_load * h;
+    /* the joint-limit load (passive.h: passive_limit_load), from this evaluation's passive
+     * moments less their damping */
+    {
+      double lim = 0.0;
+      for (int i = 0; i < NMS_NQ; i++) {
+        const nms_coord *c = &m->coord[i];
+        if (c->paper_index >= 4 && c->paper_index <= 22)
+          lim += fabs(d->moment_passive[c->qpos] + c->passive[6] * x[NMS_NQ + c->qpos]);
+      }
+      limit_int += lim / (m->mass_kg * NMS_GRAVITY) * h;
+    }
     if (step > 0)
       for (int i = 0; i < m->nmuscle; i++) {
         double r = (d->force_N[i] - force_prev[i]) / h / m->muscle[i].pcsa_m2;
@@ -524,6 +536,7 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
   res->realtime_factor = res->wall_time_s > 0 ? t / res->wall_time_s : NAN;
   res->n_eval = d->n_eval;
   res->assist_mean_load = t > 0 ? assist_int / t : 0.0;
+  res->limit_mean_load = t > 0 ? limit_int / t : 0.0;
   res->steps = gait.nstrike;
   res->speed_mps = t > 0 ? res->distance_m / t : NAN;
   res->cycle_time_s = gait.ncycle ? gait.cycle_sum / gait.ncycle : NAN;

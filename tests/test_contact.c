@@ -132,6 +132,29 @@ static void test_passive(void **st) {
   for (double a = -0.3; a <= 0.3; a += 0.05) assert_close(passive_moment(flex, a, 0), -passive_moment(ext, -a, 0), 1e-9);
 }
 
+/* The joint-limit load (passive.h), by hand: the right knee (q12) hyperextended to -0.2 rad
+ * from the all-zero posture adds its elastic moment, A1 exp(-B1 (q - C1)) with the knee row
+ * of passive_joints.csv (6.09, 33.94, -0.13; the flexion term is 1e-12 there), less its
+ * moment at 0 (0.074 N m, the row's n_at_q0), over M g; and it ignores the rates (no damping). */
+static void test_passive_limit_load(void **st) {
+  (void)st;
+  double q[NMS_NQ] = {0};
+  int knee = M->coord[11].qpos; /* paper q12 */
+  assert_int_equal(M->coord[11].paper_index, 12);
+  assert_close(M->coord[11].passive[0], 6.09, 1e-12);
+  assert_close(M->coord[11].passive[1], 33.94, 1e-12);
+  assert_close(M->coord[11].passive[2], -0.13, 1e-12);
+  double L0 = passive_limit_load(M, q);
+  q[knee] = -0.2;
+  double L1 = passive_limit_load(M, q);
+  double hand = (6.09 * exp(33.94 * 0.07) - 6.09 * exp(-33.94 * 0.13)) / (M->mass_kg * 9.81);
+  assert_close(L1 - L0, hand, 1e-6 * hand);
+  printf("  knee at -0.2 rad: %.1f N m, joint-limit load %.4f (all zero: %.4f) body weights m\n",
+         6.09 * exp(33.94 * 0.07), L1, L0);
+  /* the standing posture hardly touches the limits: under 0.02 */
+  assert_true(L0 < 0.02);
+}
+
 /* A2's cap (passive.h): below it the exponential as written; at it the same value and slope
  * from both sides (one-sided finite differences); beyond it linear; the model's cached cap
  * points give the same moments. */
@@ -181,6 +204,7 @@ int main(void) {
       cmocka_unit_test(test_rest_point_reset),
       cmocka_unit_test(test_passive),
       cmocka_unit_test(test_passive_cap),
+      cmocka_unit_test(test_passive_limit_load),
   };
   return cmocka_run_group_tests_name("contact_passive", tests, setup, teardown);
 }

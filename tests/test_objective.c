@@ -2,6 +2,7 @@
  * time and steps, below every walk; the initial-condition update copies a state exactly. */
 #include <string.h>
 
+#include "controller.h"
 #include "model.h"
 #include "search/objective.h"
 #include "testutil.h"
@@ -110,6 +111,54 @@ static void test_tracking(void **st) {
   nms_model_free(m);
 }
 
+/* The joint-limit shaping (limit_ref_bw_m): the evaluation's mean joint-limit load over its
+ * output samples agrees with the run's time average of it, which simulate.c computes another
+ * way (from every step's passive moments less their damping); a huge reference leaves the
+ * tracking integral as it was, a tiny one takes nearly all of it, and a reference equal to
+ * the samples' mean load keeps at least half of it (Jensen) and less than all. */
+static void test_track_limit(void **st) {
+  (void)st;
+  nms_error err;
+  nms_model *m = nms_model_load(TEST_MODEL, &err);
+  nms_params p;
+  assert_int_equal(nms_params_read("params/start_reference.par", &p, &err), 0);
+  nms_walk_options o;
+  nms_walk_options_default(&o);
+  o.max_time_s = 1.0;
+  o.sim.assist = 1.0; /* held up by the aid, and no flight criterion, so that it runs longer */
+  o.sim.fall_flight_s = 0.0;
+  assert_int_equal(nms_track_read("data/gait-reference/kinematics.csv", &o.track, &err), 0);
+  o.track.sigma_rad = 1e6; /* every sample earns its full 10 ms */
+  nms_walk_eval off, huge, tiny, mid;
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &off, &err), 0);
+  /* the second method: simulate's own average over the same run */
+  nms_controller c;
+  assert_int_equal(nms_controller_make(&p, &c, &err), 0);
+  nms_options so = o.sim;
+  so.duration_s = o.max_time_s;
+  so.stop_after_steps = 0;
+  nms_result r;
+  assert_int_equal(nms_simulate(m, &c, &so, NULL, &r, &err), 0);
+  printf("  joint-limit load: %.5f over the output samples, %.5f over every step (%.2f s)\n",
+         off.limit_load, r.limit_mean_load, r.sim_time_s);
+  assert_true(off.limit_load > 0.005);
+  assert_close(off.limit_load, r.limit_mean_load, 0.05 * r.limit_mean_load);
+  o.limit_ref_bw_m = 1e9;
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &huge, &err), 0);
+  assert_close(huge.tracking, off.tracking, 1e-9 * off.tracking);
+  o.limit_ref_bw_m = 1e-9;
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &tiny, &err), 0);
+  assert_true(tiny.tracking < 1e-6 * off.tracking);
+  /* with the reference at the mean load, and sigma huge, the integral is the sum of
+   * dt / (1 + L_i / L): by Jensen (1 / (1 + x) is convex) at least dt n / 2, and below dt n */
+  o.limit_ref_bw_m = off.limit_load;
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &mid, &err), 0);
+  assert_true(mid.tracking >= 0.5 * off.tracking * (1 - 1e-12));
+  assert_true(mid.tracking < off.tracking);
+  assert_close(mid.limit_load, off.limit_load, 0.0); /* the shaping changes the score only */
+  nms_model_free(m);
+}
+
 /* Several starts: the score is the mean of the single evaluations from the initial state with
  * its velocities scaled by 1, 1.1 and 0.9 (computed here one by one), and the reported
  * figures are the first start's. */
@@ -149,6 +198,7 @@ int main(void) {
       cmocka_unit_test(test_tracking),
       cmocka_unit_test(test_assisted_rank),
       cmocka_unit_test(test_starts),
+      cmocka_unit_test(test_track_limit),
       cmocka_unit_test(test_initial_state_update),
   };
   return cmocka_run_group_tests_name("objective", tests, NULL, NULL);

@@ -41,7 +41,9 @@
 # GEN_FINAL (3000), SEED (1), THREADS (0 = all cores), OUT (runs/acquire), CHUNK (10), STALL
 # (60: generations without a better best before a stage restarts with twice the population),
 # HIPS_STEP (0.1) and HIPS_MIN_STEP (0.02): the largest and smallest steps by which the hip
-# and heading springs are taken away after the first half, NMS (the binary, build/nmsgait).
+# and heading springs are taken away after the first half, TRACK_WEIGHT (2), TRACK_SIGMA (0.3)
+# and TRACK_LIMIT (off): the shaping's --track-weight, --track-sigma and --track-limit
+# (docs/search.md), NMS (the binary, build/nmsgait).
 set -e
 cd "$(dirname "$0")/.."
 LEVELS=${LEVELS:-"0.7 0.5 0.35 0.25 0.15 0.08 0.04"}
@@ -56,6 +58,9 @@ OUT=${OUT:-runs/acquire}
 CHUNK=${CHUNK:-10}
 STALL=${STALL:-60}
 HIPS_STEP=${HIPS_STEP:-0.1}
+TRACK_WEIGHT=${TRACK_WEIGHT:-2}
+TRACK_SIGMA=${TRACK_SIGMA:-0.3}
+TRACK_LIMIT=${TRACK_LIMIT:-}
 HIPS_MIN_STEP=${HIPS_MIN_STEP:-0.02}
 NMS=${NMS:-./build/nmsgait}  # a frozen copy keeps a long run on one binary
 mkdir -p "$OUT"
@@ -116,7 +121,8 @@ stage() {
   if [ ! -f "$dir/checkpoint" ]; then
     $NMS optimize --params "$2" --algorithm cmaes --sigma 0.01 --assist "$3" --stage "${6:-3d}" \
       --assist-off "${8:-none}" \
-      --track data/gait-reference/kinematics.csv --track-cycle 1.1 --track-weight 2 --starts 3 \
+      --track data/gait-reference/kinematics.csv --track-cycle 1.1 --track-weight "$TRACK_WEIGHT" \
+      --track-sigma "$TRACK_SIGMA" ${TRACK_LIMIT:+--track-limit "$TRACK_LIMIT"} --starts 3 \
       ${7:+--population "$7"} --seed "$SEED" --generations "$CHUNK" --threads "$THREADS" \
       --out "$dir" || { echo "acquire: stage $1 failed to start"; exit 1; }
   fi

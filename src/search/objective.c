@@ -9,6 +9,7 @@
 
 #include "controller.h"
 #include "model.h"
+#include "passive.h"
 
 void nms_walk_options_default(nms_walk_options *o) {
   memset(o, 0, sizeof *o);
@@ -93,10 +94,15 @@ double nms_assisted_walk_rank(double load, double tracking_s, double max_time_s,
 typedef struct {
   const nms_model *m;
   const nms_track *t;
+  double limit_ref; /* nms_walk_options.limit_ref_bw_m */
   double dt, sum;
+  double limit_sum; /* of passive_limit_load over the samples */
+  long n;
 } track_ctx;
 
-/* at each output sample: exp(-e^2 / sigma^2) dt, e the RMS leg-angle error at this time */
+/* at each output sample: exp(-e^2 / sigma^2) dt, e the RMS leg-angle error at this time,
+ * divided by 1 + L / limit_ref when that is on (L the posture's joint-limit load): human
+ * walking hardly touches its joint limits, and the walkers that lived on them were chaotic */
 static void track_sample(void *ctx, double t, const double *x, int n) {
   (void)n;
   track_ctx *c = ctx;
@@ -111,7 +117,12 @@ static void track_sample(void *ctx, double t, const double *x, int n) {
     e2 += d * d;
   }
   e2 /= NMS_TRACK_NQ;
-  c->sum += exp(-e2 / (c->t->sigma_rad * c->t->sigma_rad)) * c->dt;
+  double credit = exp(-e2 / (c->t->sigma_rad * c->t->sigma_rad)) * c->dt;
+  double L = passive_limit_load(c->m, x);
+  c->limit_sum += L;
+  c->n++;
+  if (c->limit_ref > 0) credit /= 1.0 + L / c->limit_ref;
+  c->sum += credit;
 }
 
 static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk_options *o,
@@ -126,7 +137,8 @@ static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk
   opt.stop_after_steps = 0;
   opt.capture_right_strike = (o->steps + 1) / 4 + 1; /* about the middle of the walk */
   /* samples come every round(output_dt / h) steps (simulate.c) */
-  track_ctx tc = {m, &o->track, floor(opt.output_dt_s / opt.dt_s + 0.5) * opt.dt_s, 0.0};
+  track_ctx tc = {m, &o->track, o->limit_ref_bw_m, floor(opt.output_dt_s / opt.dt_s + 0.5) * opt.dt_s,
+                  0.0, 0.0, 0};
   if (o->track.on) {
     opt.on_sample = track_sample;
     opt.on_sample_ctx = &tc;
@@ -134,6 +146,7 @@ static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk
   nms_result r;
   if (nms_simulate(m, &c, &opt, NULL, &r, err)) return -1;
   ev->tracking = tc.sum;
+  ev->limit_load = tc.n ? tc.limit_sum / (double)tc.n : 0.0;
   ev->steps = r.steps;
   ev->distance_m = r.distance_m;
   ev->time_s = r.sim_time_s;

@@ -67,6 +67,10 @@ typedef struct {
   int starts;           /* evaluations per candidate from initial velocities scaled by
                            nms_walk_start_factor(k), k = 0..starts-1; the score is their mean
                            (0 or 1: one, the file's initial state) */
+  double limit_ref_bw_m;/* shaping against leaning on the joint limits (with track on): each
+                           sample's tracking credit is divided by 1 + L / limit_ref_bw_m, L =
+                           passive_limit_load (passive.h); 0 = off.  Last in the struct: a
+                           checkpoint of a build without it reads with it off */
 } nms_walk_options;
 
 /* 1, 1.1, 0.9, 1.2, 0.8, ... for k = 0, 1, 2, ... */
@@ -82,6 +86,8 @@ typedef struct {
   double specific_power, tension_rate, criterion;
   double assist_load;   /* the search aid's mean load (0 when off) */
   double tracking;      /* the shaping integral (s; 0 when off) */
+  double limit_load;    /* the mean of passive_limit_load over the tracking samples (0 when
+                           tracking is off) */
   int has_mid_state;    /* the state at the middle right heel strike, for the paper's
                            initial-condition update */
   double mid_state[2 * NMS_NQ + NMS_MAX_NEURAL];

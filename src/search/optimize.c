@@ -2,6 +2,7 @@
 #include "search/optimize.h"
 
 #include <errno.h>
+#include <stddef.h>
 #include <fcntl.h>
 #include <math.h>
 #include <pthread.h>
@@ -186,6 +187,10 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w) {
   }
   if (size == sizeof *w) {
     nms_rbuf_bytes(b, w, sizeof *w);
+  } else if (size == offsetof(nms_walk_options, limit_ref_bw_m)) {
+    /* a build from before the joint-limit shaping: the same layout without it, i.e. off */
+    nms_rbuf_bytes(b, w, size);
+    w->limit_ref_bw_m = 0.0;
   } else {
     /* another build's layout: the aid, the fall criteria, the shaping and the starts would
      * silently take this build's defaults and change the run's objective; refuse instead */
