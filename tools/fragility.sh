@@ -1,0 +1,51 @@
+#!/bin/sh
+# How fragile a walk is (docs/acquisition.md, "Chaotic walkers"): re-runs a parameter set N
+# times with every searched parameter moved by SIGMA times its default search range (the
+# "default bounds" comments that nmsgait writes into a .par, as CMA-ES's normalized step does),
+# a Gaussian step from a fixed seed, and counts the runs that stay up for the whole duration.
+#   tools/fragility.sh BEST.par SIGMA [N (12)] -- [nmsgait simulate options]
+# e.g. tools/fragility.sh runs/acq24/hips-0.5-r-r/best.par 0.001 12 -- --assist 1 \
+#        --assist-off thorax,harness,hips=0.5,heading=0.5 --duration 6 --fall-height 0.8 \
+#        --fall-tilt 45 --fall-yaw 45 --fall-flight 0.05
+# Prints each run's time up and the count.  A walk on a stable limit cycle survives small
+# steps; session 4 measured the acq24 walkers falling at a step of 1e-5.
+set -e
+cd "$(dirname "$0")/.."
+[ $# -ge 2 ] || { echo "usage: tools/fragility.sh BEST.par SIGMA [N] -- [simulate options]" >&2; exit 2; }
+par=$1 sigma=$2 n=12
+shift 2
+if [ $# -gt 0 ] && [ "$1" != -- ]; then n=$1; shift; fi
+[ $# -gt 0 ] && [ "$1" = -- ] && shift
+[ -r "$par" ] || { echo "tools/fragility.sh: $par: cannot read" >&2; exit 2; }
+NMS=${NMS:-./build/nmsgait}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+up=0
+times=""
+i=0
+while [ "$i" -lt "$n" ]; do
+  i=$((i + 1))
+  awk -v s="$sigma" -v seed="$i" 'BEGIN { srand(seed); lo = hi = 0 }
+    function gauss() { return sqrt(-2 * log(1 - rand())) * cos(6.283185307179586 * rand()) }
+    /default bounds \[/ { b = $0; sub(/.*default bounds \[/, "", b); sub(/\].*/, "", b)
+                          split(b, lh, ", "); lo = lh[1] + 0; hi = lh[2] + 0 }
+    /^fixed / { fixed[$2] = 1 }
+    { line[NR] = $0 ; blo[NR] = lo; bhi[NR] = hi }
+    END { for (k = 1; k <= NR; k++) {
+            split(line[k], f, " ")
+            if (line[k] !~ /^#/ && f[1] ~ /^(tau|tau2|lambda|alpha)_[0-9]+$|^beta$|^u0$/ &&
+                !(f[1] in fixed) && bhi[k] > blo[k]) {
+              v = f[2] + s * (bhi[k] - blo[k]) * gauss()
+              if (v < blo[k]) v = blo[k]
+              if (v > bhi[k]) v = bhi[k]
+              sub(/^[^ ]+ +[^ ]+/, f[1] " " sprintf("%.17g", v), line[k])
+            }
+            print line[k] } }' "$par" > "$tmp/p.par"
+  "$NMS" simulate --params "$tmp/p.par" "$@" --output-rate 10 --out "$tmp/run" > /dev/null 2>&1 ||
+    { echo "tools/fragility.sh: nmsgait simulate failed on run $i" >&2; exit 1; }
+  t=$(sed -n 's/.*"sim_time_s":[[:space:]]*\([-0-9.eE+]*\).*/\1/p' "$tmp/run/summary.json")
+  grep -q '"fell":[[:space:]]*false' "$tmp/run/summary.json" && up=$((up + 1))
+  times="$times $t"
+done
+echo "times up (s):$times"
+echo "sigma $sigma: $up of $n stay up"
