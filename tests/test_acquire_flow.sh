@@ -99,6 +99,9 @@ check "omega = S / D = 4.5 / 5e16 before the final stage" \
 check "each stage ends marked done" [ "$(ls -d "$tmp"/a/*/done | wc -l)" -eq 14 ]
 check "the default shaping: --track-weight 2 --track-sigma 0.3, no --track-limit" \
   [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--track-weight 2 --track-sigma 0.3 --starts')" -eq 14 ]
+check "every stage evaluates 12 s (MAX_TIME), and the aid's load is measured over 12 s" \
+  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--max-time 12 ')" -eq 14 ] &&
+  [ "$(grep '^simulate' "$tmp/a.log" | grep -vc -- '--duration 12 ')" -eq 0 ]
 # each hips stage starts from the one before it
 check "hips-0.7 starts from hips-0.6's best" \
   grep -q "^optimize --params $tmp/a/hips-0.6/best.par .*--out $tmp/a/hips-0.7\$" "$tmp/a.log"

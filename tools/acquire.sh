@@ -17,8 +17,9 @@
 #      then all with the hip and heading springs lowered step by step (and the harness
 #      off), then the pull off too, and last the pelvis spring, lowered level by level
 #      (LEVELS) to 0.  Each stage starts from the previous stage's best.  A
-#      walk is six alternating heel strikes and no fall in the 6 s evaluation, with the
-#      search's strict fall criteria (pelvis below 0.8 of its standing height or thorax over
+#      walk is six alternating heel strikes and no fall in the MAX_TIME (12 s) evaluation
+#      (with 6 s, the 3-D walkers of session 4 fell at 6.3-6.7 s: they had been selected to
+#      last exactly as long as they were evaluated), with the search's strict fall criteria (pelvis below 0.8 of its standing height or thorax over
 #      45 deg, pelvis heading over 45 deg, both feet off the ground for over 0.05 s); in an
 #      assisted stage walks rank by how little they lean on the aid.  Falls and not-yet-walks
 #      also earn for the time their sagittal leg angles follow measured walking (--track,
@@ -43,7 +44,8 @@
 # HIPS_STEP (0.1) and HIPS_MIN_STEP (0.02): the largest and smallest steps by which the hip
 # and heading springs are taken away after the first half, TRACK_WEIGHT (2), TRACK_SIGMA (0.3)
 # and TRACK_LIMIT (off): the shaping's --track-weight, --track-sigma and --track-limit
-# (docs/search.md), NMS (the binary, build/nmsgait).
+# (docs/search.md), MAX_TIME (12: the simulated seconds of each evaluation; a walk must not
+# fall in them), NMS (the binary, build/nmsgait).
 set -e
 cd "$(dirname "$0")/.."
 LEVELS=${LEVELS:-"0.7 0.5 0.35 0.25 0.15 0.08 0.04"}
@@ -59,6 +61,7 @@ CHUNK=${CHUNK:-10}
 STALL=${STALL:-60}
 HIPS_STEP=${HIPS_STEP:-0.1}
 TRACK_WEIGHT=${TRACK_WEIGHT:-2}
+MAX_TIME=${MAX_TIME:-12}
 TRACK_SIGMA=${TRACK_SIGMA:-0.3}
 TRACK_LIMIT=${TRACK_LIMIT:-}
 HIPS_MIN_STEP=${HIPS_MIN_STEP:-0.02}
@@ -77,7 +80,7 @@ best_load() { # DIR LEVEL sagittal|frontal|3d [PARTS_OFF]
   [ "$3" = sagittal ] && hold=sagittal
   [ "$3" = frontal ] && hold=transverse
   $NMS simulate --params "$1/best.par" --assist "$2" --assist-off "${4:-none}" --hold "$hold" \
-    --duration 6 --fall-height 0.8 \
+    --duration "$MAX_TIME" --fall-height 0.8 \
     --fall-tilt 45 --fall-yaw 45 --fall-flight 0.05 --out "$1/best-run" > /dev/null 2>&1 || return 0
   json_field "$1/best-run/summary.json" assist_mean_load
 }
@@ -120,7 +123,7 @@ stage() {
   [ -f "$dir/done" ] && return 0
   if [ ! -f "$dir/checkpoint" ]; then
     $NMS optimize --params "$2" --algorithm cmaes --sigma 0.01 --assist "$3" --stage "${6:-3d}" \
-      --assist-off "${8:-none}" \
+      --assist-off "${8:-none}" --max-time "$MAX_TIME" \
       --track data/gait-reference/kinematics.csv --track-cycle 1.1 --track-weight "$TRACK_WEIGHT" \
       --track-sigma "$TRACK_SIGMA" ${TRACK_LIMIT:+--track-limit "$TRACK_LIMIT"} --starts 3 \
       ${7:+--population "$7"} --seed "$SEED" --generations "$CHUNK" --threads "$THREADS" \
