@@ -29,8 +29,9 @@ void passive_moments(const nms_model *m, const double *q, const double *qd, doub
  * elastic part of A2 (|n| at qd = 0), in body weights times a metre (N m / (M g 1 m)), like
  * the aid's load.  The search's shaping uses it (objective.h, limit_ref_bw_m): walkers that
  * held the ankle 30 deg past its plantarflexion limit and the knee 20 deg hyperextended
- * (about 0.34 here) bounced on those stiff, nearly undamped limits at 40 Hz, and their walks
- * were chaotic: a change of 1e-5 of a parameter's range made them fall. */
+ * (0.34-0.42 on this scale; a human heel-strike posture: 0.013) bounced on those stiff, nearly
+ * undamped limits at 40 Hz, and their walks were chaotic: a change of 1e-5 of a parameter's
+ * range made them fall. */
 double passive_limit_load(const nms_model *m, const double *q);
 
 #endif
