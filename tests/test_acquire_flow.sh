@@ -97,8 +97,8 @@ check "the 3-D stages after the trunk search all parameters" \
 check "omega = S / D = 4.5 / 5e16 before the final stage" \
   [ "$(awk '$1 == "omega" { print $2 }' "$tmp/a/final_start.par")" = 9e-17 ]
 check "each stage ends marked done" [ "$(ls -d "$tmp"/a/*/done | wc -l)" -eq 14 ]
-check "the default shaping: --track-weight 2 --track-sigma 0.3, no --track-limit" \
-  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--track-weight 2 --track-sigma 0.3 --starts')" -eq 14 ]
+check "the default shaping: --track-weight 8 --track-sigma 0.6 --track-limit 0.1" \
+  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--track-weight 8 --track-sigma 0.6 --track-limit 0.1 --starts')" -eq 14 ]
 check "every stage evaluates 12 s (MAX_TIME), and the aid's load is measured over 12 s" \
   [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--max-time 12 ')" -eq 14 ] &&
   [ "$(grep '^simulate' "$tmp/a.log" | grep -vc -- '--duration 12 ')" -eq 0 ]
@@ -109,11 +109,11 @@ check "hips-0.7 starts from hips-0.6's best" \
 echo "acquire flow: a hips step that never walks"
 start "$tmp/c"
 FAKE_NOWALK_DIR=hips-0.7 FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 \
-  GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 TRACK_WEIGHT=8 TRACK_SIGMA=0.6 TRACK_LIMIT=0.1 \
+  GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 TRACK_WEIGHT=2 TRACK_SIGMA=0.3 TRACK_LIMIT= \
   sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
 check "the script ends with 0" [ $? -eq 0 ]
-check "TRACK_WEIGHT, TRACK_SIGMA and TRACK_LIMIT reach every stage" \
-  [ "$(grep '^optimize --params' "$tmp/c.log" | grep -c -- '--track-weight 8 --track-sigma 0.6 --track-limit 0.1 --starts')" -eq "$(grep -c '^optimize --params' "$tmp/c.log")" ]
+check "TRACK_WEIGHT and TRACK_SIGMA reach every stage, and an empty TRACK_LIMIT turns it off" \
+  [ "$(grep '^optimize --params' "$tmp/c.log" | grep -c -- '--track-weight 2 --track-sigma 0.3 --starts')" -eq "$(grep -c '^optimize --params' "$tmp/c.log")" ]
 grep '^optimize --params' "$tmp/c.log" | sed -n 's/.*--out .*\/\(hips-[^/ ]*\)$/\1/p' | tr '\n' ' ' \
   > "$tmp/c.hips"
 check "the step halves after the stall and doubles back after a walk" \
@@ -126,7 +126,7 @@ check "hips-0.65 starts from hips-0.6's best, not the stalled step's" \
 # a rerun replays the same decisions from the marks and starts nothing new
 n=$(wc -l < "$tmp/c.log")
 FAKE_NOWALK_DIR=hips-0.7 FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 \
-  GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 TRACK_WEIGHT=8 TRACK_SIGMA=0.6 TRACK_LIMIT=0.1 \
+  GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 TRACK_WEIGHT=2 TRACK_SIGMA=0.3 TRACK_LIMIT= \
   sh "$here/tools/acquire.sh" > "$tmp/c2.out" 2>&1
 check "a rerun of a finished acquisition starts no optimization" \
   [ "$(sed -n "$((n + 1)),\$p" "$tmp/c.log" | grep -c '^optimize')" -eq 0 ]

@@ -19,11 +19,13 @@
 #      (LEVELS) to 0.  Each stage starts from the previous stage's best.  A
 #      walk is six alternating heel strikes and no fall in the MAX_TIME (12 s) evaluation
 #      (with 6 s, the 3-D walkers of session 4 fell at 6.3-6.7 s: they had been selected to
-#      last exactly as long as they were evaluated), with the search's strict fall criteria (pelvis below 0.8 of its standing height or thorax over
-#      45 deg, pelvis heading over 45 deg, both feet off the ground for over 0.05 s); in an
-#      assisted stage walks rank by how little they lean on the aid.  Falls and not-yet-walks
-#      also earn for the time their sagittal leg angles follow measured walking (--track,
-#      a 1.1 s cycle, 2 points per second of perfect tracking).  Every candidate runs from
+#      last exactly as long as they were evaluated), with the search's strict fall criteria
+#      (pelvis below 0.8 of its standing height or thorax over 45 deg, pelvis heading over
+#      45 deg, both feet off the ground for over 0.05 s); in an assisted stage walks rank by
+#      how little they lean on the aid and by their tracking.  Falls and not-yet-walks also
+#      earn for the time their sagittal leg angles follow measured walking (--track, a 1.1 s
+#      cycle, TRACK_WEIGHT points per second of perfect tracking, less for postures that
+#      lean on the joint limits, TRACK_LIMIT).  Every candidate runs from
 #      three initial speeds (x1, 1.1, 0.9; --starts 3) and scores their mean: the landscape is
 #      chaotic, and a candidate that survived by luck from one start misled the search.  A stage
 #      ends when its best walk's mean aid load is below LOAD_OK body weights, or EXTRA
@@ -42,9 +44,10 @@
 # GEN_FINAL (3000), SEED (1), THREADS (0 = all cores), OUT (runs/acquire), CHUNK (10), STALL
 # (60: generations without a better best before a stage restarts with twice the population),
 # HIPS_STEP (0.1) and HIPS_MIN_STEP (0.02): the largest and smallest steps by which the hip
-# and heading springs are taken away after the first half, TRACK_WEIGHT (2), TRACK_SIGMA (0.3)
-# and TRACK_LIMIT (off): the shaping's --track-weight, --track-sigma and --track-limit
-# (docs/search.md), MAX_TIME (12: the simulated seconds of each evaluation; a walk must not
+# and heading springs are taken away after the first half, TRACK_WEIGHT (8), TRACK_SIGMA (0.6)
+# and TRACK_LIMIT (0.1; empty for off): the shaping's --track-weight, --track-sigma and
+# --track-limit (docs/search.md; session 4's acq41, whose frontal stage walked at generation
+# 118 where the session-3 shaping, 2, 0.3 and off, had not at 130), MAX_TIME (12: the simulated seconds of each evaluation; a walk must not
 # fall in them), NMS (the binary, build/nmsgait).
 set -e
 cd "$(dirname "$0")/.."
@@ -60,10 +63,10 @@ OUT=${OUT:-runs/acquire}
 CHUNK=${CHUNK:-10}
 STALL=${STALL:-60}
 HIPS_STEP=${HIPS_STEP:-0.1}
-TRACK_WEIGHT=${TRACK_WEIGHT:-2}
+TRACK_WEIGHT=${TRACK_WEIGHT:-8}
 MAX_TIME=${MAX_TIME:-12}
-TRACK_SIGMA=${TRACK_SIGMA:-0.3}
-TRACK_LIMIT=${TRACK_LIMIT:-}
+TRACK_SIGMA=${TRACK_SIGMA:-0.6}
+TRACK_LIMIT=${TRACK_LIMIT-0.1}  # set but empty: off
 HIPS_MIN_STEP=${HIPS_MIN_STEP:-0.02}
 NMS=${NMS:-./build/nmsgait}  # a frozen copy keeps a long run on one binary
 mkdir -p "$OUT"
