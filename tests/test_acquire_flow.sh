@@ -108,37 +108,39 @@ check "hips-0.7 starts from hips-0.6's best" \
 
 echo "acquire flow: a hips step that never walks"
 start "$tmp/c"
-FAKE_NOWALK_DIR=hips-0.7 FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 \
-  GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 TRACK_WEIGHT=2 TRACK_SIGMA=0.3 TRACK_LIMIT= \
-  sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
+FAKE_NOWALK_DIR="hips-0.7 hips-0.7-r" FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 \
+  GEN_STAGE=20 GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 TRACK_WEIGHT=2 TRACK_SIGMA=0.3 \
+  TRACK_LIMIT= sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
 check "the script ends with 0" [ $? -eq 0 ]
 check "TRACK_WEIGHT and TRACK_SIGMA reach every stage, and an empty TRACK_LIMIT turns it off" \
   [ "$(grep '^optimize --params' "$tmp/c.log" | grep -c -- '--track-weight 2 --track-sigma 0.3 --starts')" -eq "$(grep -c '^optimize --params' "$tmp/c.log")" ]
 grep '^optimize --params' "$tmp/c.log" | sed -n 's/.*--out .*\/\(hips-[^/ ]*\)$/\1/p' | tr '\n' ' ' \
   > "$tmp/c.hips"
-check "the step halves after the stall and doubles back after a walk" \
-  [ "$(cat "$tmp/c.hips")" = "hips-0.5 hips-0.6 hips-0.7 hips-0.65 hips-0.75 hips-0.85 hips-0.95 hips-1 " ]
+check "a stalled step restarts once; the step halves after its restart stalls and doubles back after a walk" \
+  [ "$(cat "$tmp/c.hips")" = "hips-0.5 hips-0.6 hips-0.7 hips-0.7-r hips-0.65 hips-0.75 hips-0.85 hips-0.95 hips-1 " ]
 cat "$tmp/c.hips"; echo
-check "the stalled step is marked gave_up after STALL generations" \
-  [ -f "$tmp/c/hips-0.7/gave_up" ] && [ "$(tail -n 1 "$tmp/c/hips-0.7/history.csv" | cut -d, -f1)" -le 10 ]
+check "the stalled restart is marked gave_up after STALL generations" \
+  [ -f "$tmp/c/hips-0.7-r/gave_up" ] && [ "$(tail -n 1 "$tmp/c/hips-0.7-r/history.csv" | cut -d, -f1)" -le 10 ]
+check "the restart starts from the stalled step's best with twice its population" \
+  grep -q "^optimize --params $tmp/c/hips-0.7/best.par .*--population 32 .*--out $tmp/c/hips-0.7-r\$" "$tmp/c.log"
 check "hips-0.65 starts from hips-0.6's best, not the stalled step's" \
   grep -q "^optimize --params $tmp/c/hips-0.6/best.par .*--out $tmp/c/hips-0.65\$" "$tmp/c.log"
 # a rerun replays the same decisions from the marks and starts nothing new
 n=$(wc -l < "$tmp/c.log")
-FAKE_NOWALK_DIR=hips-0.7 FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 \
-  GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 TRACK_WEIGHT=2 TRACK_SIGMA=0.3 TRACK_LIMIT= \
-  sh "$here/tools/acquire.sh" > "$tmp/c2.out" 2>&1
+FAKE_NOWALK_DIR="hips-0.7 hips-0.7-r" FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 \
+  GEN_STAGE=20 GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 TRACK_WEIGHT=2 TRACK_SIGMA=0.3 \
+  TRACK_LIMIT= sh "$here/tools/acquire.sh" > "$tmp/c2.out" 2>&1
 check "a rerun of a finished acquisition starts no optimization" \
   [ "$(sed -n "$((n + 1)),\$p" "$tmp/c.log" | grep -c '^optimize')" -eq 0 ]
 
 echo "acquire flow: hips steps that never walk below the smallest step"
 start "$tmp/d"
-FAKE_NOWALK_DIR="hips-0.6 hips-0.55" FAKE_LOG=$tmp/d.log OUT=$tmp/d NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 \
+FAKE_NOWALK_DIR="hips-0.6 hips-0.6-r hips-0.55 hips-0.55-r" FAKE_LOG=$tmp/d.log OUT=$tmp/d NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 \
   GEN_TRANSVERSE=8 HIPS_STEP=0.1 HIPS_MIN_STEP=0.05 STALL=6 sh "$here/tools/acquire.sh" \
   > "$tmp/d.out" 2>&1
 check "the script stops with an error once the step would fall below HIPS_MIN_STEP" [ $? -ne 0 ]
 check "and says where the springs stand" grep -q "could not go below a share of 0.5 cut" "$tmp/d.out"
-check "after trying 0.6 and 0.55" [ -f "$tmp/d/hips-0.6/gave_up" ] && [ -f "$tmp/d/hips-0.55/gave_up" ]
+check "after trying 0.6 and 0.55, each with a restart" [ -f "$tmp/d/hips-0.6-r/gave_up" ] && [ -f "$tmp/d/hips-0.55-r/gave_up" ]
 
 echo "acquire flow: a first stage that never walks"
 start "$tmp/b"

@@ -105,21 +105,23 @@ last_gain() { awk -F, 'NR > 1 { if ($3 != b) { b = $3; g = $1 } } END { print g 
 #       [PARTS_OFF: the parts of the aid switched off, --assist-off; default none]
 # STOP_AFTER_WALK: 1, the stage ends once it walks (see below) and the script stops if it has
 # not walked by MAX_GENERATIONS; 2, the same, but at MAX_GENERATIONS its best goes on
-# whether or not it walked (and it does not restart); 3, the same as 1, but a stage that
-# stalls (below) or has not walked by MAX_GENERATIONS gives up: it is marked 'gave_up' and
-# returns 1, and the caller takes a smaller step; 0, it runs MAX_GENERATIONS.
+# whether or not it walked (and it does not restart); 3, the same as 1, but a stage whose
+# restart stalls too (below), or that has not walked by MAX_GENERATIONS, gives up: it is
+# marked 'gave_up' and returns 1, and the caller takes a smaller step; 0, it runs
+# MAX_GENERATIONS.
 # Sets STAGE_DIR to the directory whose best.par is the stage's result.  A stage whose best has
 # not improved for STALL generations without a walk restarts from its best with twice the
 # population (as IPOP-CMA-ES does), in NAME-r: a larger population copes better with a rugged,
 # noisy landscape.
 stage() {
-  local dir w g l next pop
+  local dir w g l next pop rc
   dir=$OUT/$1
   if [ -f "$dir/restarted_to" ]; then
+    rc=0
     stage "$(cat "$dir/restarted_to")" "$dir/best.par" "$3" "$4" "$5" "$6" \
-      "$(double_pop "$dir")" "$8"
+      "$(double_pop "$dir")" "$8" || rc=1
     keep_better "$dir"
-    return 0
+    return $rc
   fi
   STAGE_DIR=$dir
   [ -f "$dir/gave_up" ] && return 1
@@ -136,7 +138,7 @@ stage() {
     g=$(done_gens "$dir")
     w=$(first_walk "$dir")
     if [ "$5" != 2 ] && [ -z "$w" ] && [ $((g - $(last_gain "$dir"))) -ge "$STALL" ]; then
-      if [ "$5" = 3 ]; then
+      if [ "$5" = 3 ] && [ "${1%-r}" != "$1" ]; then
         echo "acquire: stage $1 stalled at generation $g without a walk; giving up on this step"
         touch "$dir/gave_up"
         return 1
@@ -146,9 +148,10 @@ stage() {
         echo "acquire: stage $1 stalled at generation $g; restarting from its best with population $pop"
         echo "$1-r" > "$dir/restarted_to"
         touch "$dir/done"
-        stage "$1-r" "$dir/best.par" "$3" "$4" "$5" "$6" "$pop" "$8"
+        rc=0
+        stage "$1-r" "$dir/best.par" "$3" "$4" "$5" "$6" "$pop" "$8" || rc=1
         keep_better "$dir"
-        return 0
+        return $rc
       fi
     fi
     if [ "$5" != 0 ] && [ -n "$w" ]; then
@@ -249,12 +252,14 @@ stage trunk "$OUT/start_trunk.par" 1 "$GEN_STAGE" 1 3d "" thorax
 # parameters stayed at 1.4 s, and 100 over the 84 other than the legs' sagittal pairs got
 # from 1.2 s to 2.3 s; hence the steps, and all 125, since the swing must change too.
 # The first step, to half, is taken as one stage (with restarts); after it the share cut grows
-# by HIPS_STEP per stage, and a stage that stalls without a walk gives up: the step halves
+# by HIPS_STEP per stage, and a stage that stalls without a walk restarts once with twice the
+# population and, if that stalls too, gives up: the step halves
 # (down to HIPS_MIN_STEP; below it the script stops), and after a step that walked it doubles
-# again, up to HIPS_STEP.  Measured in session 4 on hips-0.5's best (12 steps in 6 s with
+# again, up to HIPS_STEP.  Measured in session 4 on acq24's hips-0.5 best (12 steps in 6 s with
 # half cut): with 0.6 cut it fell after 7 steps, with 0.8 after 4; one stage straight to 0.8
 # ran 300 generations over three restarts (populations 18, 36, 72) and walked from only one of
-# its three starts.
+# its three starts.  acq41 (12 s) walked at 0.5 and 0.6; at 0.7, 0.65 and 0.625 it stalled
+# with one or two starts walking, before stalls restarted once.
 [ -f "$OUT/trunk_3d.par" ] || grep -v '^fixed ' "$STAGE_DIR/best.par" > "$OUT/trunk_3d.par"
 stage hips-0.5 "$OUT/trunk_3d.par" 1 "$GEN_STAGE" 1 3d "" "thorax,harness,hips=0.5,heading=0.5"
 prev=$STAGE_DIR/best.par
