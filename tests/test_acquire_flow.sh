@@ -142,6 +142,16 @@ check "the script stops with an error once the step would fall below HIPS_MIN_ST
 check "and says where the springs stand" grep -q "could not go below a share of 0.5 cut" "$tmp/d.out"
 check "after trying 0.6 and 0.55, each with a restart" [ -f "$tmp/d/hips-0.6-r/gave_up" ] && [ -f "$tmp/d/hips-0.55-r/gave_up" ]
 
+echo "acquire flow: hips steps that reach GEN_STAGE without a walk"
+start "$tmp/e"
+FAKE_NOWALK_DIR="hips-0.6 hips-0.55" FAKE_LOG=$tmp/e.log OUT=$tmp/e NMS=$tmp/nmsgait EXTRA=2 \
+  GEN_STAGE=5 GEN_TRANSVERSE=5 HIPS_MIN_STEP=0.05 STALL=100 sh "$here/tools/acquire.sh" \
+  > "$tmp/e.out" 2>&1
+check "the script stops with an error" [ $? -ne 0 ]
+check "each gives up at GEN_STAGE, without a restart" \
+  [ -f "$tmp/e/hips-0.6/gave_up" ] && [ -f "$tmp/e/hips-0.55/gave_up" ] && [ ! -d "$tmp/e/hips-0.6-r" ] &&
+  grep -q "stage hips-0.55 found no walk in 5 generations" "$tmp/e.out"
+
 echo "acquire flow: a first stage that never walks"
 start "$tmp/b"
 FAKE_NOWALK=1 FAKE_LOG=$tmp/b.log OUT=$tmp/b NMS=$tmp/nmsgait GEN_STAGE=20 STALL=100 \

@@ -47,8 +47,9 @@
 # and heading springs are taken away after the first half, TRACK_WEIGHT (8), TRACK_SIGMA (0.6)
 # and TRACK_LIMIT (0.1; empty for off): the shaping's --track-weight, --track-sigma and
 # --track-limit (docs/search.md; session 4's acq41, whose frontal stage walked at generation
-# 118 where the session-3 shaping, 2, 0.3 and off, had not at 130), MAX_TIME (12: the simulated seconds of each evaluation; a walk must not
-# fall in them), NMS (the binary, build/nmsgait).
+# 118 where the session-3 shaping, 2, 0.3 and off, had not at 130), MAX_TIME (12: the
+# simulated seconds of each evaluation; a walk must not fall in them), NMS (the binary,
+# build/nmsgait).
 set -e
 cd "$(dirname "$0")/.."
 LEVELS=${LEVELS:-"0.7 0.5 0.35 0.25 0.15 0.08 0.04"}
@@ -63,11 +64,11 @@ OUT=${OUT:-runs/acquire}
 CHUNK=${CHUNK:-10}
 STALL=${STALL:-60}
 HIPS_STEP=${HIPS_STEP:-0.1}
+HIPS_MIN_STEP=${HIPS_MIN_STEP:-0.02}
 TRACK_WEIGHT=${TRACK_WEIGHT:-8}
-MAX_TIME=${MAX_TIME:-12}
 TRACK_SIGMA=${TRACK_SIGMA:-0.6}
 TRACK_LIMIT=${TRACK_LIMIT-0.1}  # set but empty: off
-HIPS_MIN_STEP=${HIPS_MIN_STEP:-0.02}
+MAX_TIME=${MAX_TIME:-12}
 NMS=${NMS:-./build/nmsgait}  # a frozen copy keeps a long run on one binary
 mkdir -p "$OUT"
 start=$(date +%s)
@@ -161,7 +162,11 @@ stage() {
     fi
     # a stage that has not walked does not hand its best to a weaker level
     if [ "$g" -ge "$4" ]; then
-      [ "$5" = 3 ] && [ -z "$w" ] && { echo "acquire: stage $1 found no walk in $g generations; giving up on this step"; touch "$dir/gave_up"; return 1; }
+      if [ "$5" = 3 ] && [ -z "$w" ]; then
+        echo "acquire: stage $1 found no walk in $g generations; giving up on this step"
+        touch "$dir/gave_up"
+        return 1
+      fi
       [ "$5" = 1 ] && [ -z "$w" ] && { echo "acquire: stage $1 (assist $3) found no walk in $g generations; stopping (raise GEN_STAGE and run again to continue it)"; exit 1; }
       break
     fi
@@ -242,8 +247,8 @@ fi
 stage trunk "$OUT/start_trunk.par" 1 "$GEN_STAGE" 1 3d "" thorax
 # then the hips and the heading hold themselves too: the hip springs and the heading spring
 # go step by step (first half of each, then in steps of at most HIPS_STEP; the harness goes
-# at once), with every parameter searched.  Measured on the trunk stage's best (full aid less the thorax spring,
-# 12 steps in 6 s): without the hip springs it fell at 0.8 s, without the heading spring at
+# at once), with every parameter searched.  Measured on acq24's trunk stage's best (full aid
+# less the thorax spring, 12 steps in 6 s): without the hip springs it fell at 0.8 s, without the heading spring at
 # 1.9 s, without the harness not earlier (the walk did not lean on it), without the pull at
 # 1.2 s, and without the pelvis spring at 0.22 s; with the hip, heading and harness parts off
 # together, its pelvis turned 45 deg in 0.28 s while its left knee flexed to 155 deg and its
@@ -253,9 +258,8 @@ stage trunk "$OUT/start_trunk.par" 1 "$GEN_STAGE" 1 3d "" thorax
 # from 1.2 s to 2.3 s; hence the steps, and all 125, since the swing must change too.
 # The first step, to half, is taken as one stage (with restarts); after it the share cut grows
 # by HIPS_STEP per stage, and a stage that stalls without a walk restarts once with twice the
-# population and, if that stalls too, gives up: the step halves
-# (down to HIPS_MIN_STEP; below it the script stops), and after a step that walked it doubles
-# again, up to HIPS_STEP.  Measured in session 4 on acq24's hips-0.5 best (12 steps in 6 s with
+# population and, if that stalls too, gives up: the step halves (down to HIPS_MIN_STEP; below
+# it the script stops), and after a step that walked it doubles again, up to HIPS_STEP.  Measured in session 4 on acq24's hips-0.5 best (12 steps in 6 s with
 # half cut): with 0.6 cut it fell after 7 steps, with 0.8 after 4; one stage straight to 0.8
 # ran 300 generations over three restarts (populations 18, 36, 72) and walked from only one of
 # its three starts.  acq41 (12 s) walked at 0.5 and 0.6; at 0.7, 0.65 and 0.625 it stalled
@@ -274,7 +278,8 @@ while awk -v r="$reached" 'BEGIN { exit !(r < 1) }'; do
   else
     step=$(awk -v s="$step" 'BEGIN { printf "%g", s / 2 }')
     if awk -v s="$step" -v m="$HIPS_MIN_STEP" 'BEGIN { exit !(s < m) }'; then
-      echo "acquire: the hip and heading springs could not go below a share of $reached cut (the step fell below $HIPS_MIN_STEP); stopping"
+      echo "acquire: the hip and heading springs could not go below a share of $reached cut" \
+        "(the step fell below $HIPS_MIN_STEP); stopping"
       exit 1
     fi
   fi
