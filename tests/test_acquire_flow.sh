@@ -6,8 +6,10 @@
 # that never walks stops the script with an error.  No simulation runs: the stand-in writes
 # a history whose best walks from the third generation (or never, FAKE_NOWALK=1, or never in
 # the stages named in FAKE_NOWALK_DIR).  The hips stages' step control: a stage that stalls
-# gives up, the step halves, doubles back after a walk, and below HIPS_MIN_STEP the script
-# stops.
+# restarts once and then gives up, the step halves, doubles back after a walk, and below
+# HIPS_MIN_STEP the script stops.  And the two helpers: tools/save_state.sh copies what
+# resumes a run and nothing else; tools/fragility.sh moves only searched parameters, by the
+# step asked for.
 set -u
 here=$(cd "$(dirname "$0")/.." && pwd)
 tmp=$(mktemp -d)
@@ -48,6 +50,7 @@ if [ "$cmd" = optimize ]; then
   done
   touch "$dir/checkpoint"
 elif [ "$cmd" = simulate ]; then
+  [ -n "${FAKE_PARAMS_COPY:-}" ] && cp "$params" "$FAKE_PARAMS_COPY"
   mkdir -p "$out"
   printf '{\n\t"specific_power":\t4.5,\n\t"tension_rate":\t5e16,\n\t"assist_mean_load":\t0.3\n}\n' \
     > "$out/summary.json"
@@ -159,5 +162,26 @@ FAKE_NOWALK=1 FAKE_LOG=$tmp/b.log OUT=$tmp/b NMS=$tmp/nmsgait GEN_STAGE=20 STALL
 check "the script stops with an error" [ $? -ne 0 ]
 check "and says which stage found no walk" grep -q "stage sagittal (assist 1) found no walk" "$tmp/b.out"
 check "and starts no later stage" [ ! -d "$tmp/b/frontal" ]
+
+echo "tools/save_state.sh and tools/fragility.sh"
+mkdir -p "$tmp/a/sagittal/best-run" && touch "$tmp/a/sagittal/lock"
+sh "$here/tools/save_state.sh" "$tmp/a" "$tmp/saved" > /dev/null
+check "save_state copies each stage's best.par, checkpoint, history and marks, and the .par files" \
+  [ -f "$tmp/saved/sagittal/best.par" ] && [ -f "$tmp/saved/sagittal/checkpoint" ] &&
+  [ -f "$tmp/saved/sagittal/done" ] && [ -f "$tmp/saved/start.par" ] &&
+  cmp -s "$tmp/a/hips-0.6/history.csv" "$tmp/saved/hips-0.6/history.csv"
+check "but not the lock nor the re-runs" [ ! -e "$tmp/saved/sagittal/lock" ] && [ ! -e "$tmp/saved/sagittal/best-run" ]
+# a parameter file as nmsgait writes it: tau_1 searched in [0.005, 0.5], tau_2 fixed
+printf '# A6: tau [s]; default bounds [0.005, 0.5]\ntau_1 0.1\ntau_2 0.2\nfixed tau_2\n' > "$tmp/f.par"
+NMS=$tmp/nmsgait FAKE_LOG=$tmp/f.log FAKE_PARAMS_COPY=$tmp/f0.par sh "$here/tools/fragility.sh" \
+  "$tmp/f.par" 0 1 -- --duration 1 > /dev/null
+NMS=$tmp/nmsgait FAKE_LOG=$tmp/f.log FAKE_PARAMS_COPY=$tmp/f1.par sh "$here/tools/fragility.sh" \
+  "$tmp/f.par" 0.01 1 -- --duration 1 > /dev/null
+check "fragility: a step of 0 leaves the set as it was" \
+  [ "$(awk '$1 == "tau_1" { print $2 + 0 }' "$tmp/f0.par")" = 0.1 ]
+check "fragility: a step of 0.01 moves a searched parameter by a few hundredths of its range, not a fixed one" \
+  awk '$1 == "tau_1" { d = $2 - 0.1; if (d < 0) d = -d; ok1 = d > 0 && d < 0.05 * 0.495 }
+       $1 == "tau_2" { ok2 = ($2 == 0.2) } END { exit !(ok1 && ok2) }' "$tmp/f1.par"
+check "fragility: it passes the simulate options on" grep -q -- "--duration 1" "$tmp/f.log"
 
 [ "$fails" -eq 0 ]
