@@ -53,7 +53,9 @@ static void optimize_usage(FILE *f) {
         "                 among assisted walks tracking has the share W / (W + 2) of the rank),\n"
         "                 --track-sigma RAD (0.3: the RMS error at which a sample earns 1/e),\n"
         "                 --track-limit L (off: a sample's credit is divided by 1 + J / L, J\n"
-        "                 the posture's joint-limit load in body weights m, passive.h)\n"
+        "                 the posture's joint-limit load in body weights m, passive.h),\n"
+        "                 --track-hips W (off: the hips' ab/adduction and rotation join the\n"
+        "                 tracked angles, each with weight W against a sagittal angle's 1)\n"
         "  --starts K     evaluate each candidate from K initial speeds (x1, 1.1, 0.9, ...) and\n"
         "                 score the mean; a walk must walk from all (default 1)\n"
         "  --sigma        initial step (CMA-ES), or spread and mutation step (GA), in normalized\n"
@@ -171,6 +173,8 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
   nms_optimize_options_default(&o);
   int given_run_opt = 0;          /* an option that --resume takes from the checkpoint */
   const char *run_opt_name = NULL;
+  const char *track_csv = NULL;    /* --track, read again for --track-hips */
+  double track_hips = 0.0;
   long generations = 0, threads = 0;
   for (int i = 2; i < argc; i++) {
     const char *a = argv[i];
@@ -185,7 +189,7 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                         "--fall-height", "--fall-tilt", "--fall-yaw",
                                         "--fall-flight", "--track", "--track-cycle",
                                         "--track-weight", "--track-sigma", "--track-limit",
-                                        "--starts",
+                                        "--track-hips", "--starts",
                                         "--assist-off"};
     int ok = 0;
     for (size_t k = 0; k < sizeof known / sizeof *known; k++) ok |= !strcmp(a, known[k]);
@@ -262,6 +266,7 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     } else if (!strcmp(a, "--track")) {
       nms_error terr = {0};
       double cyc = o.walk.track.cycle_s, w = o.walk.track.weight, sg = o.walk.track.sigma_rad;
+      track_csv = v;
       if (nms_track_read(v, &o.walk.track, &terr)) {
         fprintf(stderr, "nmsgait optimize: option --track: %s\n", terr.msg);
         return NMS_ERR_INPUT;
@@ -284,6 +289,9 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     } else if (!strcmp(a, "--track-limit")) {
       if (parse_pos(a, v, 100, &d)) return NMS_ERR_INPUT;
       o.walk.limit_ref_bw_m = d;
+    } else if (!strcmp(a, "--track-hips")) {
+      if (parse_pos(a, v, 100, &d)) return NMS_ERR_INPUT;
+      track_hips = d;
     } else if (!strcmp(a, "--stage")) {
       if (!strcmp(v, "sagittal")) o.walk.sim.locked = NMS_LOCK_SAGITTAL;
       else if (!strcmp(v, "frontal")) o.walk.sim.locked = NMS_LOCK_TRANSVERSE;
@@ -303,6 +311,18 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     nms_walk_options_default(&def);
     o.walk.min_distance_m = def.min_distance_m / def.steps * o.walk.steps;
     o.walk.min_time_s = def.min_time_s / def.steps * o.walk.steps;
+  }
+  if (track_hips > 0) {
+    if (!o.walk.track.on) {
+      fprintf(stderr, "nmsgait optimize: option --track-hips: it adds angles to the tracking, "
+                      "so it needs --track CSV\n");
+      return NMS_ERR_INPUT;
+    }
+    nms_error terr = {0};
+    if (nms_track_hips_read(track_csv, track_hips, &o.walk.track_hips, &terr)) {
+      fprintf(stderr, "nmsgait optimize: option --track-hips: %s\n", terr.msg);
+      return NMS_ERR_INPUT;
+    }
   }
   if (o.walk.limit_ref_bw_m > 0 && !o.walk.track.on) {
     fprintf(stderr, "nmsgait optimize: option --track-limit: it divides the tracking credit, so "

@@ -109,6 +109,37 @@ check "every stage evaluates 12 s (MAX_TIME), and the aid's load is measured ove
 check "hips-0.7 starts from hips-0.6's best" \
   grep -q "^optimize --params $tmp/a/hips-0.6/best.par .*--out $tmp/a/hips-0.7\$" "$tmp/a.log"
 
+echo "acquire flow: the hip shaping (TRACK_HIPS), from the start and switched on mid-run"
+start "$tmp/g"
+FAKE_LOG=$tmp/g.log OUT=$tmp/g NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_TRANSVERSE=8 \
+  GEN_FINAL=5 LEVELS="0.5" STALL=60 TRACK_HIPS=2 sh "$here/tools/acquire.sh" > "$tmp/g.out" 2>&1
+check "the script ends with 0" [ $? -eq 0 ]
+check "from the start: --track-hips 2 in the 3-D stages, from the transverse one on, not before" \
+  [ "$(grep '^optimize --params' "$tmp/g.log" | grep -c -- '--track-hips 2 ')" -eq \
+    "$(grep '^optimize --params' "$tmp/g.log" | grep -c -- '--stage 3d ')" ] &&
+  [ "$(grep '^optimize --params' "$tmp/g.log" | grep -- '--track-hips' | head -n 1 | sed 's/.*\///')" = transverse ]
+check "and no stage of a level again" [ -z "$(ls -d "$tmp"/g/hips-*-h 2>/dev/null)" ]
+# run a without the shaping, cut back to its last walked level 0.6, goes on with it
+mkdir "$tmp/h"
+cp -r "$tmp"/a/*.par "$tmp"/a/sagittal "$tmp"/a/frontal "$tmp"/a/transverse "$tmp"/a/trunk \
+  "$tmp"/a/hips-0.5 "$tmp"/a/hips-0.6 "$tmp/h/"
+rm -f "$tmp/h/final_start.par"
+for n in 1 2; do
+  FAKE_LOG=$tmp/h.log OUT=$tmp/h NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_TRANSVERSE=8 \
+    GEN_FINAL=5 LEVELS="0.5" STALL=60 TRACK_HIPS=2 sh "$here/tools/acquire.sh" > "$tmp/h$n.out" 2>&1
+  check "run $n ends with 0" [ $? -eq 0 ]
+  [ "$n" = 1 ] && m=$(wc -l < "$tmp/h.log")
+done
+grep '^optimize --params' "$tmp/h.log" | sed 's/.*\///' | tr '\n' ' ' > "$tmp/h.stages"
+check "switched on mid-run: the last walked level again (hips-0.6-h), then the steps, all with it" \
+  [ "$(cat "$tmp/h.stages")" = "hips-0.6-h hips-0.7 hips-0.8 hips-0.9 hips-1 pull pelvis1-0.5 final " ] &&
+  [ "$(grep '^optimize --params' "$tmp/h.log" | grep -c -- '--track-hips 2 ')" -eq 7 ]
+cat "$tmp/h.stages"; echo
+check "hips-0.6-h starts from hips-0.6's best at its level, and hips-0.7 from hips-0.6-h's" \
+  grep -q "^optimize --params $tmp/h/hips-0.6/best.par .*hips=0.6,heading=0.6 .*--out $tmp/h/hips-0.6-h\$" "$tmp/h.log" &&
+  grep -q "^optimize --params $tmp/h/hips-0.6-h/best.par .*--out $tmp/h/hips-0.7\$" "$tmp/h.log"
+check "a rerun starts nothing new" [ "$(sed -n "$((m + 1)),\$p" "$tmp/h.log" | grep -c '^optimize')" -eq 0 ]
+
 echo "acquire flow: a hips step that never walks"
 start "$tmp/c"
 FAKE_NOWALK_DIR="hips-0.7 hips-0.7-r" FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 \
@@ -169,7 +200,10 @@ sh "$here/tools/save_state.sh" "$tmp/a" "$tmp/saved" > /dev/null
 check "save_state copies each stage's best.par, checkpoint, history and marks, and the .par files" \
   [ -f "$tmp/saved/sagittal/best.par" ] && [ -f "$tmp/saved/sagittal/checkpoint" ] &&
   [ -f "$tmp/saved/sagittal/done" ] && [ -f "$tmp/saved/start.par" ] &&
+  [ ! -e "$tmp/saved/hips-0.6/track_hips" ] &&
   cmp -s "$tmp/a/hips-0.6/history.csv" "$tmp/saved/hips-0.6/history.csv"
+sh "$here/tools/save_state.sh" "$tmp/h" "$tmp/saved-h" > /dev/null
+check "and the hip shaping's mark" [ "$(cat "$tmp/saved-h/hips-0.7/track_hips")" = 2 ]
 check "but not the lock nor the re-runs" [ ! -e "$tmp/saved/sagittal/lock" ] && [ ! -e "$tmp/saved/sagittal/best-run" ]
 # a parameter file as nmsgait writes it: tau_1 searched in [0.005, 0.5], tau_2 fixed
 printf '# A6: tau [s]; default bounds [0.005, 0.5]\ntau_1 0.1\ntau_2 0.2\nfixed tau_2\n' > "$tmp/f.par"

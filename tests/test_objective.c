@@ -159,6 +159,116 @@ static void test_track_limit(void **st) {
   nms_model_free(m);
 }
 
+/* Hip shaping (track_hips): the reader takes the four hip columns by name; weight 0 is off
+ * (the sagittal integral, bit for bit); and with weight 3 the integral equals a second
+ * computation here from the states of the same run (recorded through simulate's sample hook,
+ * the coordinates found by their labels, the reference read as text from the CSV's first
+ * and second rows and interpolated in time by hand). */
+typedef struct {
+  const nms_model *m;
+  int n;
+  double t[700];
+  double q[700][6 + 4];
+} hip_rec;
+
+static int coord_by_label(const nms_model *m, const char *label) {
+  for (int i = 0; i < NMS_NQ; i++)
+    if (!strcmp(m->coord[i].label, label)) return m->coord[i].qpos;
+  fail_msg("no coordinate %s", label);
+  return -1;
+}
+
+static void hip_record(void *ctx, double t, const double *x, int n) {
+  (void)n;
+  hip_rec *r = ctx;
+  static const char *const lab[10] = {"hip_flexion_r", "knee_flexion_r", "ankle_dorsiflexion_r",
+                                      "hip_flexion_l", "knee_flexion_l", "ankle_dorsiflexion_l",
+                                      "hip_adduction_r", "hip_rotation_r", "hip_adduction_l",
+                                      "hip_rotation_l"};
+  if (r->n >= 700) return;
+  r->t[r->n] = t;
+  for (int k = 0; k < 10; k++) r->q[r->n][k] = x[coord_by_label(r->m, lab[k])];
+  r->n++;
+}
+
+static void test_track_hips(void **st) {
+  (void)st;
+  nms_error err;
+  nms_model *m = nms_model_load(TEST_MODEL, &err);
+  nms_params p;
+  assert_int_equal(nms_params_read("params/start_reference.par", &p, &err), 0);
+  nms_walk_options o;
+  nms_walk_options_default(&o);
+  o.max_time_s = 1.0;
+  o.sim.assist = 1.0;
+  o.sim.fall_flight_s = 0.0;
+  o.sim.fall_height_frac = 0.3; /* a longer run, through the fall */
+  o.sim.fall_tilt_deg = 0.0;
+  o.sim.fall_yaw_deg = 0.0;
+  o.track.cycle_s = 1.1;
+  assert_int_equal(nms_track_read("data/gait-reference/kinematics.csv", &o.track, &err), 0);
+  o.track.sigma_rad = 0.3;
+  /* the CSV's row 0 (right heel strike): adduction r -4.9719, rotation r -7.9943, adduction l
+   * 3.9192, rotation l -4.8043 deg */
+  assert_int_equal(nms_track_hips_read("data/gait-reference/kinematics.csv", 3.0, &o.track_hips, &err), 0);
+  static const double row0_deg[4] = {-4.9719, -7.9943, 3.9192, -4.8043};
+  for (int k = 0; k < 4; k++) assert_close(o.track_hips.q[0][k], row0_deg[k] * M_PI / 180, 1e-12);
+  assert_close(o.track_hips.weight, 3.0, 0.0);
+  nms_walk_eval off, on;
+  nms_walk_options o_off = o;
+  o_off.track_hips.weight = 0.0;
+  assert_int_equal(nms_walk_evaluate(m, &p, &o_off, &off, &err), 0);
+  nms_walk_options o_sag = o;
+  memset(&o_sag.track_hips, 0, sizeof o_sag.track_hips);
+  nms_walk_eval sag;
+  assert_int_equal(nms_walk_evaluate(m, &p, &o_sag, &sag, &err), 0);
+  assert_true(off.tracking == sag.tracking && off.score == sag.score);
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &on, &err), 0);
+  /* the same run, recorded */
+  nms_controller c;
+  assert_int_equal(nms_controller_make(&p, &c, &err), 0);
+  nms_options so = o.sim;
+  so.duration_s = o.max_time_s;
+  so.stop_after_steps = 0;
+  static hip_rec rec;
+  rec.m = m;
+  rec.n = 0;
+  so.on_sample = hip_record;
+  so.on_sample_ctx = &rec;
+  nms_result r;
+  assert_int_equal(nms_simulate(m, &c, &so, NULL, &r, &err), 0);
+  assert_true(rec.n > 50);
+  double ref[10][NMS_TRACK_N];
+  for (int row = 0; row < NMS_TRACK_N; row++) {
+    for (int k = 0; k < 6; k++) ref[k][row] = o.track.q[row][k];
+    for (int k = 0; k < 4; k++) ref[6 + k][row] = o.track_hips.q[row][k];
+  }
+  double dt = 0.01, sum = 0.0, sum_sag = 0.0;
+  for (int i = 0; i < rec.n; i++) {
+    double ph = fmod(rec.t[i] / 1.1, 1.0) * 100.0;
+    int r0 = (int)ph;
+    if (r0 > 99) r0 = 99;
+    double e6 = 0.0, e4 = 0.0;
+    for (int k = 0; k < 10; k++) {
+      double want = ref[k][r0] + (ph - r0) * (ref[k][r0 + 1] - ref[k][r0]);
+      double d2 = (rec.q[i][k] - want) * (rec.q[i][k] - want);
+      if (k < 6) e6 += d2; else e4 += d2;
+    }
+    sum += exp(-(e6 + 3.0 * e4) / 18.0 / (0.3 * 0.3)) * dt;
+    sum_sag += exp(-e6 / 6.0 / (0.3 * 0.3)) * dt;
+  }
+  printf("  tracking over %.2f s: %.6f s with the hips (weight 3; recomputed %.6f), %.6f s "
+         "sagittal only (recomputed %.6f)\n", r.sim_time_s, on.tracking, sum, off.tracking, sum_sag);
+  assert_close(on.tracking, sum, 1e-9);
+  assert_close(off.tracking, sum_sag, 1e-9);
+  assert_true(on.tracking != off.tracking);
+  /* bad input names the file and the missing field */
+  nms_track_hips h;
+  assert_int_equal(nms_track_hips_read("data/gait-reference/grf.csv", 1.0, &h, &err), -1);
+  assert_non_null(strstr(err.msg, "hip_adduction_r_deg"));
+  nms_model_free(m);
+}
+
 /* Several starts: the score is the mean of the single evaluations from the initial state with
  * its velocities scaled by 1, 1.1 and 0.9 (computed here one by one), and the reported
  * figures are the first start's. */
@@ -199,6 +309,7 @@ int main(void) {
       cmocka_unit_test(test_assisted_rank),
       cmocka_unit_test(test_starts),
       cmocka_unit_test(test_track_limit),
+      cmocka_unit_test(test_track_hips),
       cmocka_unit_test(test_initial_state_update),
   };
   return cmocka_run_group_tests_name("objective", tests, NULL, NULL);

@@ -44,7 +44,10 @@
 # GEN_FINAL (3000), SEED (1), THREADS (0 = all cores), OUT (runs/acquire), CHUNK (10), STALL
 # (60: generations without a better best before a stage restarts with twice the population),
 # HIPS_STEP (0.1) and HIPS_MIN_STEP (0.02): the largest and smallest steps by which the hip
-# and heading springs are taken away after the first half, TRACK_WEIGHT (8), TRACK_SIGMA (0.6)
+# and heading springs are taken away after the first half, TRACK_HIPS (empty, off: the
+# --track-hips weight of the 3-D stages; a run whose stages so far had none, as acq41, first
+# re-searches its last walked hips level with it, the stage hips-LEVEL-h, before its next
+# step), TRACK_WEIGHT (8), TRACK_SIGMA (0.6)
 # and TRACK_LIMIT (0.1; empty for off): the shaping's --track-weight, --track-sigma and
 # --track-limit (docs/search.md; session 4's acq41, whose frontal stage walked at generation
 # 118 where the session-3 shaping, 2, 0.3 and off, had not at 130), MAX_TIME (12: the
@@ -68,6 +71,7 @@ HIPS_MIN_STEP=${HIPS_MIN_STEP:-0.02}
 TRACK_WEIGHT=${TRACK_WEIGHT:-8}
 TRACK_SIGMA=${TRACK_SIGMA:-0.6}
 TRACK_LIMIT=${TRACK_LIMIT-0.1}  # set but empty: off
+TRACK_HIPS=${TRACK_HIPS-}
 MAX_TIME=${MAX_TIME:-12}
 NMS=${NMS:-./build/nmsgait}  # a frozen copy keeps a long run on one binary
 mkdir -p "$OUT"
@@ -115,7 +119,7 @@ last_gain() { awk -F, 'NR > 1 { if ($3 != b) { b = $3; g = $1 } } END { print g 
 # population (as IPOP-CMA-ES does), in NAME-r: a larger population copes better with a rugged,
 # noisy landscape.
 stage() {
-  local dir w g l next pop rc
+  local dir w g l next pop rc hips
   dir=$OUT/$1
   if [ -f "$dir/restarted_to" ]; then
     rc=0
@@ -128,12 +132,18 @@ stage() {
   [ -f "$dir/gave_up" ] && return 1
   [ -f "$dir/done" ] && return 0
   if [ ! -f "$dir/checkpoint" ]; then
+    # the hip shaping is for the 3-D stages (the others hold the hip rotation); the file
+    # track_hips records that a stage has it
+    hips=
+    [ "${6:-3d}" = 3d ] && hips=$TRACK_HIPS
     $NMS optimize --params "$2" --algorithm cmaes --sigma 0.01 --assist "$3" --stage "${6:-3d}" \
       --assist-off "${8:-none}" --max-time "$MAX_TIME" \
       --track data/gait-reference/kinematics.csv --track-cycle 1.1 --track-weight "$TRACK_WEIGHT" \
-      --track-sigma "$TRACK_SIGMA" ${TRACK_LIMIT:+--track-limit "$TRACK_LIMIT"} --starts 3 \
+      --track-sigma "$TRACK_SIGMA" ${TRACK_LIMIT:+--track-limit "$TRACK_LIMIT"} \
+      ${hips:+--track-hips "$hips"} --starts 3 \
       ${7:+--population "$7"} --seed "$SEED" --generations "$CHUNK" --threads "$THREADS" \
       --out "$dir" || { echo "acquire: stage $1 failed to start"; exit 1; }
+    if [ -n "$hips" ]; then echo "$hips" > "$dir/track_hips"; fi
   fi
   while :; do
     g=$(done_gens "$dir")
@@ -271,6 +281,14 @@ reached=0.5
 step=$HIPS_STEP
 while awk -v r="$reached" 'BEGIN { exit !(r < 1) }'; do
   cut=$(awk -v r="$reached" -v s="$step" 'BEGIN { c = r + s; if (c > 0.999) c = 1; printf "%g", c }')
+  # hip shaping switched on in a run whose last walked level had none: that level again with
+  # it, before the next step (and on a rerun, again the same way)
+  cons=hips-$reached-h
+  if [ -n "$TRACK_HIPS" ] && [ ! -f "$(dirname "$prev")/track_hips" ] &&
+     { [ -d "$OUT/$cons" ] || [ ! -d "$OUT/hips-$cut" ]; }; then
+    stage "$cons" "$prev" 1 "$GEN_STAGE" 1 3d "" "thorax,harness,hips=$reached,heading=$reached"
+    prev=$STAGE_DIR/best.par
+  fi
   if stage "hips-$cut" "$prev" 1 "$GEN_STAGE" 3 3d "" "thorax,harness,hips=$cut,heading=$cut"; then
     prev=$STAGE_DIR/best.par
     reached=$cut

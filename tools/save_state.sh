@@ -1,7 +1,7 @@
 #!/bin/sh
 # Copies an acquisition's resumable state (tools/acquire.sh's OUT) into the repository's
 # search-state/: the top-level .par files and, for each stage, best.par, checkpoint,
-# history.csv and the markers done, gave_up, restarted_to; not the re-runs (best-run) nor
+# history.csv and the markers done, gave_up, restarted_to, track_hips; not the re-runs (best-run) nor
 # the lock.  To resume: cp -r search-state/NAME runs/NAME && OUT=runs/NAME tools/acquire.sh
 #   tools/save_state.sh runs/acq41 search-state/acq41
 set -e
@@ -14,7 +14,7 @@ for d in "$src"/*/; do
   [ -f "$d/history.csv" ] || continue
   n=$(basename "$d")
   mkdir -p "$dst/$n"
-  for f in best.par checkpoint history.csv done gave_up restarted_to; do
+  for f in best.par checkpoint history.csv done gave_up restarted_to track_hips; do
     [ -f "$d/$f" ] && cp "$d/$f" "$dst/$n/"
   done
 done

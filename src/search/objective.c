@@ -26,29 +26,30 @@ void nms_walk_options_default(nms_walk_options *o) {
   o->sim.fall_flight_s = 0.05;  /* and no hopping or running: walking has no flight phase */
 }
 
-int nms_track_read(const char *csv_path, nms_track *t, nms_error *err) {
-  static const char *const col[NMS_TRACK_NQ] = {"hip_flexion_r_deg", "knee_flexion_r_deg",
-                                                "ankle_dorsiflexion_r_deg", "hip_flexion_l_deg",
-                                                "knee_flexion_l_deg", "ankle_dorsiflexion_l_deg"};
+/* The columns cols[0..ncol-1] of a cycle table (data/gait-reference/kinematics.csv: a header
+ * line, then one row per percent of the cycle), in deg, into q (row-major, ncol a row), in
+ * rad.  err names the file, line and field. */
+static int read_cycle_columns(const char *csv_path, const char *const *cols, int ncol_want,
+                              double *q, nms_error *err) {
   FILE *f = fopen(csv_path, "r");
   if (!f) {
     nms_error_set(err, NMS_ERR_INPUT, "%s: cannot open: %s", csv_path, strerror(errno));
     return -1;
   }
   char line[8192];
-  int idx[NMS_TRACK_NQ], ncol = 0, rc = -1, row = 0;
-  for (int k = 0; k < NMS_TRACK_NQ; k++) idx[k] = -1;
+  int idx[NMS_TRACK_NQ > NMS_TRACK_NHIP ? NMS_TRACK_NQ : NMS_TRACK_NHIP], ncol = 0, rc = -1, row = 0;
+  for (int k = 0; k < ncol_want; k++) idx[k] = -1;
   if (!fgets(line, sizeof line, f)) {
     nms_error_set(err, NMS_ERR_INPUT, "%s:1: empty file", csv_path);
     goto done;
   }
   for (char *save = NULL, *tok = strtok_r(line, ",\r\n", &save); tok;
        tok = strtok_r(NULL, ",\r\n", &save), ncol++)
-    for (int k = 0; k < NMS_TRACK_NQ; k++)
-      if (!strcmp(tok, col[k])) idx[k] = ncol;
-  for (int k = 0; k < NMS_TRACK_NQ; k++)
+    for (int k = 0; k < ncol_want; k++)
+      if (!strcmp(tok, cols[k])) idx[k] = ncol;
+  for (int k = 0; k < ncol_want; k++)
     if (idx[k] < 0) {
-      nms_error_set(err, NMS_ERR_INPUT, "%s:1: field '%s': no such column", csv_path, col[k]);
+      nms_error_set(err, NMS_ERR_INPUT, "%s:1: field '%s': no such column", csv_path, cols[k]);
       goto done;
     }
   while (row < NMS_TRACK_N && fgets(line, sizeof line, f)) {
@@ -60,8 +61,8 @@ int nms_track_read(const char *csv_path, nms_track *t, nms_error *err) {
         nms_error_set(err, NMS_ERR_INPUT, "%s:%d: field %d: not a number", csv_path, row + 2, c + 1);
         goto done;
       }
-      for (int k = 0; k < NMS_TRACK_NQ; k++)
-        if (idx[k] == c) t->q[row][k] = v * M_PI / 180.0;
+      for (int k = 0; k < ncol_want; k++)
+        if (idx[k] == c) q[row * ncol_want + k] = v * M_PI / 180.0;
       p = end;
       if (*p == ',') p++;
     }
@@ -72,14 +73,31 @@ int nms_track_read(const char *csv_path, nms_track *t, nms_error *err) {
                   row + 2, row, NMS_TRACK_N);
     goto done;
   }
-  t->on = 1;
-  if (!(t->cycle_s > 0)) t->cycle_s = 1.1;
-  if (!(t->weight > 0)) t->weight = 1.0;
-  if (!(t->sigma_rad > 0)) t->sigma_rad = 0.3;
   rc = 0;
 done:
   fclose(f);
   return rc;
+}
+
+int nms_track_read(const char *csv_path, nms_track *t, nms_error *err) {
+  static const char *const col[NMS_TRACK_NQ] = {"hip_flexion_r_deg", "knee_flexion_r_deg",
+                                                "ankle_dorsiflexion_r_deg", "hip_flexion_l_deg",
+                                                "knee_flexion_l_deg", "ankle_dorsiflexion_l_deg"};
+  if (read_cycle_columns(csv_path, col, NMS_TRACK_NQ, &t->q[0][0], err)) return -1;
+  t->on = 1;
+  if (!(t->cycle_s > 0)) t->cycle_s = 1.1;
+  if (!(t->weight > 0)) t->weight = 1.0;
+  if (!(t->sigma_rad > 0)) t->sigma_rad = 0.3;
+  return 0;
+}
+
+int nms_track_hips_read(const char *csv_path, double weight, nms_track_hips *h, nms_error *err) {
+  /* the reference's signs are ours (tools/reference_init.c): adduction and internal rotation + */
+  static const char *const col[NMS_TRACK_NHIP] = {"hip_adduction_r_deg", "hip_rotation_r_deg",
+                                                  "hip_adduction_l_deg", "hip_rotation_l_deg"};
+  if (read_cycle_columns(csv_path, col, NMS_TRACK_NHIP, &h->q[0][0], err)) return -1;
+  h->weight = weight;
+  return 0;
 }
 
 double nms_assisted_walk_rank(double load, double tracking_s, double max_time_s,
@@ -94,6 +112,7 @@ double nms_assisted_walk_rank(double load, double tracking_s, double max_time_s,
 typedef struct {
   const nms_model *m;
   const nms_track *t;
+  const nms_track_hips *h; /* weight 0: off */
   double limit_ref; /* nms_walk_options.limit_ref_bw_m */
   double dt, sum;
   double limit_sum; /* of passive_limit_load over the samples */
@@ -107,16 +126,25 @@ static void track_sample(void *ctx, double t, const double *x, int n) {
   (void)n;
   track_ctx *c = ctx;
   static const int paper_q[NMS_TRACK_NQ] = {11, 12, 13, 16, 17, 18};
+  static const int paper_hip_q[NMS_TRACK_NHIP] = {10, 9, 15, 14};
   double ph = fmod(t / c->t->cycle_s, 1.0) * (NMS_TRACK_N - 1);
   int r0 = (int)ph;
   if (r0 >= NMS_TRACK_N - 1) r0 = NMS_TRACK_N - 2;
-  double f = ph - r0, e2 = 0.0;
+  double f = ph - r0, e2 = 0.0, e2h = 0.0, wh = c->h->weight;
   for (int k = 0; k < NMS_TRACK_NQ; k++) {
     double ref = c->t->q[r0][k] + f * (c->t->q[r0 + 1][k] - c->t->q[r0][k]);
     double d = x[c->m->coord[paper_q[k] - 1].qpos] - ref;
     e2 += d * d;
   }
-  e2 /= NMS_TRACK_NQ;
+  if (wh > 0)
+    for (int k = 0; k < NMS_TRACK_NHIP; k++) {
+      double ref = c->h->q[r0][k] + f * (c->h->q[r0 + 1][k] - c->h->q[r0][k]);
+      double d = x[c->m->coord[paper_hip_q[k] - 1].qpos] - ref;
+      e2h += d * d;
+    }
+  else
+    wh = 0.0;
+  e2 = (e2 + wh * e2h) / (NMS_TRACK_NQ + NMS_TRACK_NHIP * wh);
   double credit = exp(-e2 / (c->t->sigma_rad * c->t->sigma_rad)) * c->dt;
   double L = passive_limit_load(c->m, x);
   c->limit_sum += L;
@@ -137,7 +165,7 @@ static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk
   opt.stop_after_steps = 0;
   opt.capture_right_strike = (o->steps + 1) / 4 + 1; /* about the middle of the walk */
   /* samples come every round(output_dt / h) steps (simulate.c) */
-  track_ctx tc = {m, &o->track, o->limit_ref_bw_m, floor(opt.output_dt_s / opt.dt_s + 0.5) * opt.dt_s,
+  track_ctx tc = {m, &o->track, &o->track_hips, o->limit_ref_bw_m, floor(opt.output_dt_s / opt.dt_s + 0.5) * opt.dt_s,
                   0.0, 0.0, 0};
   if (o->track.on) {
     opt.on_sample = track_sample;

@@ -14,7 +14,9 @@
  *   with kinematic shaping on (track.on), a fall or not-yet-walk also earns
  *           + weight * min(20 s, integral of exp(-e(t)^2 / sigma^2) dt),
  *           e(t): RMS difference of the six sagittal leg angles from the reference's at the
- *           same time of its cycle (a dense signal toward human-like leg motion)
+ *           same time of its cycle (a dense signal toward human-like leg motion); with
+ *           track_hips on, the four hip ab/adduction and rotation angles join the RMS, each
+ *           with the weight track_hips.weight
  *   walked in an assisted stage (sim.assist > 0, src/assist.h: a search aid):
  *           score = 1000 + 1 / (1 + 10 load)     load: the aid's mean load, body weights
  *           (with shaping on: 1000 + (1 - f) / (1 + 10 load) + f min(1, tracking / max_time),
@@ -50,6 +52,22 @@ typedef struct {
 /* Reads the reference (data/gait-reference/kinematics.csv); err names the file, line, field. */
 int nms_track_read(const char *csv_path, nms_track *t, nms_error *err);
 
+/* Hip shaping (optional, with nms_track): the hips' ab/adduction and rotation of measured
+ * walking, right then left (rad, our signs: adduction and internal rotation +), sampled as
+ * nms_track.q.  They join the sagittal angles in the RMS error e(t), each weighted by
+ * `weight` against a sagittal angle's 1: e^2 = (sum_6 d^2 + weight sum_4 d^2) / (6 + 4 weight).
+ * The 3-D walkers of session 4 held their hips 11-54 deg internally rotated against the
+ * aid's hip springs (measured walking: -14 to +1 deg), and every one of them fell once the
+ * springs were gone: the sagittal angles alone did not see it. */
+#define NMS_TRACK_NHIP 4
+typedef struct {
+  double weight;        /* 0 = off */
+  double q[NMS_TRACK_N][NMS_TRACK_NHIP];
+} nms_track_hips;
+
+/* Reads the hip angles of the same reference and sets h->weight = weight. */
+int nms_track_hips_read(const char *csv_path, double weight, nms_track_hips *h, nms_error *err);
+
 /* An assisted walk's score above NMS_WALK_SCORE, in [0, 1]: 1 / (1 + 10 load) without
  * shaping; with it, (1 - f) / (1 + 10 load) + f min(1, tracking_s / max_time_s), f =
  * weight / (weight + 2). */
@@ -69,8 +87,10 @@ typedef struct {
                            (0 or 1: one, the file's initial state) */
   double limit_ref_bw_m;/* shaping against leaning on the joint limits (with track on): each
                            sample's tracking credit is divided by 1 + L / limit_ref_bw_m, L =
-                           passive_limit_load (passive.h); 0 = off.  Last in the struct: a
-                           checkpoint of a build without it reads with it off */
+                           passive_limit_load (passive.h); 0 = off.  A checkpoint of a build
+                           without it reads with it off */
+  nms_track_hips track_hips; /* hip shaping (with track on); weight 0 = off.  Last in the
+                           struct: a checkpoint of a build without it reads with it off */
 } nms_walk_options;
 
 /* 1, 1.1, 0.9, 1.2, 0.8, ... for k = 0, 1, 2, ... */
