@@ -112,8 +112,12 @@ check "hips-0.7 starts from hips-0.6's best" \
 echo "acquire flow: the hip shaping (TRACK_HIPS), from the start and switched on mid-run"
 start "$tmp/g"
 FAKE_LOG=$tmp/g.log OUT=$tmp/g NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_TRANSVERSE=8 \
-  GEN_FINAL=5 LEVELS="0.5" STALL=60 TRACK_HIPS=2 sh "$here/tools/acquire.sh" > "$tmp/g.out" 2>&1
+  GEN_FINAL=5 LEVELS="0.5" STALL=60 TRACK_HIPS=2 STEP_SIGMA=0.002 sh "$here/tools/acquire.sh" \
+  > "$tmp/g.out" 2>&1
 check "the script ends with 0" [ $? -eq 0 ]
+check "SIGMA up to hips-0.5, STEP_SIGMA after it" \
+  [ "$(grep '^optimize --params' "$tmp/g.log" | sed 's/.*--sigma \([^ ]*\) .*\/\([^/]*\)$/\2 \1/' | tr '\n' ' ')" = \
+    "sagittal 0.01 frontal 0.01 transverse 0.01 trunk 0.01 hips-0.5 0.01 hips-0.6 0.002 hips-0.7 0.002 hips-0.8 0.002 hips-0.9 0.002 hips-1 0.002 pull 0.002 pelvis1-0.5 0.002 final 0.002 " ]
 check "from the start: --track-hips 2 in the 3-D stages, from the transverse one on, not before" \
   [ "$(grep '^optimize --params' "$tmp/g.log" | grep -c -- '--track-hips 2 ')" -eq \
     "$(grep '^optimize --params' "$tmp/g.log" | grep -c -- '--stage 3d ')" ] &&

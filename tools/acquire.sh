@@ -47,7 +47,10 @@
 # and heading springs are taken away after the first half, TRACK_HIPS (empty, off: the
 # --track-hips weight of the 3-D stages; a run whose stages so far had none, as acq41, first
 # re-searches its last walked hips level with it, the stage hips-LEVEL-h, before its next
-# step), TRACK_WEIGHT (8), TRACK_SIGMA (0.6)
+# step), SIGMA (0.01: CMA-ES's initial step, normalized, of the stages up to hips-0.5) and
+# STEP_SIGMA (SIGMA: that of the stages after it, each of which starts from a walker of the
+# level before; session 5 measured that at 0.01 none of 12 copies of acq41's hips-0.675
+# walker stay up, at 0.003 two, at 0.001 ten), TRACK_WEIGHT (8), TRACK_SIGMA (0.6)
 # and TRACK_LIMIT (0.1; empty for off): the shaping's --track-weight, --track-sigma and
 # --track-limit (docs/search.md; session 4's acq41, whose frontal stage walked at generation
 # 118 where the session-3 shaping, 2, 0.3 and off, had not at 130), MAX_TIME (12: the
@@ -72,6 +75,9 @@ TRACK_WEIGHT=${TRACK_WEIGHT:-8}
 TRACK_SIGMA=${TRACK_SIGMA:-0.6}
 TRACK_LIMIT=${TRACK_LIMIT-0.1}  # set but empty: off
 TRACK_HIPS=${TRACK_HIPS-}
+SIGMA=${SIGMA:-0.01}
+STEP_SIGMA=${STEP_SIGMA:-$SIGMA}
+stage_sigma=$SIGMA  # the initial step of the stages started from here on
 MAX_TIME=${MAX_TIME:-12}
 NMS=${NMS:-./build/nmsgait}  # a frozen copy keeps a long run on one binary
 mkdir -p "$OUT"
@@ -136,7 +142,7 @@ stage() {
     # track_hips records that a stage has it
     hips=
     [ "${6:-3d}" = 3d ] && hips=$TRACK_HIPS
-    $NMS optimize --params "$2" --algorithm cmaes --sigma 0.01 --assist "$3" --stage "${6:-3d}" \
+    $NMS optimize --params "$2" --algorithm cmaes --sigma "$stage_sigma" --assist "$3" --stage "${6:-3d}" \
       --assist-off "${8:-none}" --max-time "$MAX_TIME" \
       --track data/gait-reference/kinematics.csv --track-cycle 1.1 --track-weight "$TRACK_WEIGHT" \
       --track-sigma "$TRACK_SIGMA" ${TRACK_LIMIT:+--track-limit "$TRACK_LIMIT"} \
@@ -279,6 +285,7 @@ stage hips-0.5 "$OUT/trunk_3d.par" 1 "$GEN_STAGE" 1 3d "" "thorax,harness,hips=0
 prev=$STAGE_DIR/best.par
 reached=0.5
 step=$HIPS_STEP
+stage_sigma=$STEP_SIGMA
 while awk -v r="$reached" 'BEGIN { exit !(r < 1) }'; do
   cut=$(awk -v r="$reached" -v s="$step" 'BEGIN { c = r + s; if (c > 0.999) c = 1; printf "%g", c }')
   # hip shaping switched on in a run whose last walked level had none: that level again with
