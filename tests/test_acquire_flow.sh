@@ -90,6 +90,12 @@ final 0 3d none
 EXP
 check "stages, levels, held DOF and parts off as documented" cmp -s "$tmp/a.stages" "$tmp/a.expect"
 cmp -s "$tmp/a.stages" "$tmp/a.expect" || { echo "    got:"; sed 's/^/      /' "$tmp/a.stages"; }
+check "sign bounds: each pair's two gains keep the signs of the start, opposite (taga: odd +)" \
+  [ "$(grep -c '^bounds lambda_' "$tmp/a/start_sagittal.par")" -eq 22 ] &&
+  grep -q '^bounds lambda_13 0 200$' "$tmp/a/start_sagittal.par" &&
+  grep -q '^bounds lambda_14 -200 0$' "$tmp/a/start_sagittal.par" &&
+  grep -q '^bounds lambda_14 -200 0$' "$tmp/a/start_transverse.par" &&
+  grep -q '^bounds lambda_14 -200 0$' "$tmp/a/trunk_3d.par"
 check "transverse stage: 106 of 125 fixed" [ "$(grep -c '^fixed ' "$tmp/a/start_transverse.par")" -eq 106 ]
 check "trunk stage: 54 of 125 fixed" [ "$(grep -c '^fixed ' "$tmp/a/start_trunk.par")" -eq 54 ]
 check "the rotation pairs start with the hip pair's time constants" \
@@ -148,8 +154,9 @@ echo "acquire flow: a hips step that never walks"
 start "$tmp/c"
 FAKE_NOWALK_DIR="hips-0.7 hips-0.7-r" FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 \
   GEN_STAGE=20 GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 TRACK_WEIGHT=2 TRACK_SIGMA=0.3 \
-  TRACK_LIMIT= sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
+  TRACK_LIMIT= SIGN_BOUNDS=0 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
 check "the script ends with 0" [ $? -eq 0 ]
+check "SIGN_BOUNDS=0: no sign bounds" [ "$(grep -c '^bounds ' "$tmp/c/start_sagittal.par")" -eq 0 ]
 check "TRACK_WEIGHT and TRACK_SIGMA reach every stage, and an empty TRACK_LIMIT turns it off" \
   [ "$(grep '^optimize --params' "$tmp/c.log" | grep -c -- '--track-weight 2 --track-sigma 0.3 --starts')" -eq "$(grep -c '^optimize --params' "$tmp/c.log")" ]
 grep '^optimize --params' "$tmp/c.log" | sed -n 's/.*--out .*\/\(hips-[^/ ]*\)$/\1/p' | tr '\n' ' ' \

@@ -47,7 +47,8 @@
 # and heading springs are taken away after the first half, TRACK_HIPS (empty, off: the
 # --track-hips weight of the 3-D stages; a run whose stages so far had none, as acq41, first
 # re-searches its last walked hips level with it, the stage hips-LEVEL-h, before its next
-# step), SIGMA (0.01: CMA-ES's initial step, normalized, of the stages up to hips-0.5) and
+# step), SIGN_BOUNDS (1: the gains of each oscillator pair keep opposite signs; see below;
+# runs started before session 5 had none), SIGMA (0.01: CMA-ES's initial step, normalized, of the stages up to hips-0.5) and
 # STEP_SIGMA (SIGMA: that of the stages after it, each of which starts from a walker of the
 # level before; session 5 measured that at 0.01 none of 12 copies of acq41's hips-0.675
 # walker stay up, at 0.003 two, at 0.001 ten), TRACK_WEIGHT (8), TRACK_SIGMA (0.6)
@@ -75,6 +76,7 @@ TRACK_WEIGHT=${TRACK_WEIGHT:-8}
 TRACK_SIGMA=${TRACK_SIGMA:-0.6}
 TRACK_LIMIT=${TRACK_LIMIT-0.1}  # set but empty: off
 TRACK_HIPS=${TRACK_HIPS-}
+SIGN_BOUNDS=${SIGN_BOUNDS:-1}
 SIGMA=${SIGMA:-0.01}
 STEP_SIGMA=${STEP_SIGMA:-$SIGMA}
 stage_sigma=$SIGMA  # the initial step of the stages started from here on
@@ -204,11 +206,27 @@ fi
 # parameters that act only on the held DOF (the lumbar bending and rotation pairs, the hip
 # ab/adduction and rotation pairs, their feedback terms, the foot-roll and yaw terms) are
 # fixed there, so that the search does not spend its steps on dimensions without effect
+# With SIGN_BOUNDS (1), each oscillator pair stays a half-centre that can drive its DOF both
+# ways: the two gains lambda of a pair (A7, distinct k = 2j-1, 2j) are bounded to opposite
+# signs, those of the start (the fit's; where the odd one is 0, the even one's opposite):
+# [0, 200] or [-200, 0].  Without the bounds, acq41's search had turned 7 of the 11 pairs into
+# one-way drives by hips-0.5 (both gains of one sign: knees, ankles, hip rotation, shoulders,
+# lumbar flexion), held against the joint limits and the aid's springs (docs/acquisition.md,
+# "Session 5").
 if [ ! -f "$OUT/start_sagittal.par" ]; then
   { cat "$OUT/start.par"
     for n in 1 2 3 4 17 18 19 20; do echo "fixed tau_$n"; echo "fixed tau2_$n"; echo "fixed lambda_$n"; done
     for n in 1 2 3 4 5 6 7 8 9 10 41 44 45 46 47 48 49 50 51 52 55; do echo "fixed alpha_$n"; done
-  } > "$OUT/start_sagittal.par"
+    if [ "$SIGN_BOUNDS" = 1 ]; then
+      awk '$1 ~ /^lambda_[0-9]+$/ { v[substr($1, 8) + 0] = $2 }
+        END { for (j = 1; j <= 11; j++) {
+                o = v[2 * j - 1]; e = v[2 * j]; s = (o > 0 || (o == 0 && e <= 0)) ? 1 : -1
+                if (s > 0) { print "bounds lambda_" 2 * j - 1 " 0 200"; print "bounds lambda_" 2 * j " -200 0" }
+                else { print "bounds lambda_" 2 * j - 1 " -200 0"; print "bounds lambda_" 2 * j " 0 200" } } }' \
+        "$OUT/start.par"
+    fi
+  } > "$OUT/start_sagittal.par.tmp"
+  mv "$OUT/start_sagittal.par.tmp" "$OUT/start_sagittal.par"
 fi
 stage sagittal "$OUT/start_sagittal.par" 1 "$GEN_STAGE" 1 sagittal
 # then the frontal plane too (the transverse DOF held: pelvis yaw, lumbar and hip rotation),
