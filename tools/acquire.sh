@@ -44,14 +44,16 @@
 # GEN_FINAL (3000), SEED (1), THREADS (0 = all cores), OUT (runs/acquire), CHUNK (10), STALL
 # (60: generations without a better best before a stage restarts with twice the population),
 # HIPS_STEP (0.1) and HIPS_MIN_STEP (0.02): the largest and smallest steps by which the hip
-# and heading springs are taken away after the first half, TRACK_HIPS (empty, off: the
+# and heading springs are taken away after the first half, TRACK_HIPS (2; empty for off: the
 # --track-hips weight of the 3-D stages; a run whose stages so far had none, as acq41, first
 # re-searches its last walked hips level with it, the stage hips-LEVEL-h, before its next
 # step), SIGN_BOUNDS (1: the gains of each oscillator pair keep opposite signs; see below;
-# runs started before session 5 had none), SIGMA (0.01: CMA-ES's initial step, normalized, of the stages up to hips-0.5) and
-# STEP_SIGMA (SIGMA: that of the stages after it, each of which starts from a walker of the
-# level before; session 5 measured that at 0.01 none of 12 copies of acq41's hips-0.675
-# walker stay up, at 0.003 two, at 0.001 ten), TRACK_WEIGHT (8), TRACK_SIGMA (0.6)
+# runs started before session 5 had none), SIGMA (0.01: CMA-ES's initial step, normalized,
+# of the stages up to hips-0.5) and STEP_SIGMA (0.002: that of the stages after it, each of
+# which starts from a walker of the level before; session 5 measured that at 0.01 none of 12
+# copies of acq41's hips-0.675 walker stay up, at 0.003 two, at 0.001 ten; acq41 itself ran
+# with 0.01 and no TRACK_HIPS: resume it with TRACK_HIPS= STEP_SIGMA=0.01 to go on as it
+# did), TRACK_WEIGHT (8), TRACK_SIGMA (0.6)
 # and TRACK_LIMIT (0.1; empty for off): the shaping's --track-weight, --track-sigma and
 # --track-limit (docs/search.md; session 4's acq41, whose frontal stage walked at generation
 # 118 where the session-3 shaping, 2, 0.3 and off, had not at 130), MAX_TIME (12: the
@@ -75,10 +77,10 @@ HIPS_MIN_STEP=${HIPS_MIN_STEP:-0.02}
 TRACK_WEIGHT=${TRACK_WEIGHT:-8}
 TRACK_SIGMA=${TRACK_SIGMA:-0.6}
 TRACK_LIMIT=${TRACK_LIMIT-0.1}  # set but empty: off
-TRACK_HIPS=${TRACK_HIPS-}
+TRACK_HIPS=${TRACK_HIPS-2}  # set but empty: off
 SIGN_BOUNDS=${SIGN_BOUNDS:-1}
 SIGMA=${SIGMA:-0.01}
-STEP_SIGMA=${STEP_SIGMA:-$SIGMA}
+STEP_SIGMA=${STEP_SIGMA:-0.002}
 stage_sigma=$SIGMA  # the initial step of the stages started from here on
 MAX_TIME=${MAX_TIME:-12}
 NMS=${NMS:-./build/nmsgait}  # a frozen copy keeps a long run on one binary
