@@ -78,12 +78,11 @@ frontal 1 frontal none
 transverse 1 3d none
 trunk 1 3d thorax
 hips-0.5 1 3d thorax,harness,hips=0.5,heading=0.5
-hips-0.6 1 3d thorax,harness,hips=0.6,heading=0.6
-hips-0.7 1 3d thorax,harness,hips=0.7,heading=0.7
-hips-0.8 1 3d thorax,harness,hips=0.8,heading=0.8
-hips-0.9 1 3d thorax,harness,hips=0.9,heading=0.9
-hips-1 1 3d thorax,harness,hips=1,heading=1
-pull 1 3d thorax,hips,heading,harness,pull
+hips-0.6 1 3d thorax,harness,hips=0.6,heading=0.6,pull=0.2
+hips-0.7 1 3d thorax,harness,hips=0.7,heading=0.7,pull=0.4
+hips-0.8 1 3d thorax,harness,hips=0.8,heading=0.8,pull=0.6
+hips-0.9 1 3d thorax,harness,hips=0.9,heading=0.9,pull=0.8
+hips-1 1 3d thorax,harness,hips=1,heading=1,pull=1
 pelvis1-0.5 0.5 3d thorax,hips,heading,harness,pull
 pelvis2-0.25 0.25 3d thorax,hips,heading,harness,pull
 final 0 3d none
@@ -105,15 +104,15 @@ check "the 3-D stages after the trunk search all parameters" \
   [ "$(grep -c '^fixed ' "$tmp/a/trunk_3d.par")" -eq 0 ]
 check "omega = S / D = 4.5 / 5e16 before the final stage" \
   [ "$(awk '$1 == "omega" { print $2 }' "$tmp/a/final_start.par")" = 9e-17 ]
-check "each stage ends marked done" [ "$(ls -d "$tmp"/a/*/done | wc -l)" -eq 14 ]
+check "each stage ends marked done" [ "$(ls -d "$tmp"/a/*/done | wc -l)" -eq 13 ]
 check "the default shaping: --track-weight 8 --track-sigma 0.6 --track-limit 0.1, and --track-hips 2 in the 3-D stages" \
-  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--track-weight 8 --track-sigma 0.6 --track-limit 0.1 ')" -eq 14 ] &&
-  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--track-limit 0.1 --track-hips 2 --starts')" -eq 12 ]
+  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--track-weight 8 --track-sigma 0.6 --track-limit 0.1 ')" -eq 13 ] &&
+  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--track-limit 0.1 --track-hips 2 --starts')" -eq 11 ]
 check "the default steps: 0.01 up to hips-0.5, 0.002 after it" \
   [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--sigma 0.01 ')" -eq 5 ] &&
-  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--sigma 0.002 ')" -eq 9 ]
+  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--sigma 0.002 ')" -eq 8 ]
 check "every stage evaluates 12 s (MAX_TIME), and the aid's load is measured over 12 s" \
-  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--max-time 12 ')" -eq 14 ] &&
+  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--max-time 12 ')" -eq 13 ] &&
   [ "$(grep '^simulate' "$tmp/a.log" | grep -vc -- '--duration 12 ')" -eq 0 ]
 # each hips stage starts from the one before it
 check "hips-0.7 starts from hips-0.6's best" \
@@ -127,7 +126,7 @@ FAKE_LOG=$tmp/g.log OUT=$tmp/g NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_TRANSVE
 check "the script ends with 0" [ $? -eq 0 ]
 check "SIGMA up to hips-0.5, STEP_SIGMA after it" \
   [ "$(grep '^optimize --params' "$tmp/g.log" | sed 's/.*--sigma \([^ ]*\) .*\/\([^/]*\)$/\2 \1/' | tr '\n' ' ')" = \
-    "sagittal 0.01 frontal 0.01 transverse 0.01 trunk 0.01 hips-0.5 0.01 hips-0.6 0.002 hips-0.7 0.002 hips-0.8 0.002 hips-0.9 0.002 hips-1 0.002 pull 0.002 pelvis1-0.5 0.002 final 0.002 " ]
+    "sagittal 0.01 frontal 0.01 transverse 0.01 trunk 0.01 hips-0.5 0.01 hips-0.6 0.002 hips-0.7 0.002 hips-0.8 0.002 hips-0.9 0.002 hips-1 0.002 pelvis1-0.5 0.002 final 0.002 " ]
 check "from the start: --track-hips 2 in the 3-D stages, from the transverse one on, not before" \
   [ "$(grep '^optimize --params' "$tmp/g.log" | grep -c -- '--track-hips 2 ')" -eq \
     "$(grep '^optimize --params' "$tmp/g.log" | grep -c -- '--stage 3d ')" ] &&
@@ -140,7 +139,8 @@ cp -r "$tmp"/a/*.par "$tmp"/a/sagittal "$tmp"/a/frontal "$tmp"/a/transverse "$tm
 rm -f "$tmp/h/final_start.par" "$tmp"/h/*/track_hips  # as a run from before session 5
 for n in 1 2; do
   FAKE_LOG=$tmp/h.log OUT=$tmp/h NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_TRANSVERSE=8 \
-    GEN_FINAL=5 LEVELS="0.5" STALL=60 TRACK_HIPS=2 sh "$here/tools/acquire.sh" > "$tmp/h$n.out" 2>&1
+    GEN_FINAL=5 LEVELS="0.5" STALL=60 TRACK_HIPS=2 PULL_WITH_HIPS=0 sh "$here/tools/acquire.sh" \
+    > "$tmp/h$n.out" 2>&1
   check "run $n ends with 0" [ $? -eq 0 ]
   [ "$n" = 1 ] && m=$(wc -l < "$tmp/h.log")
 done

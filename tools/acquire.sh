@@ -52,8 +52,10 @@
 # of the stages up to hips-0.5) and STEP_SIGMA (0.002: that of the stages after it, each of
 # which starts from a walker of the level before; session 5 measured that at 0.01 none of 12
 # copies of acq41's hips-0.675 walker stay up, at 0.003 two, at 0.001 ten; acq41 itself ran
-# with 0.01 and no TRACK_HIPS: resume it with TRACK_HIPS= STEP_SIGMA=0.01 to go on as it
-# did), TRACK_WEIGHT (8), TRACK_SIGMA (0.6)
+# with 0.01 and no TRACK_HIPS: resume it with TRACK_HIPS= STEP_SIGMA=0.01 PULL_WITH_HIPS=0
+# to go on as it did), PULL_WITH_HIPS (1: the pull goes step by step with the hip
+# springs, below; 0: in one stage after them, as before session 5), TRACK_WEIGHT (8),
+# TRACK_SIGMA (0.6)
 # and TRACK_LIMIT (0.1; empty for off): the shaping's --track-weight, --track-sigma and
 # --track-limit (docs/search.md; session 4's acq41, whose frontal stage walked at generation
 # 118 where the session-3 shaping, 2, 0.3 and off, had not at 130), MAX_TIME (12: the
@@ -79,6 +81,7 @@ TRACK_SIGMA=${TRACK_SIGMA:-0.6}
 TRACK_LIMIT=${TRACK_LIMIT-0.1}  # set but empty: off
 TRACK_HIPS=${TRACK_HIPS-2}  # set but empty: off
 SIGN_BOUNDS=${SIGN_BOUNDS:-1}
+PULL_WITH_HIPS=${PULL_WITH_HIPS:-1}
 SIGMA=${SIGMA:-0.01}
 STEP_SIGMA=${STEP_SIGMA:-0.002}
 stage_sigma=$SIGMA  # the initial step of the stages started from here on
@@ -306,6 +309,17 @@ prev=$STAGE_DIR/best.par
 reached=0.5
 step=$HIPS_STEP
 stage_sigma=$STEP_SIGMA
+# the parts of the aid off at a share CUT of the hip and heading springs; with PULL_WITH_HIPS
+# the pull goes along, from none at 0.5 to all of it at 1 (a share 2 (CUT - 0.5) cut): the
+# walkers of session 5 fell within 1-2 s once the pull was gone at once (acq41's at
+# hips-0.775 after 65 steps with it, acq51's frontal one as well), so that a single pull
+# stage at the end would be a cliff
+hips_parts() {
+  awk -v c="$1" -v p="$PULL_WITH_HIPS" 'BEGIN {
+    s = sprintf("thorax,harness,hips=%g,heading=%g", c, c)
+    if (p == 1 && c > 0.5) s = s sprintf(",pull=%g", 2 * (c - 0.5))
+    print s }'
+}
 while awk -v r="$reached" 'BEGIN { exit !(r < 1) }'; do
   cut=$(awk -v r="$reached" -v s="$step" 'BEGIN { c = r + s; if (c > 0.999) c = 1; printf "%g", c }')
   # hip shaping switched on in a run whose last walked level had none: that level again with
@@ -313,10 +327,10 @@ while awk -v r="$reached" 'BEGIN { exit !(r < 1) }'; do
   cons=hips-$reached-h
   if [ -n "$TRACK_HIPS" ] && [ ! -f "$(dirname "$prev")/track_hips" ] &&
      { [ -d "$OUT/$cons" ] || [ ! -d "$OUT/hips-$cut" ]; }; then
-    stage "$cons" "$prev" 1 "$GEN_STAGE" 1 3d "" "thorax,harness,hips=$reached,heading=$reached"
+    stage "$cons" "$prev" 1 "$GEN_STAGE" 1 3d "" "$(hips_parts "$reached")"
     prev=$STAGE_DIR/best.par
   fi
-  if stage "hips-$cut" "$prev" 1 "$GEN_STAGE" 3 3d "" "thorax,harness,hips=$cut,heading=$cut"; then
+  if stage "hips-$cut" "$prev" 1 "$GEN_STAGE" 3 3d "" "$(hips_parts "$cut")"; then
     prev=$STAGE_DIR/best.par
     reached=$cut
     step=$(awk -v s="$step" -v m="$HIPS_STEP" 'BEGIN { s *= 2; if (s > m) s = m; printf "%g", s }')
@@ -330,8 +344,10 @@ while awk -v r="$reached" 'BEGIN { exit !(r < 1) }'; do
   fi
 done
 # then the pull toward 1.3 m/s goes (the walk must propel itself), with every parameter
-# searched again
-stage pull "$prev" 1 "$GEN_STAGE" 1 3d "" thorax,hips,heading,harness,pull
+# searched again; with PULL_WITH_HIPS it went with the hip springs
+if [ "$PULL_WITH_HIPS" != 1 ]; then
+  stage pull "$prev" 1 "$GEN_STAGE" 1 3d "" thorax,hips,heading,harness,pull
+fi
 # and last the pelvis spring, the one part without which every candidate fell at once,
 # lowered level by level (LEVELS) to 0
 prev=$STAGE_DIR/best.par
