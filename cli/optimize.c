@@ -56,6 +56,8 @@ static void optimize_usage(FILE *f) {
         "                 the posture's joint-limit load in body weights m, passive.h),\n"
         "                 --track-hips W (off: the hips' ab/adduction and rotation join the\n"
         "                 tracked angles, each with weight W against a sagittal angle's 1)\n"
+        "  --rank-cycle DEG  an assisted walk's rank is divided by 1 + c / DEG, c its\n"
+        "                 stride-to-stride change (summary's stride_change_deg; off)\n"
         "  --starts K     evaluate each candidate from K initial speeds (x1, 1.1, 0.9, ...) and\n"
         "                 score the mean; a walk must walk from all (default 1)\n"
         "  --sigma        initial step (CMA-ES), or spread and mutation step (GA), in normalized\n"
@@ -189,7 +191,7 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                         "--fall-height", "--fall-tilt", "--fall-yaw",
                                         "--fall-flight", "--track", "--track-cycle",
                                         "--track-weight", "--track-sigma", "--track-limit",
-                                        "--track-hips", "--starts",
+                                        "--track-hips", "--rank-cycle", "--starts",
                                         "--assist-off"};
     int ok = 0;
     for (size_t k = 0; k < sizeof known / sizeof *known; k++) ok |= !strcmp(a, known[k]);
@@ -289,6 +291,9 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     } else if (!strcmp(a, "--track-limit")) {
       if (parse_pos(a, v, 100, &d)) return NMS_ERR_INPUT;
       o.walk.limit_ref_bw_m = d;
+    } else if (!strcmp(a, "--rank-cycle")) {
+      if (parse_pos(a, v, 180, &d)) return NMS_ERR_INPUT;
+      o.walk.cycle_ref_rad = d * M_PI / 180.0;
     } else if (!strcmp(a, "--track-hips")) {
       if (parse_pos(a, v, 100, &d)) return NMS_ERR_INPUT;
       track_hips = d;

@@ -144,6 +144,10 @@ typedef struct {
   long n_eval;              /* derivative evaluations */
   double assist_mean_load;  /* time average of the search aid's load (assist.h); 0 when off */
   double limit_mean_load;   /* time average of the joint-limit load (passive.h), body weights m */
+  double stride_change_rad; /* how far the walk is from a limit cycle: the RMS over the 19
+                               anatomical angles (q4..q22) of their change from one right
+                               heel strike (a step, simulate.c) to the next, averaged over
+                               the pairs of successive ones; NaN with fewer than two */
   long infeasible[NMS_NGROUP]; /* evaluations whose group command no stimulus could meet */
   int captured;             /* the state at the right heel strike asked for was kept */
   double captured_t_s;

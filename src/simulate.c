@@ -292,6 +292,7 @@ static int write_summary(const nms_model *m, const nms_controller *ctrl, const n
   }
   cJSON_AddNumberToObject(o, "assist_mean_load", r->assist_mean_load);
   cJSON_AddNumberToObject(o, "limit_mean_load", r->limit_mean_load);
+  json_num(o, "stride_change_deg", r->stride_change_rad * 180.0 / M_PI);
   json_num(o, "fall_height_frac", opt->fall_height_frac > 0 ? opt->fall_height_frac : 0.5);
   json_num(o, "fall_tilt_deg", opt->fall_tilt_deg > 0 ? opt->fall_tilt_deg : NAN);
   json_num(o, "fall_yaw_deg", opt->fall_yaw_deg > 0 ? opt->fall_yaw_deg : NAN);
@@ -471,6 +472,10 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
   contact_reset(d);
   nms_system sys = {m, d, opt, ctrl, 1};
   gait_events gait;
+  /* the anatomical angles at the last right heel strike, for the stride-to-stride change */
+  double strike_q[NMS_NQ] = {0};
+  double change_sum = 0.0;
+  int nchange = 0, have_strike_q = 0;
   const double h = opt->dt_s;
   const long nsteps = (long)floor(opt->duration_s / h + 0.5);
   const long out_every = (long)floor(opt->output_dt_s / h + 0.5);
@@ -490,10 +495,25 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
     }
     if (step == 0) x0 = body_xpos(d, m->pelvis_body)[0];
     if (step == 0) gait_start(d, &gait);
-    if (gait_update(m, d, &gait, t) && gait.nright == opt->capture_right_strike) {
-      res->captured = 1;
-      res->captured_t_s = t;
-      memcpy(res->captured_x, x, sizeof(double) * n);
+    if (gait_update(m, d, &gait, t)) {
+      if (gait.nright == opt->capture_right_strike) {
+        res->captured = 1;
+        res->captured_t_s = t;
+        memcpy(res->captured_x, x, sizeof(double) * n);
+      }
+      /* on a limit cycle every right heel strike finds the body in the same posture */
+      double e2 = 0.0;
+      int na = 0;
+      for (int i = 0; i < NMS_NQ; i++) {
+        const nms_coord *c = &m->coord[i];
+        if (c->paper_index < 4 || c->paper_index > 22) continue;
+        double dq = x[c->qpos] - strike_q[i];
+        e2 += dq * dq;
+        na++;
+        strike_q[i] = x[c->qpos];
+      }
+      if (have_strike_q) change_sum += sqrt(e2 / na), nchange++;
+      have_strike_q = 1;
     }
     if (step % out_every == 0) {
       if (out_dir) outputs_row(m, d, &out, t, x);
@@ -537,6 +557,7 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
   res->n_eval = d->n_eval;
   res->assist_mean_load = t > 0 ? assist_int / t : 0.0;
   res->limit_mean_load = t > 0 ? limit_int / t : 0.0;
+  res->stride_change_rad = nchange ? change_sum / nchange : NAN;
   res->steps = gait.nstrike;
   res->speed_mps = t > 0 ? res->distance_m / t : NAN;
   res->cycle_time_s = gait.ncycle ? gait.cycle_sum / gait.ncycle : NAN;

@@ -108,6 +108,8 @@ check "each stage ends marked done" [ "$(ls -d "$tmp"/a/*/done | wc -l)" -eq 13 
 check "the default shaping: --track-weight 8 --track-sigma 0.6 --track-limit 0.1, and --track-hips 2 in the 3-D stages" \
   [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--track-weight 8 --track-sigma 0.6 --track-limit 0.1 ')" -eq 13 ] &&
   [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--track-limit 0.1 --track-hips 2 --starts')" -eq 11 ]
+check "the default limit-cycle rank: --rank-cycle 3 in every stage" \
+  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--rank-cycle 3 --starts')" -eq 13 ]
 check "the default steps: 0.01 up to hips-0.5, 0.002 after it" \
   [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--sigma 0.01 ')" -eq 5 ] &&
   [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--sigma 0.002 ')" -eq 8 ]
@@ -158,10 +160,10 @@ echo "acquire flow: a hips step that never walks"
 start "$tmp/c"
 FAKE_NOWALK_DIR="hips-0.7 hips-0.7-r" FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 \
   GEN_STAGE=20 GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 TRACK_WEIGHT=2 TRACK_SIGMA=0.3 \
-  TRACK_LIMIT= TRACK_HIPS= SIGN_BOUNDS=0 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
+  TRACK_LIMIT= TRACK_HIPS= CYCLE_REF= SIGN_BOUNDS=0 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
 check "the script ends with 0" [ $? -eq 0 ]
 check "SIGN_BOUNDS=0: no sign bounds" [ "$(grep -c '^bounds ' "$tmp/c/start_sagittal.par")" -eq 0 ]
-check "TRACK_WEIGHT and TRACK_SIGMA reach every stage, and an empty TRACK_LIMIT and TRACK_HIPS turn them off" \
+check "TRACK_WEIGHT and TRACK_SIGMA reach every stage, and an empty TRACK_LIMIT, TRACK_HIPS and CYCLE_REF turn them off" \
   [ "$(grep '^optimize --params' "$tmp/c.log" | grep -c -- '--track-weight 2 --track-sigma 0.3 --starts')" -eq "$(grep -c '^optimize --params' "$tmp/c.log")" ]
 grep '^optimize --params' "$tmp/c.log" | sed -n 's/.*--out .*\/\(hips-[^/ ]*\)$/\1/p' | tr '\n' ' ' \
   > "$tmp/c.hips"
@@ -178,7 +180,7 @@ check "hips-0.65 starts from hips-0.6's best, not the stalled step's" \
 n=$(wc -l < "$tmp/c.log")
 FAKE_NOWALK_DIR="hips-0.7 hips-0.7-r" FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 \
   GEN_STAGE=20 GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 TRACK_WEIGHT=2 TRACK_SIGMA=0.3 \
-  TRACK_LIMIT= TRACK_HIPS= SIGN_BOUNDS=0 sh "$here/tools/acquire.sh" > "$tmp/c2.out" 2>&1
+  TRACK_LIMIT= TRACK_HIPS= CYCLE_REF= SIGN_BOUNDS=0 sh "$here/tools/acquire.sh" > "$tmp/c2.out" 2>&1
 check "a rerun of a finished acquisition starts no optimization" \
   [ "$(sed -n "$((n + 1)),\$p" "$tmp/c.log" | grep -c '^optimize')" -eq 0 ]
 

@@ -269,6 +269,46 @@ static void test_track_hips(void **st) {
   nms_model_free(m);
 }
 
+/* The limit-cycle rank (cycle_ref_rad): an assisted walk's rank above 1000 is divided by
+ * 1 + c / ref, c the run's stride-to-stride change: a reference equal to c halves it, a huge
+ * one leaves it, and a fall's score does not change (an assisted walker, full aid, transverse
+ * DOF held). */
+static void test_cycle_rank(void **st) {
+  (void)st;
+  nms_error err;
+  nms_model *m = nms_model_load(TEST_MODEL, &err);
+  nms_params p;
+  assert_int_equal(nms_params_read("tests/data/walker_frontal_assisted.par", &p, &err), 0);
+  nms_walk_options o;
+  nms_walk_options_default(&o);
+  o.max_time_s = 4.0;
+  o.sim.assist = 1.0;
+  o.sim.locked = NMS_LOCK_TRANSVERSE;
+  nms_walk_eval off, half, huge;
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &off, &err), 0);
+  assert_true(off.walked);
+  assert_true(off.stride_change_rad > 0);
+  o.cycle_ref_rad = off.stride_change_rad;
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &half, &err), 0);
+  printf("  walk rank %.6f, with the reference at its stride change (%.2f deg) %.6f\n",
+         off.score - NMS_WALK_SCORE, off.stride_change_rad * 180 / M_PI, half.score - NMS_WALK_SCORE);
+  assert_close(half.score - NMS_WALK_SCORE, 0.5 * (off.score - NMS_WALK_SCORE), 1e-12);
+  o.cycle_ref_rad = 1e12;
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &huge, &err), 0);
+  assert_close(huge.score, off.score, 1e-9);
+  /* a fall keeps its score: the same walker without the aid falls */
+  nms_walk_options of = o;
+  of.sim.assist = 0.0;
+  nms_walk_eval f0, f1;
+  of.cycle_ref_rad = 0.0;
+  assert_int_equal(nms_walk_evaluate(m, &p, &of, &f0, &err), 0);
+  of.cycle_ref_rad = 1e-3;
+  assert_int_equal(nms_walk_evaluate(m, &p, &of, &f1, &err), 0);
+  assert_false(f0.walked);
+  assert_true(f0.score == f1.score);
+  nms_model_free(m);
+}
+
 /* Several starts: the score is the mean of the single evaluations from the initial state with
  * its velocities scaled by 1, 1.1 and 0.9 (computed here one by one), and the reported
  * figures are the first start's. */
@@ -310,6 +350,7 @@ int main(void) {
       cmocka_unit_test(test_starts),
       cmocka_unit_test(test_track_limit),
       cmocka_unit_test(test_track_hips),
+      cmocka_unit_test(test_cycle_rank),
       cmocka_unit_test(test_initial_state_update),
   };
   return cmocka_run_group_tests_name("objective", tests, NULL, NULL);

@@ -85,6 +85,55 @@ static void test_deterministic(void **st) {
   assert_true(a.n_eval == b.n_eval);
 }
 
+/* The stride-to-stride change (nms_result.stride_change_rad) against a second route to the
+ * same postures: runs that keep the state at the k-th right heel strike (capture_right_strike
+ * = k, the search's initial-condition update), from which the RMS change of the 19 anatomical
+ * angles between successive strikes is computed here, and averaged.  An assisted walker
+ * (tests/data/walker_frontal_assisted.par, full aid, transverse DOF held). */
+static void test_stride_change(void **st) {
+  (void)st;
+  nms_error err;
+  nms_controller *c = nms_controller_load("tests/data/walker_frontal_assisted.par", &err);
+  assert_non_null(c);
+  nms_options opt;
+  nms_options_default(&opt);
+  opt.duration_s = 4.0;
+  opt.assist = 1.0;
+  opt.locked = NMS_LOCK_TRANSVERSE;
+  nms_result r;
+  assert_int_equal(nms_simulate(M, c, &opt, NULL, &r, &err), 0);
+  assert_false(r.fell);
+  static nms_result rk[12];
+  int K = 0;
+  for (int k = 1; k <= 12; k++) {
+    nms_options ok = opt;
+    ok.capture_right_strike = k;
+    assert_int_equal(nms_simulate(M, c, &ok, NULL, &rk[k - 1], &err), 0);
+    if (!rk[k - 1].captured) break;
+    K = k;
+  }
+  assert_true(K >= 3);
+  double sum = 0.0;
+  for (int k = 1; k < K; k++) {
+    double e2 = 0.0;
+    for (int i = 4; i <= 22; i++) {
+      int j = M->coord[i - 1].qpos;
+      double d = rk[k].captured_x[j] - rk[k - 1].captured_x[j];
+      e2 += d * d;
+    }
+    sum += sqrt(e2 / 19.0);
+  }
+  printf("  %d right heel strikes in %.1f s: stride change %.4f deg (recomputed %.4f)\n", K,
+         r.sim_time_s, r.stride_change_rad * 180 / M_PI, sum / (K - 1) * 180 / M_PI);
+  assert_close(r.stride_change_rad, sum / (K - 1), 1e-12);
+  assert_true(r.stride_change_rad > 0.0);
+  /* fewer than two strikes: not known */
+  opt.duration_s = 0.3;
+  assert_int_equal(nms_simulate(M, c, &opt, NULL, &r, &err), 0);
+  assert_true(isnan(r.stride_change_rad));
+  nms_controller_free(c);
+}
+
 /* a non-finite state ends the run as diverged, with the time, and no NaN reaches outputs */
 static void test_divergence(void **st) {
   nms_options opt;
@@ -207,6 +256,7 @@ int main(void) {
       cmocka_unit_test(test_divergence),
       cmocka_unit_test(test_so_per_step),
       cmocka_unit_test(test_memory_flat),
+      cmocka_unit_test(test_stride_change),
   };
   return cmocka_run_group_tests_name("simulate", tests, setup, teardown);
 }

@@ -54,7 +54,10 @@
 # copies of acq41's hips-0.675 walker stay up, at 0.003 two, at 0.001 ten; acq41 itself ran
 # with 0.01 and no TRACK_HIPS: resume it with TRACK_HIPS= STEP_SIGMA=0.01 PULL_WITH_HIPS=0
 # to go on as it did), PULL_WITH_HIPS (1: the pull goes step by step with the hip
-# springs, below; 0: in one stage after them, as before session 5), TRACK_WEIGHT (8),
+# springs, below; 0: in one stage after them, as before session 5), CYCLE_REF (3 deg; empty
+# for off: the --rank-cycle of the stages begun from here on: walks on a limit cycle rank
+# first; the walkers of session 5 changed 7-23 deg RMS from one right heel strike to the next
+# and fell soon after the 12 s they were evaluated), TRACK_WEIGHT (8),
 # TRACK_SIGMA (0.6)
 # and TRACK_LIMIT (0.1; empty for off): the shaping's --track-weight, --track-sigma and
 # --track-limit (docs/search.md; session 4's acq41, whose frontal stage walked at generation
@@ -82,6 +85,7 @@ TRACK_LIMIT=${TRACK_LIMIT-0.1}  # set but empty: off
 TRACK_HIPS=${TRACK_HIPS-2}  # set but empty: off
 SIGN_BOUNDS=${SIGN_BOUNDS:-1}
 PULL_WITH_HIPS=${PULL_WITH_HIPS:-1}
+CYCLE_REF=${CYCLE_REF-3}  # set but empty: off
 SIGMA=${SIGMA:-0.01}
 STEP_SIGMA=${STEP_SIGMA:-0.002}
 stage_sigma=$SIGMA  # the initial step of the stages started from here on
@@ -153,7 +157,7 @@ stage() {
       --assist-off "${8:-none}" --max-time "$MAX_TIME" \
       --track data/gait-reference/kinematics.csv --track-cycle 1.1 --track-weight "$TRACK_WEIGHT" \
       --track-sigma "$TRACK_SIGMA" ${TRACK_LIMIT:+--track-limit "$TRACK_LIMIT"} \
-      ${hips:+--track-hips "$hips"} --starts 3 \
+      ${hips:+--track-hips "$hips"} ${CYCLE_REF:+--rank-cycle "$CYCLE_REF"} --starts 3 \
       ${7:+--population "$7"} --seed "$SEED" --generations "$CHUNK" --threads "$THREADS" \
       --out "$dir" || { echo "acquire: stage $1 failed to start"; exit 1; }
     if [ -n "$hips" ]; then echo "$hips" > "$dir/track_hips"; fi

@@ -184,13 +184,17 @@ static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk
   ev->walked = !r.fell && r.steps >= o->steps && r.distance_m >= o->min_distance_m &&
                r.sim_time_s >= o->min_time_s && isfinite(r.criterion);
   ev->assist_load = r.assist_mean_load;
+  ev->stride_change_rad = r.stride_change_rad;
   if (ev->walked && o->sim.assist > 0) {
     /* an assisted stage: the walk that leans least on the aid ranks first, so that the next,
      * weaker level finds a body that carries itself; with shaping on, a share of it (half at
      * the recipe's weight) is for human-like leg motion (a sagittal walker swung its knees to
      * 140 deg and fell at once when the frontal DOF were freed) */
-    ev->score = NMS_WALK_SCORE +
-                nms_assisted_walk_rank(r.assist_mean_load, tc.sum, o->max_time_s, &o->track);
+    double rank = nms_assisted_walk_rank(r.assist_mean_load, tc.sum, o->max_time_s, &o->track);
+    /* a walk on a limit cycle before a chaotic one that happened to last the horizon */
+    if (o->cycle_ref_rad > 0 && isfinite(r.stride_change_rad))
+      rank /= 1.0 + r.stride_change_rad / o->cycle_ref_rad;
+    ev->score = NMS_WALK_SCORE + rank;
   } else if (ev->walked) {
     ev->score = NMS_WALK_SCORE + r.criterion;
   } else {

@@ -20,7 +20,10 @@
  *   walked in an assisted stage (sim.assist > 0, src/assist.h: a search aid):
  *           score = 1000 + 1 / (1 + 10 load)     load: the aid's mean load, body weights
  *           (with shaping on: 1000 + (1 - f) / (1 + 10 load) + f min(1, tracking / max_time),
- *           f = weight / (weight + 2): one half at weight 2)
+ *           f = weight / (weight + 2): one half at weight 2); with cycle_ref_rad on, the part
+ *           above 1000 is divided by 1 + c / cycle_ref_rad, c the stride-to-stride change:
+ *           the walkers of session 5 changed 7-23 deg RMS from one right heel strike to the
+ *           next, chaotic rather than on a limit cycle, and fell soon after the horizon
  * With starts > 1 the candidate runs from several initial speeds and scores their mean; it
  * walks only if it walks from all of them (robustness: a lucky run does not count).
  * The evaluations use the strict fall criteria of nms_walk_options_default (pelvis below 0.8
@@ -89,8 +92,12 @@ typedef struct {
                            sample's tracking credit is divided by 1 + L / limit_ref_bw_m, L =
                            passive_limit_load (passive.h); 0 = off.  A checkpoint of a build
                            without it reads with it off */
-  nms_track_hips track_hips; /* hip shaping (with track on); weight 0 = off.  Last in the
-                           struct: a checkpoint of a build without it reads with it off */
+  nms_track_hips track_hips; /* hip shaping (with track on); weight 0 = off.  A checkpoint
+                           of a build without it reads with it off */
+  double cycle_ref_rad; /* an assisted walk's rank is divided by 1 + c / cycle_ref_rad, c its
+                           stride-to-stride change (nms_result.stride_change_rad): walks on a
+                           limit cycle first; 0 = off.  Last in the struct: a checkpoint of a
+                           build without it reads with it off */
 } nms_walk_options;
 
 /* 1, 1.1, 0.9, 1.2, 0.8, ... for k = 0, 1, 2, ... */
@@ -108,6 +115,7 @@ typedef struct {
   double tracking;      /* the shaping integral (s; 0 when off) */
   double limit_load;    /* the mean of passive_limit_load over the tracking samples (0 when
                            tracking is off) */
+  double stride_change_rad; /* nms_result.stride_change_rad of the run (NaN if not known) */
   int has_mid_state;    /* the state at the middle right heel strike, for the paper's
                            initial-condition update */
   double mid_state[2 * NMS_NQ + NMS_MAX_NEURAL];
