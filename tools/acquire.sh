@@ -53,7 +53,7 @@
 # which starts from a walker of the level before; session 5 measured that at 0.01 none of 12
 # copies of acq41's hips-0.675 walker stay up, at 0.003 two, at 0.001 ten; acq41 itself ran
 # with 0.01 and no TRACK_HIPS: resume it with TRACK_HIPS= STEP_SIGMA=0.01 PULL_WITH_HIPS=0
-# to go on as it did), PULL_WITH_HIPS (1: the pull goes step by step with the hip
+# CYCLE_REF= to go on as it did), PULL_WITH_HIPS (1: the pull goes step by step with the hip
 # springs, below; 0: in one stage after them, as before session 5), CYCLE_REF (3 deg; empty
 # for off: the --rank-cycle of the stages begun from here on: walks on a limit cycle rank
 # first; the walkers of session 5 changed 7-23 deg RMS from one right heel strike to the next
