@@ -234,5 +234,11 @@ check "fragility: a step of 0.01 moves a searched parameter by a few hundredths 
   awk '$1 == "tau_1" { d = $2 - 0.1; if (d < 0) d = -d; ok1 = d > 0 && d < 0.05 * 0.495 }
        $1 == "tau_2" { ok2 = ($2 == 0.2) } END { exit !(ok1 && ok2) }' "$tmp/f1.par"
 check "fragility: it passes the simulate options on" grep -q -- "--duration 1" "$tmp/f.log"
+# a bounds line narrows the range: the step scales with it and the value stays inside
+printf '# A6: tau [s]; default bounds [0.005, 0.5]\ntau_1 0.1\nbounds tau_1 0.1 0.101\n' > "$tmp/g.par"
+NMS=$tmp/nmsgait FAKE_LOG=$tmp/f.log FAKE_PARAMS_COPY=$tmp/g1.par sh "$here/tools/fragility.sh" \
+  "$tmp/g.par" 0.5 1 -- --duration 1 > /dev/null
+check "fragility: a bounds line sets the range and the clamp" \
+  awk '$1 == "tau_1" { exit !($2 >= 0.1 && $2 <= 0.101) }' "$tmp/g1.par"
 
 [ "$fails" -eq 0 ]

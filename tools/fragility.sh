@@ -1,7 +1,8 @@
 #!/bin/sh
 # How fragile a walk is (docs/acquisition.md, "Chaotic walkers"): re-runs a parameter set N
-# times with every searched parameter moved by SIGMA times its default search range (the
-# "default bounds" comments that nmsgait writes into a .par, as CMA-ES's normalized step does),
+# times with every searched parameter moved by SIGMA times its search range (the
+# "default bounds" comments that nmsgait writes into a .par, or its `bounds NAME LO HI` lines,
+# as CMA-ES's normalized step does; clamped to them),
 # a Gaussian step from a fixed seed, and counts the runs that stay up for the whole duration.
 #   tools/fragility.sh BEST.par SIGMA [N (12)] -- [nmsgait simulate options]
 # e.g. tools/fragility.sh runs/acq24/hips-0.5-r-r/best.par 0.001 12 -- --assist 1 \
@@ -30,9 +31,11 @@ while [ "$i" -lt "$n" ]; do
     /default bounds \[/ { b = $0; sub(/.*default bounds \[/, "", b); sub(/\].*/, "", b)
                           split(b, lh, ", "); lo = lh[1] + 0; hi = lh[2] + 0 }
     /^fixed / { fixed[$2] = 1 }
+    /^bounds / { xlo[$2] = $3 + 0; xhi[$2] = $4 + 0 }
     { line[NR] = $0 ; blo[NR] = lo; bhi[NR] = hi }
     END { for (k = 1; k <= NR; k++) {
             split(line[k], f, " ")
+            if (f[1] in xlo) { blo[k] = xlo[f[1]]; bhi[k] = xhi[f[1]] }
             if (line[k] !~ /^#/ && f[1] ~ /^(tau|tau2|lambda|alpha)_[0-9]+$|^beta$|^u0$/ &&
                 !(f[1] in fixed) && bhi[k] > blo[k]) {
               v = f[2] + s * (bhi[k] - blo[k]) * gauss()
