@@ -15,7 +15,8 @@
 #      go one after another, each stage searching the parameters of what must now hold
 #      itself: first the rotation pairs (full aid), then the upper body (thorax spring off),
 #      then all with the hip and heading springs lowered step by step (and the harness
-#      off), then the pull off too, and last the pelvis spring, lowered level by level
+#      off; with PULL_WITH_HIPS the pull goes along; without it, it goes in one stage
+#      after them), and last the pelvis spring, lowered level by level
 #      (LEVELS) to 0.  Each stage starts from the previous stage's best.  A
 #      walk is six alternating heel strikes and no fall in the MAX_TIME (12 s) evaluation
 #      (with 6 s, the 3-D walkers of session 4 fell at 6.3-6.7 s: they had been selected to
