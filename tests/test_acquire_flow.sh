@@ -77,6 +77,10 @@ sagittal 1 sagittal none
 frontal 1 frontal none
 transverse 1 3d none
 trunk 1 3d thorax
+hips-0.1 1 3d thorax,harness,hips=0.1,heading=0.1
+hips-0.2 1 3d thorax,harness,hips=0.2,heading=0.2
+hips-0.3 1 3d thorax,harness,hips=0.3,heading=0.3
+hips-0.4 1 3d thorax,harness,hips=0.4,heading=0.4
 hips-0.5 1 3d thorax,harness,hips=0.5,heading=0.5
 hips-0.6 1 3d thorax,harness,hips=0.6,heading=0.6,pull=0.2
 hips-0.7 1 3d thorax,harness,hips=0.7,heading=0.7,pull=0.4
@@ -104,18 +108,20 @@ check "the 3-D stages after the trunk search all parameters" \
   [ "$(grep -c '^fixed ' "$tmp/a/trunk_3d.par")" -eq 0 ]
 check "omega = S / D = 4.5 / 5e16 before the final stage" \
   [ "$(awk '$1 == "omega" { print $2 }' "$tmp/a/final_start.par")" = 9e-17 ]
-check "each stage ends marked done" [ "$(ls -d "$tmp"/a/*/done | wc -l)" -eq 13 ]
+check "each stage ends marked done" [ "$(ls -d "$tmp"/a/*/done | wc -l)" -eq 17 ]
 check "the default shaping: --track-weight 8 --track-sigma 0.6 --track-limit 0.1, and --track-hips 2 in the 3-D stages" \
-  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--track-weight 8 --track-sigma 0.6 --track-limit 0.1 ')" -eq 13 ] &&
-  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--track-limit 0.1 --track-hips 2 --starts')" -eq 11 ]
+  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--track-weight 8 --track-sigma 0.6 --track-limit 0.1 ')" -eq 17 ] &&
+  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--track-limit 0.1 --track-hips 2 ')" -eq 15 ]
 check "the default limit-cycle rank: --rank-cycle 3 in every stage" \
-  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--rank-cycle 3 --starts')" -eq 13 ]
-check "the default steps: 0.01 up to hips-0.5, 0.002 after it" \
-  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--sigma 0.01 ')" -eq 5 ] &&
-  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--sigma 0.002 ')" -eq 8 ]
+  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--rank-cycle 3 --starts')" -eq 17 ]
+check "the default steps: 0.01 up to the trunk stage, 0.002 after it" \
+  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--sigma 0.01 ')" -eq 4 ] &&
+  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--sigma 0.002 ')" -eq 13 ]
 check "every stage evaluates 12 s (MAX_TIME), and the aid's load is measured over 12 s" \
-  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--max-time 12 ')" -eq 13 ] &&
+  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--max-time 12 ')" -eq 17 ] &&
   [ "$(grep '^simulate' "$tmp/a.log" | grep -vc -- '--duration 12 ')" -eq 0 ]
+check "HIPS_FIRST 0: the first hips step starts from the trunk stage's best, as a step" \
+  grep -q "^optimize --params $tmp/a/trunk_3d.par .*--out $tmp/a/hips-0.1\$" "$tmp/a.log"
 # each hips stage starts from the one before it
 check "hips-0.7 starts from hips-0.6's best" \
   grep -q "^optimize --params $tmp/a/hips-0.6/best.par .*--out $tmp/a/hips-0.7\$" "$tmp/a.log"
@@ -126,9 +132,9 @@ FAKE_LOG=$tmp/g.log OUT=$tmp/g NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_TRANSVE
   GEN_FINAL=5 LEVELS="0.5" STALL=60 TRACK_HIPS=2 STEP_SIGMA=0.002 sh "$here/tools/acquire.sh" \
   > "$tmp/g.out" 2>&1
 check "the script ends with 0" [ $? -eq 0 ]
-check "SIGMA up to hips-0.5, STEP_SIGMA after it" \
+check "SIGMA up to the trunk stage, STEP_SIGMA after it" \
   [ "$(grep '^optimize --params' "$tmp/g.log" | sed 's/.*--sigma \([^ ]*\) .*\/\([^/]*\)$/\2 \1/' | tr '\n' ' ')" = \
-    "sagittal 0.01 frontal 0.01 transverse 0.01 trunk 0.01 hips-0.5 0.01 hips-0.6 0.002 hips-0.7 0.002 hips-0.8 0.002 hips-0.9 0.002 hips-1 0.002 pelvis1-0.5 0.002 final 0.002 " ]
+    "sagittal 0.01 frontal 0.01 transverse 0.01 trunk 0.01 hips-0.1 0.002 hips-0.2 0.002 hips-0.3 0.002 hips-0.4 0.002 hips-0.5 0.002 hips-0.6 0.002 hips-0.7 0.002 hips-0.8 0.002 hips-0.9 0.002 hips-1 0.002 pelvis1-0.5 0.002 final 0.002 " ]
 check "from the start: --track-hips 2 in the 3-D stages, from the transverse one on, not before" \
   [ "$(grep '^optimize --params' "$tmp/g.log" | grep -c -- '--track-hips 2 ')" -eq \
     "$(grep '^optimize --params' "$tmp/g.log" | grep -c -- '--stage 3d ')" ] &&
@@ -137,7 +143,7 @@ check "and no stage of a level again" [ -z "$(ls -d "$tmp"/g/hips-*-h 2>/dev/nul
 # run a without the shaping, cut back to its last walked level 0.6, goes on with it
 mkdir "$tmp/h"
 cp -r "$tmp"/a/*.par "$tmp"/a/sagittal "$tmp"/a/frontal "$tmp"/a/transverse "$tmp"/a/trunk \
-  "$tmp"/a/hips-0.5 "$tmp"/a/hips-0.6 "$tmp/h/"
+  "$tmp"/a/hips-0.[1-6] "$tmp/h/"
 rm -f "$tmp/h/final_start.par" "$tmp"/h/*/track_hips  # as a run from before session 5
 for n in 1 2; do
   FAKE_LOG=$tmp/h.log OUT=$tmp/h NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_TRANSVERSE=8 \
@@ -160,7 +166,7 @@ echo "acquire flow: a hips step that never walks"
 start "$tmp/c"
 FAKE_NOWALK_DIR="hips-0.7 hips-0.7-r" FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 \
   GEN_STAGE=20 GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 TRACK_WEIGHT=2 TRACK_SIGMA=0.3 \
-  TRACK_LIMIT= TRACK_HIPS= CYCLE_REF= SIGN_BOUNDS=0 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
+  TRACK_LIMIT= TRACK_HIPS= CYCLE_REF= SIGN_BOUNDS=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
 check "the script ends with 0" [ $? -eq 0 ]
 check "SIGN_BOUNDS=0: no sign bounds" [ "$(grep -c '^bounds ' "$tmp/c/start_sagittal.par")" -eq 0 ]
 check "TRACK_WEIGHT and TRACK_SIGMA reach every stage, and an empty TRACK_LIMIT, TRACK_HIPS and CYCLE_REF turn them off" \
@@ -180,14 +186,14 @@ check "hips-0.65 starts from hips-0.6's best, not the stalled step's" \
 n=$(wc -l < "$tmp/c.log")
 FAKE_NOWALK_DIR="hips-0.7 hips-0.7-r" FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 \
   GEN_STAGE=20 GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 TRACK_WEIGHT=2 TRACK_SIGMA=0.3 \
-  TRACK_LIMIT= TRACK_HIPS= CYCLE_REF= SIGN_BOUNDS=0 sh "$here/tools/acquire.sh" > "$tmp/c2.out" 2>&1
+  TRACK_LIMIT= TRACK_HIPS= CYCLE_REF= SIGN_BOUNDS=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c2.out" 2>&1
 check "a rerun of a finished acquisition starts no optimization" \
   [ "$(sed -n "$((n + 1)),\$p" "$tmp/c.log" | grep -c '^optimize')" -eq 0 ]
 
 echo "acquire flow: hips steps that never walk below the smallest step"
 start "$tmp/d"
 FAKE_NOWALK_DIR="hips-0.6 hips-0.6-r hips-0.55 hips-0.55-r" FAKE_LOG=$tmp/d.log OUT=$tmp/d NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 \
-  GEN_TRANSVERSE=8 HIPS_STEP=0.1 HIPS_MIN_STEP=0.05 STALL=6 sh "$here/tools/acquire.sh" \
+  GEN_TRANSVERSE=8 HIPS_STEP=0.1 HIPS_MIN_STEP=0.05 STALL=6 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" \
   > "$tmp/d.out" 2>&1
 check "the script stops with an error once the step would fall below HIPS_MIN_STEP" [ $? -ne 0 ]
 check "and says where the springs stand" grep -q "could not go below a share of 0.5 cut" "$tmp/d.out"
@@ -196,7 +202,7 @@ check "after trying 0.6 and 0.55, each with a restart" [ -f "$tmp/d/hips-0.6-r/g
 echo "acquire flow: hips steps that reach GEN_STAGE without a walk"
 start "$tmp/e"
 FAKE_NOWALK_DIR="hips-0.6 hips-0.55" FAKE_LOG=$tmp/e.log OUT=$tmp/e NMS=$tmp/nmsgait EXTRA=2 \
-  GEN_STAGE=5 GEN_TRANSVERSE=5 HIPS_MIN_STEP=0.05 STALL=100 sh "$here/tools/acquire.sh" \
+  GEN_STAGE=5 GEN_TRANSVERSE=5 HIPS_MIN_STEP=0.05 STALL=100 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" \
   > "$tmp/e.out" 2>&1
 check "the script stops with an error" [ $? -ne 0 ]
 check "each gives up at GEN_STAGE, without a restart" \

@@ -50,11 +50,14 @@
 # re-searches its last walked hips level with it, the stage hips-LEVEL-h, before its next
 # step), SIGN_BOUNDS (1: the gains of each oscillator pair keep opposite signs; see below;
 # runs started before session 5 had none), SIGMA (0.01: CMA-ES's initial step, normalized,
-# of the stages up to hips-0.5) and STEP_SIGMA (0.002: that of the stages after it, each of
+# of the stages up to the trunk one, and hips-HIPS_FIRST) and STEP_SIGMA (0.002: that of the
+# hips steps and the stages after them, each of
 # which starts from a walker of the level before; session 5 measured that at 0.01 none of 12
 # copies of acq41's hips-0.675 walker stay up, at 0.003 two, at 0.001 ten; acq41 itself ran
 # with 0.01 and no TRACK_HIPS: resume it with TRACK_HIPS= STEP_SIGMA=0.01 PULL_WITH_HIPS=0
-# CYCLE_REF= to go on as it did), PULL_WITH_HIPS (1: the pull goes step by step with the hip
+# CYCLE_REF= HIPS_FIRST=0.5 to go on as it did), HIPS_FIRST (0: the hips steps start from
+# the trunk stage's best; 0.5: a first stage takes half of the hip and heading springs away at
+# once, as before session 5), PULL_WITH_HIPS (1: the pull goes step by step with the hip
 # springs, below; 0: in one stage after them, as before session 5), CYCLE_REF (3 deg; empty
 # for off: the --rank-cycle of the stages begun from here on: walks on a limit cycle rank
 # first; the walkers of session 5 changed 7-23 deg RMS from one right heel strike to the next
@@ -86,6 +89,7 @@ TRACK_LIMIT=${TRACK_LIMIT-0.1}  # set but empty: off
 TRACK_HIPS=${TRACK_HIPS-2}  # set but empty: off
 SIGN_BOUNDS=${SIGN_BOUNDS:-1}
 PULL_WITH_HIPS=${PULL_WITH_HIPS:-1}
+HIPS_FIRST=${HIPS_FIRST:-0}
 CYCLE_REF=${CYCLE_REF-3}  # set but empty: off
 SIGMA=${SIGMA:-0.01}
 STEP_SIGMA=${STEP_SIGMA:-0.002}
@@ -309,9 +313,18 @@ stage trunk "$OUT/start_trunk.par" 1 "$GEN_STAGE" 1 3d "" thorax
 # its three starts.  acq41 (12 s) walked at 0.5 and 0.6; at 0.7, 0.65 and 0.625 it stalled
 # with one or two starts walking, before stalls restarted once.
 [ -f "$OUT/trunk_3d.par" ] || grep -v '^fixed ' "$STAGE_DIR/best.par" > "$OUT/trunk_3d.par"
-stage hips-0.5 "$OUT/trunk_3d.par" 1 "$GEN_STAGE" 1 3d "" "thorax,harness,hips=0.5,heading=0.5"
-prev=$STAGE_DIR/best.par
-reached=0.5
+# With HIPS_FIRST 0 (the default since session 5) there is no first half: the steps start
+# from the trunk stage's best (acq51's trunk walker fell at 0.75 s with the hip springs at
+# half, at 1.7 s with the heading spring at half, at 2.3 s with a quarter of both cut).
+if [ "$HIPS_FIRST" = 0 ]; then
+  prev=$OUT/trunk_3d.par
+  reached=0
+else
+  stage "hips-$HIPS_FIRST" "$OUT/trunk_3d.par" 1 "$GEN_STAGE" 1 3d "" \
+    "thorax,harness,hips=$HIPS_FIRST,heading=$HIPS_FIRST"
+  prev=$STAGE_DIR/best.par
+  reached=$HIPS_FIRST
+fi
 step=$HIPS_STEP
 stage_sigma=$STEP_SIGMA
 # the parts of the aid off at a share CUT of the hip and heading springs; with PULL_WITH_HIPS
@@ -330,7 +343,7 @@ while awk -v r="$reached" 'BEGIN { exit !(r < 1) }'; do
   # hip shaping switched on in a run whose last walked level had none: that level again with
   # it, before the next step (and on a rerun, again the same way)
   cons=hips-$reached-h
-  if [ -n "$TRACK_HIPS" ] && [ ! -f "$(dirname "$prev")/track_hips" ] &&
+  if [ -n "$TRACK_HIPS" ] && [ "$reached" != 0 ] && [ ! -f "$(dirname "$prev")/track_hips" ] &&
      { [ -d "$OUT/$cons" ] || [ ! -d "$OUT/hips-$cut" ]; }; then
     stage "$cons" "$prev" 1 "$GEN_STAGE" 1 3d "" "$(hips_parts "$reached")"
     prev=$STAGE_DIR/best.par
