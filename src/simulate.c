@@ -198,6 +198,10 @@ typedef struct {
   double width_sum;
   int nwidth;
   int nright;
+  /* the anatomical angles at the last right heel strike, for the stride-to-stride change */
+  double strike_q[NMS_NQ];
+  double change_sum;
+  int nchange;
 } gait_events;
 
 static void gait_start(const nms_data *d, gait_events *g) {
@@ -209,8 +213,9 @@ static void gait_start(const nms_data *d, gait_events *g) {
   }
 }
 
-/* returns 1 when this call saw a right heel strike that counted as a step */
-static int gait_update(const nms_model *m, const nms_data *d, gait_events *g, double t) {
+/* returns 1 when this call saw a right heel strike that counted as a step; x: the state */
+static int gait_update(const nms_model *m, const nms_data *d, gait_events *g, double t,
+                       const double *x) {
   int right_strike = 0;
   for (int f = 0; f < 2; f++) {
     int on = d->grf[f][2] > HEEL_STRIKE_N;
@@ -230,7 +235,21 @@ static int gait_update(const nms_model *m, const nms_data *d, gait_events *g, do
       g->have_last[f] = 1;
       g->last_t[f] = t;
       g->last_x[f] = p[0];
-      if (f == 0) g->nright++, right_strike = 1;
+      if (f == 0) {
+        /* on a limit cycle every right heel strike finds the body in the same posture */
+        double e2 = 0.0;
+        int na = 0;
+        for (int i = 0; i < NMS_NQ; i++) {
+          const nms_coord *c = &m->coord[i];
+          if (c->paper_index < 4 || c->paper_index > 22) continue;
+          double dq = x[c->qpos] - g->strike_q[i];
+          e2 += dq * dq;
+          na++;
+          g->strike_q[i] = x[c->qpos];
+        }
+        if (g->nright > 0) g->change_sum += sqrt(e2 / na), g->nchange++;
+        g->nright++, right_strike = 1;
+      }
     }
     g->on[f] = on;
   }
@@ -472,10 +491,6 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
   contact_reset(d);
   nms_system sys = {m, d, opt, ctrl, 1};
   gait_events gait;
-  /* the anatomical angles at the last right heel strike, for the stride-to-stride change */
-  double strike_q[NMS_NQ] = {0};
-  double change_sum = 0.0;
-  int nchange = 0, have_strike_q = 0;
   const double h = opt->dt_s;
   const long nsteps = (long)floor(opt->duration_s / h + 0.5);
   const long out_every = (long)floor(opt->output_dt_s / h + 0.5);
@@ -495,25 +510,10 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
     }
     if (step == 0) x0 = body_xpos(d, m->pelvis_body)[0];
     if (step == 0) gait_start(d, &gait);
-    if (gait_update(m, d, &gait, t)) {
-      if (gait.nright == opt->capture_right_strike) {
-        res->captured = 1;
-        res->captured_t_s = t;
-        memcpy(res->captured_x, x, sizeof(double) * n);
-      }
-      /* on a limit cycle every right heel strike finds the body in the same posture */
-      double e2 = 0.0;
-      int na = 0;
-      for (int i = 0; i < NMS_NQ; i++) {
-        const nms_coord *c = &m->coord[i];
-        if (c->paper_index < 4 || c->paper_index > 22) continue;
-        double dq = x[c->qpos] - strike_q[i];
-        e2 += dq * dq;
-        na++;
-        strike_q[i] = x[c->qpos];
-      }
-      if (have_strike_q) change_sum += sqrt(e2 / na), nchange++;
-      have_strike_q = 1;
+    if (gait_update(m, d, &gait, t, x) && gait.nright == opt->capture_right_strike) {
+      res->captured = 1;
+      res->captured_t_s = t;
+      memcpy(res->captured_x, x, sizeof(double) * n);
     }
     if (step % out_every == 0) {
       if (out_dir) outputs_row(m, d, &out, t, x);
@@ -557,7 +557,7 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
   res->n_eval = d->n_eval;
   res->assist_mean_load = t > 0 ? assist_int / t : 0.0;
   res->limit_mean_load = t > 0 ? limit_int / t : 0.0;
-  res->stride_change_rad = nchange ? change_sum / nchange : NAN;
+  res->stride_change_rad = gait.nchange ? gait.change_sum / gait.nchange : NAN;
   res->steps = gait.nstrike;
   res->speed_mps = t > 0 ? res->distance_m / t : NAN;
   res->cycle_time_s = gait.ncycle ? gait.cycle_sum / gait.ncycle : NAN;

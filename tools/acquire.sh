@@ -313,20 +313,6 @@ stage trunk "$OUT/start_trunk.par" 1 "$GEN_STAGE" 1 3d "" thorax
 # its three starts.  acq41 (12 s) walked at 0.5 and 0.6; at 0.7, 0.65 and 0.625 it stalled
 # with one or two starts walking, before stalls restarted once.
 [ -f "$OUT/trunk_3d.par" ] || grep -v '^fixed ' "$STAGE_DIR/best.par" > "$OUT/trunk_3d.par"
-# With HIPS_FIRST 0 (the default since session 5) there is no first half: the steps start
-# from the trunk stage's best (acq51's trunk walker fell at 0.75 s with the hip springs at
-# half, at 1.7 s with the heading spring at half, at 2.3 s with a quarter of both cut).
-if [ "$HIPS_FIRST" = 0 ]; then
-  prev=$OUT/trunk_3d.par
-  reached=0
-else
-  stage "hips-$HIPS_FIRST" "$OUT/trunk_3d.par" 1 "$GEN_STAGE" 1 3d "" \
-    "thorax,harness,hips=$HIPS_FIRST,heading=$HIPS_FIRST"
-  prev=$STAGE_DIR/best.par
-  reached=$HIPS_FIRST
-fi
-step=$HIPS_STEP
-stage_sigma=$STEP_SIGMA
 # the parts of the aid off at a share CUT of the hip and heading springs; with PULL_WITH_HIPS
 # the pull goes along, from none at 0.5 to all of it at 1 (a share 2 (CUT - 0.5) cut): the
 # walkers of session 5 fell within 1-2 s once the pull was gone at once (acq41's at
@@ -338,6 +324,19 @@ hips_parts() {
     if (p == 1 && c > 0.5) s = s sprintf(",pull=%g", 2 * (c - 0.5))
     print s }'
 }
+# With HIPS_FIRST 0 (the default since session 5) there is no first half: the steps start
+# from the trunk stage's best (acq51's trunk walker fell at 0.75 s with the hip springs at
+# half, at 1.7 s with the heading spring at half, at 2.3 s with a quarter of both cut).
+if [ "$HIPS_FIRST" = 0 ]; then
+  prev=$OUT/trunk_3d.par
+  reached=0
+else
+  stage "hips-$HIPS_FIRST" "$OUT/trunk_3d.par" 1 "$GEN_STAGE" 1 3d "" "$(hips_parts "$HIPS_FIRST")"
+  prev=$STAGE_DIR/best.par
+  reached=$HIPS_FIRST
+fi
+step=$HIPS_STEP
+stage_sigma=$STEP_SIGMA
 while awk -v r="$reached" 'BEGIN { exit !(r < 1) }'; do
   cut=$(awk -v r="$reached" -v s="$step" 'BEGIN { c = r + s; if (c > 0.999) c = 1; printf "%g", c }')
   # hip shaping switched on in a run whose last walked level had none: that level again with

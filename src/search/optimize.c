@@ -185,24 +185,16 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w) {
     b->err = 1;
     return;
   }
-  if (size == sizeof *w) {
-    nms_rbuf_bytes(b, w, sizeof *w);
-  } else if (size == offsetof(nms_walk_options, cycle_ref_rad)) {
-    /* a build from before the limit-cycle rank (session 5): the same layout without it */
+  /* the layouts of earlier builds end before a field appended since (each off at 0): the
+   * joint-limit shaping (session 4), the hip shaping and the limit-cycle rank (session 5) */
+  const size_t known[] = {sizeof *w, offsetof(nms_walk_options, cycle_ref_rad),
+                          offsetof(nms_walk_options, track_hips),
+                          offsetof(nms_walk_options, limit_ref_bw_m)};
+  int ok = 0;
+  for (size_t k = 0; k < sizeof known / sizeof *known; k++) ok |= size == known[k];
+  if (ok) {
     nms_rbuf_bytes(b, w, size);
-    w->cycle_ref_rad = 0.0;
-  } else if (size == offsetof(nms_walk_options, track_hips)) {
-    /* a build from before the hip shaping (session 5): the same layout without it, i.e. off */
-    nms_rbuf_bytes(b, w, size);
-    memset(&w->track_hips, 0, sizeof w->track_hips);
-    w->cycle_ref_rad = 0.0;
-  } else if (size == offsetof(nms_walk_options, limit_ref_bw_m)) {
-    /* a build from before the joint-limit shaping: the same layout without it or the hip
-     * shaping, i.e. both off */
-    nms_rbuf_bytes(b, w, size);
-    w->limit_ref_bw_m = 0.0;
-    memset(&w->track_hips, 0, sizeof w->track_hips);
-    w->cycle_ref_rad = 0.0;
+    memset((char *)w + size, 0, sizeof *w - size);
   } else {
     /* another build's layout: the aid, the fall criteria, the shaping and the starts would
      * silently take this build's defaults and change the run's objective; refuse instead */
