@@ -43,7 +43,9 @@ static void apply_moment(const nms_model *m, nms_data *d, int body, const double
 void assist_forces(const nms_model *m, nms_data *d, double level, const double *cut,
                    const double *q, const double *qd, double *qfrc) {
   d->assist_load = 0.0;
+  for (int k = 0; k < NMS_ASSIST_NPART; k++) d->assist_part_load[k] = 0.0;
   if (level == 0.0) return;
+  double *part = d->assist_part_load;
   double lv[NMS_ASSIST_NPART]; /* each part's level */
   for (int k = 0; k < NMS_ASSIST_NPART; k++) lv[k] = cut ? level * (1.0 - cut[k]) : level;
   const double weight_N = m->mass_kg * NMS_GRAVITY;
@@ -58,13 +60,21 @@ void assist_forces(const nms_model *m, nms_data *d, double level, const double *
     double psi = atan2(R[3], R[0]); /* heading of the pelvis x axis */
     tau[2] = -ly * (NMS_ASSIST_YAW_K * psi + NMS_ASSIST_YAW_C * w[2]);
     apply_moment(m, d, m->pelvis_body, tau, qfrc);
-    load += sqrt(tau[0] * tau[0] + tau[1] * tau[1] + tau[2] * tau[2]) / weight_N;
+    const double tilt = hypot(tau[0], tau[1]), yaw = fabs(tau[2]);
+    const double mag = hypot(tilt, yaw) / weight_N;
+    load += mag;
+    /* by part, the one moment's load is shared in proportion to its tilt and heading parts */
+    if (tilt + yaw > 0) {
+      part[NMS_ASSIST_pelvis] += mag * tilt / (tilt + yaw);
+      part[NMS_ASSIST_heading] += mag * yaw / (tilt + yaw);
+    }
   }
   const double lth = lv[NMS_ASSIST_thorax];
   if (m->thorax_body > 0 && lth != 0.0) {
     assist_torque(m, d, m->thorax_body, lth * NMS_ASSIST_THORAX_K, lth * NMS_ASSIST_THORAX_C, tau);
     apply_moment(m, d, m->thorax_body, tau, qfrc);
     load += hypot(tau[0], tau[1]) / weight_N;
+    part[NMS_ASSIST_thorax] += hypot(tau[0], tau[1]) / weight_N;
   }
   /* the harness: the pelvis origin's height and rate come straight from its vertical slide */
   const double *pp = body_xpos(d, m->pelvis_body);
@@ -77,6 +87,7 @@ void assist_forces(const nms_model *m, nms_data *d, double level, const double *
       double f[3] = {0, 0, fz};
       body_point_force(m, d, m->pelvis_body, f, pp, qfrc);
       load += fz / weight_N;
+      part[NMS_ASSIST_harness] += fz / weight_N;
     }
   }
   /* the pull toward the walking speed; the pelvis origin's forward rate is its x slide's */
@@ -90,6 +101,7 @@ void assist_forces(const nms_model *m, nms_data *d, double level, const double *
       double f[3] = {fx, 0, 0};
       body_point_force(m, d, m->pelvis_body, f, pp, qfrc);
       load += fabs(fx) / weight_N;
+      part[NMS_ASSIST_pull] += fabs(fx) / weight_N;
     }
   }
   /* the thighs: hip ab/adduction and rotation held toward 0 (paper q9, q10, q14, q15) */
@@ -101,6 +113,7 @@ void assist_forces(const nms_model *m, nms_data *d, double level, const double *
       double n = -lj * (NMS_ASSIST_HIP_K * q[qi] + NMS_ASSIST_HIP_C * qd[qi]);
       qfrc[qi] += n;
       load += fabs(n) / weight_N;
+      part[NMS_ASSIST_hips] += fabs(n) / weight_N;
     }
   }
   d->assist_load = load;

@@ -33,8 +33,10 @@
  *
  * Its load, a measure of how much the walk leans on the aid, in body weights:
  *   load = (|tau_pelvis| + |tau_thorax| + sum |n_hip|) / (M g 1 m) + (F_z + |F_x|) / (M g)
- * is kept in nms_data.assist_load at every evaluation; a run reports its time average, and the
- * assisted stages of the search rank walks by it (the less help, the better). */
+ * is kept in nms_data.assist_load at every evaluation, and by part in assist_part_load (the
+ * pelvis moment's term shared between the tilt and heading parts in proportion to the
+ * magnitudes of its tilt and heading components); a run reports their time averages, and the
+ * assisted stages of the search rank walks by the total (the less help, the better). */
 #ifndef NMS_ASSIST_H
 #define NMS_ASSIST_H
 

@@ -106,6 +106,7 @@ struct nms_data {
   double lambda[NMS_NGROUP][NMS_MAX_GROUP_DOF]; /* A10 multipliers, warm start */
   long infeasible[NMS_NGROUP];        /* evaluations whose group command was unreachable */
   double assist_load;                 /* the search aid's load at the last evaluation (assist.h) */
+  double assist_part_load[NMS_ASSIST_NPART]; /* ... by part (NMS_ASSIST_PARTS order); sums to it */
   int infeasible_now[NMS_NGROUP];     /* ... at the last evaluation (1/0) */
   long n_eval;
 };

@@ -143,6 +143,7 @@ typedef struct {
   double realtime_factor;
   long n_eval;              /* derivative evaluations */
   double assist_mean_load;  /* time average of the search aid's load (assist.h); 0 when off */
+  double assist_mean_part_load[NMS_ASSIST_NPART]; /* ... by part (NMS_ASSIST_PARTS order) */
   double limit_mean_load;   /* time average of the joint-limit load (passive.h), body weights m */
   double stride_change_rad; /* how far the walk is from a limit cycle: the RMS over the 19
                                anatomical angles (q4..q22) of their change from one right

@@ -310,6 +310,12 @@ static int write_summary(const nms_model *m, const nms_controller *ctrl, const n
     cJSON_AddStringToObject(o, "assist_off", off);
   }
   cJSON_AddNumberToObject(o, "assist_mean_load", r->assist_mean_load);
+  {
+    cJSON *by = cJSON_AddObjectToObject(o, "assist_mean_load_by_part");
+#define X(name, index, what) cJSON_AddNumberToObject(by, #name, r->assist_mean_part_load[index]);
+    NMS_ASSIST_PARTS(X)
+#undef X
+  }
   cJSON_AddNumberToObject(o, "limit_mean_load", r->limit_mean_load);
   json_num(o, "stride_change_deg", r->stride_change_rad * 180.0 / M_PI);
   json_num(o, "fall_height_frac", opt->fall_height_frac > 0 ? opt->fall_height_frac : 0.5);
@@ -495,6 +501,7 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
   const long nsteps = (long)floor(opt->duration_s / h + 0.5);
   const long out_every = (long)floor(opt->output_dt_s / h + 0.5);
   double energy_J = 0, tension_int = 0, assist_int = 0, limit_int = 0, x0 = 0, flight_s = 0;
+  double assist_part_int[NMS_ASSIST_NPART] = {0};
   const double basal_W = energy_basal_rate(m->mass_kg);
   double t0_wall = now_s();
   long step;
@@ -531,6 +538,7 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
     /* eq. 2 and 3: energy and tension-rate integrals over this step */
     energy_J += (energy_muscles_rate(m, d) + basal_W) * h;
     assist_int += d->assist_load * h;
+    for (int k = 0; k < NMS_ASSIST_NPART; k++) assist_part_int[k] += d->assist_part_load[k] * h;
     /* the joint-limit load (passive.h: passive_limit_load), from this evaluation's passive
      * moments less their damping */
     {
@@ -556,6 +564,8 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
   res->realtime_factor = res->wall_time_s > 0 ? t / res->wall_time_s : NAN;
   res->n_eval = d->n_eval;
   res->assist_mean_load = t > 0 ? assist_int / t : 0.0;
+  for (int k = 0; k < NMS_ASSIST_NPART; k++)
+    res->assist_mean_part_load[k] = t > 0 ? assist_part_int[k] / t : 0.0;
   res->limit_mean_load = t > 0 ? limit_int / t : 0.0;
   res->stride_change_rad = gait.nchange ? gait.change_sum / gait.nchange : NAN;
   res->steps = gait.nstrike;

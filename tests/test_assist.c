@@ -59,6 +59,8 @@ static void test_generalized_forces(void **st) {
     const int bodies[2] = {M->pelvis_body, M->thorax_body};
     const double K[2] = {NMS_ASSIST_PELVIS_K, NMS_ASSIST_THORAX_K};
     const double C[2] = {NMS_ASSIST_PELVIS_C, NMS_ASSIST_THORAX_C};
+    const double W = M->mass_kg * NMS_GRAVITY;
+    double part[NMS_ASSIST_NPART] = {0}; /* the load by part, by hand */
     for (int b = 0; b < 2; b++) {
       double lb = b == 0 ? lv[NMS_ASSIST_pelvis] : lv[NMS_ASSIST_thorax];
       hand_torque(d->mj, bodies[b], qd, lb * K[b], lb * C[b], tau, jacr);
@@ -71,6 +73,12 @@ static void test_generalized_forces(void **st) {
       }
       for (int i = 0; i < NMS_NQ; i++)
         for (int k = 0; k < 3; k++) expect[i] += jacr[k * NMS_NQ + i] * tau[k];
+      double tilt = sqrt(tau[0] * tau[0] + tau[1] * tau[1]) / W, yaw = fabs(tau[2]) / W;
+      if (b == 1) part[NMS_ASSIST_thorax] = tilt;
+      else if (tilt + yaw > 0) { /* |tau| shared as its tilt and heading components */
+        part[NMS_ASSIST_pelvis] = sqrt(tilt * tilt + yaw * yaw) * tilt / (tilt + yaw);
+        part[NMS_ASSIST_heading] = sqrt(tilt * tilt + yaw * yaw) * yaw / (tilt + yaw);
+      }
     }
     const double *pp = d->mj->xpos + 3 * M->pelvis_body;
     double sink = NMS_ASSIST_HEIGHT_FRAC * M->stand_height_m - pp[2];
@@ -79,6 +87,7 @@ static void test_generalized_forces(void **st) {
     if (fz > 0) {
       mj_jac(M->mj, d->mj, jacp, NULL, pp, M->pelvis_body);
       for (int i = 0; i < NMS_NQ; i++) expect[i] += jacp[2 * NMS_NQ + i] * fz;
+      part[NMS_ASSIST_harness] = fz / W;
     }
     if (trial % 2 && lv[NMS_ASSIST_harness] > 0) assert_true(fz > 0); /* harness exercised */
     double lp = lv[NMS_ASSIST_pull];
@@ -86,12 +95,23 @@ static void test_generalized_forces(void **st) {
     fx = fmax(-lp * NMS_ASSIST_SPEED_FMAX, fmin(lp * NMS_ASSIST_SPEED_FMAX, fx));
     mj_jac(M->mj, d->mj, jacp, NULL, pp, M->pelvis_body);
     for (int i = 0; i < NMS_NQ; i++) expect[i] += jacp[i] * fx;
+    part[NMS_ASSIST_pull] = fabs(fx) / W;
     const int hip_q[4] = {9, 10, 14, 15};
     for (int k = 0; k < 4; k++) {
       int qi = M->coord[hip_q[k] - 1].qpos;
-      expect[qi] -= lv[NMS_ASSIST_hips] * (NMS_ASSIST_HIP_K * q[qi] + NMS_ASSIST_HIP_C * qd[qi]);
+      double n = lv[NMS_ASSIST_hips] * (NMS_ASSIST_HIP_K * q[qi] + NMS_ASSIST_HIP_C * qd[qi]);
+      expect[qi] -= n;
+      part[NMS_ASSIST_hips] += fabs(n) / W;
     }
     for (int i = 0; i < NMS_NQ; i++) assert_close(qfrc[i], expect[i], 1e-9 * (1 + fabs(expect[i])));
+    /* the load by part (hand-computed) and its total */
+    double total = 0;
+    for (int k = 0; k < NMS_ASSIST_NPART; k++) {
+      assert_close(d->assist_part_load[k], part[k], 1e-12 * (1 + part[k]));
+      if (lv[k] == 0.0) assert_true(d->assist_part_load[k] == 0.0);
+      total += part[k];
+    }
+    assert_close(d->assist_load, total, 1e-12 * (1 + total));
     /* no cut (NULL) is the same as all shares 0, to the bit */
     if (off == 0) {
       double q0[NMS_NQ] = {0};
