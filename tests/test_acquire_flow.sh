@@ -99,6 +99,15 @@ check "sign bounds: each pair's two gains keep the signs of the start, opposite 
   grep -q '^bounds lambda_14 -200 0$' "$tmp/a/start_sagittal.par" &&
   grep -q '^bounds lambda_14 -200 0$' "$tmp/a/start_transverse.par" &&
   grep -q '^bounds lambda_14 -200 0$' "$tmp/a/trunk_3d.par"
+# the fake's best.par is its start: the sagittal start's alpha_44..52 are taga.par's (0)
+check "balance signs: the hips' frontal and heading gains bounded to the restoring signs, a 0 start moved inside" \
+  [ "$(grep -c '^bounds alpha_' "$tmp/a/start_frontal.par")" -eq 7 ] &&
+  grep -q '^bounds alpha_44 0 50$' "$tmp/a/start_frontal.par" &&
+  grep -q '^bounds alpha_52 -50 0$' "$tmp/a/start_frontal.par" &&
+  grep -q '^alpha_44 0.5 ' "$tmp/a/start_frontal.par" &&
+  grep -q '^alpha_52 -0.5 ' "$tmp/a/start_frontal.par" &&
+  grep -q '^alpha_48 0 ' "$tmp/a/start_frontal.par" &&
+  grep -q '^bounds alpha_47 0 50$' "$tmp/a/trunk_3d.par"
 check "transverse stage: 106 of 125 fixed" [ "$(grep -c '^fixed ' "$tmp/a/start_transverse.par")" -eq 106 ]
 check "trunk stage: 54 of 125 fixed" [ "$(grep -c '^fixed ' "$tmp/a/start_trunk.par")" -eq 54 ]
 check "the rotation pairs start with the hip pair's time constants" \
@@ -166,9 +175,12 @@ echo "acquire flow: a hips step that never walks"
 start "$tmp/c"
 FAKE_NOWALK_DIR="hips-0.7 hips-0.7-r" FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 \
   GEN_STAGE=20 GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 TRACK_WEIGHT=2 TRACK_SIGMA=0.3 \
-  TRACK_LIMIT= TRACK_HIPS= CYCLE_REF= SIGN_BOUNDS=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
+  TRACK_LIMIT= TRACK_HIPS= CYCLE_REF= SIGN_BOUNDS=0 BALANCE_SIGNS=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
 check "the script ends with 0" [ $? -eq 0 ]
 check "SIGN_BOUNDS=0: no sign bounds" [ "$(grep -c '^bounds ' "$tmp/c/start_sagittal.par")" -eq 0 ]
+check "BALANCE_SIGNS=0: no balance bounds, the start unchanged" \
+  [ "$(grep -c '^bounds ' "$tmp/c/start_frontal.par")" -eq 0 ] &&
+  [ "$(grep '^alpha_44 ' "$tmp/c/start_frontal.par" | cut -d' ' -f2)" = 0 ]
 check "TRACK_WEIGHT and TRACK_SIGMA reach every stage, and an empty TRACK_LIMIT, TRACK_HIPS and CYCLE_REF turn them off" \
   [ "$(grep '^optimize --params' "$tmp/c.log" | grep -c -- '--track-weight 2 --track-sigma 0.3 --starts')" -eq "$(grep -c '^optimize --params' "$tmp/c.log")" ]
 grep '^optimize --params' "$tmp/c.log" | sed -n 's/.*--out .*\/\(hips-[^/ ]*\)$/\1/p' | tr '\n' ' ' \

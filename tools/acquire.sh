@@ -49,7 +49,9 @@
 # --track-hips weight of the 3-D stages; a run whose stages so far had none, as acq41, first
 # re-searches its last walked hips level with it, the stage hips-LEVEL-h, before its next
 # step), SIGN_BOUNDS (1: the gains of each oscillator pair keep opposite signs; see below;
-# runs started before session 5 had none), SIGMA (0.01: CMA-ES's initial step, normalized,
+# runs started before session 5 had none), BALANCE_SIGNS (1: the hips' frontal and heading
+# feedback gains keep the signs that restore, below; runs started before session 6 had
+# none; it acts where start_frontal.par is written), SIGMA (0.01: CMA-ES's initial step, normalized,
 # of the stages up to the trunk one, and hips-HIPS_FIRST) and STEP_SIGMA (0.002: that of the
 # hips steps and the stages after them, each of
 # which starts from a walker of the level before; session 5 measured that at 0.01 none of 12
@@ -88,6 +90,7 @@ TRACK_SIGMA=${TRACK_SIGMA:-0.6}
 TRACK_LIMIT=${TRACK_LIMIT-0.1}  # set but empty: off
 TRACK_HIPS=${TRACK_HIPS-2}  # set but empty: off
 SIGN_BOUNDS=${SIGN_BOUNDS:-1}
+BALANCE_SIGNS=${BALANCE_SIGNS:-1}
 PULL_WITH_HIPS=${PULL_WITH_HIPS:-1}
 HIPS_FIRST=${HIPS_FIRST:-0}
 CYCLE_REF=${CYCLE_REF-3}  # set but empty: off
@@ -245,11 +248,30 @@ fi
 stage sagittal "$OUT/start_sagittal.par" 1 "$GEN_STAGE" 1 sagittal
 # then the frontal plane too (the transverse DOF held: pelvis yaw, lumbar and hip rotation),
 # with the full aid; the parameters that act only on the transverse DOF stay fixed
+# With BALANCE_SIGNS (1), the gains of the hips' frontal and heading feedback (A8, feed_23 to
+# feed_29) are bounded to the signs that restore (docs/acquisition.md, "Session 6"): with the
+# model's axes and the half-centre signs of the ab/adduction and rotation pairs, a positive
+# alpha_44, 45 levels the pelvis through the stance hip, a positive alpha_46 is a stance
+# abduction (a swing adduction) bias, a positive alpha_47, 50 places the swing foot toward
+# the centre of gravity and its motion, a positive alpha_51 turns the swing foot's toes back
+# toward the heading and a negative alpha_52 turns the pelvis back through the stance hip.
+# The paper gives no signs; left free, every run so far took the other sign for all but
+# alpha_51 while the aid's pelvis and hip springs held the body (acq51's trunk walker:
+# alpha_44 -2.9, 45 -2.6, 46 -1.1, 47 -0.2, 50 -1.9, 52 +9.6).  A start value of the wrong
+# sign or 0 becomes 0.5 of the right sign.
+balance_bounds() {
+  awk -v on="$BALANCE_SIGNS" '
+    BEGIN { split("44 45 46 47 50 51", p, " "); for (k in p) sgn["alpha_" p[k]] = 1; sgn["alpha_52"] = -1 }
+    on == 1 && ($1 in sgn) { if ($2 * sgn[$1] <= 0) $2 = 0.5 * sgn[$1] }
+    { print }
+    END { if (on == 1) for (n in sgn) print "bounds " n (sgn[n] > 0 ? " 0 50" : " -50 0") }'
+}
 if [ ! -f "$OUT/start_frontal.par" ]; then
-  { grep -v '^fixed ' "$STAGE_DIR/best.par"
+  { grep -v '^fixed ' "$STAGE_DIR/best.par" | balance_bounds
     for n in 3 4 19 20; do echo "fixed tau_$n"; echo "fixed tau2_$n"; echo "fixed lambda_$n"; done
     for n in 7 8 9 10 51 52 55; do echo "fixed alpha_$n"; done
-  } > "$OUT/start_frontal.par"
+  } > "$OUT/start_frontal.par.tmp"
+  mv "$OUT/start_frontal.par.tmp" "$OUT/start_frontal.par"
 fi
 stage frontal "$OUT/start_frontal.par" 1 "$GEN_STAGE" 1 frontal
 # then full 3-D with the full aid, searching first only the 19 parameters that act on the
