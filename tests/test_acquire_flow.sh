@@ -13,11 +13,16 @@
 set -u
 here=$(cd "$(dirname "$0")/.." && pwd)
 tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+trap '[ -n "${KEEP_TMP:-}" ] || rm -rf "$tmp"' EXIT
 fails=0
 check() { # DESCRIPTION COMMAND...
   d=$1; shift
   if "$@"; then echo "  ok: $d"; else echo "  FAILED: $d"; fails=$((fails + 1)); fi
+}
+# STATUS DESCRIPTION: for a condition of several commands joined by && (check would run only
+# the first of them), run just before it
+report() {
+  if [ "$1" -eq 0 ]; then echo "  ok: $2"; else echo "  FAILED: $2"; fails=$((fails + 1)); fi
 }
 cat > "$tmp/nmsgait" <<'FAKE'
 #!/bin/sh
@@ -93,21 +98,26 @@ final 0 3d none
 EXP
 check "stages, levels, held DOF and parts off as documented" cmp -s "$tmp/a.stages" "$tmp/a.expect"
 cmp -s "$tmp/a.stages" "$tmp/a.expect" || { echo "    got:"; sed 's/^/      /' "$tmp/a.stages"; }
-check "sign bounds: each pair's two gains keep the signs of the start, opposite (taga: odd +)" \
-  [ "$(grep -c '^bounds lambda_' "$tmp/a/start_sagittal.par")" -eq 22 ] &&
+[ "$(grep -c '^bounds lambda_' "$tmp/a/start_sagittal.par")" -eq 22 ] &&
   grep -q '^bounds lambda_13 0 200$' "$tmp/a/start_sagittal.par" &&
   grep -q '^bounds lambda_14 -200 0$' "$tmp/a/start_sagittal.par" &&
   grep -q '^bounds lambda_14 -200 0$' "$tmp/a/start_transverse.par" &&
   grep -q '^bounds lambda_14 -200 0$' "$tmp/a/trunk_3d.par"
-# the fake's best.par is its start: the sagittal start's alpha_44..52 are taga.par's (0)
-check "balance signs: the hips' frontal and heading gains bounded to the restoring signs, a 0 start moved inside" \
-  [ "$(grep -c '^bounds alpha_' "$tmp/a/start_frontal.par")" -eq 7 ] &&
-  grep -q '^bounds alpha_44 0 50$' "$tmp/a/start_frontal.par" &&
+report $? "sign bounds: each pair's two gains keep the signs of the start, opposite (taga: odd +)"
+# the fake's best.par is its start: the sagittal start's alpha_44..52 are taga.par's (0), and
+# its hip pairs have lambda_17 10 > lambda_18 -10 (feed_23 > 0 drives adduction: the restoring
+# signs of alpha_44-47, 50 are negative) and lambda_19 10 > lambda_20 -10 (internal rotation)
+[ "$(grep -c '^bounds alpha_' "$tmp/a/start_frontal.par")" -eq 7 ] &&
+  grep -q '^bounds alpha_44 -50 0$' "$tmp/a/start_frontal.par" &&
+  grep -q '^bounds alpha_50 -50 0$' "$tmp/a/start_frontal.par" &&
+  grep -q '^bounds alpha_51 0 50$' "$tmp/a/start_frontal.par" &&
   grep -q '^bounds alpha_52 -50 0$' "$tmp/a/start_frontal.par" &&
-  grep -q '^alpha_44 0.5 ' "$tmp/a/start_frontal.par" &&
+  grep -q '^alpha_44 -0.5 ' "$tmp/a/start_frontal.par" &&
+  grep -q '^alpha_51 0.5 ' "$tmp/a/start_frontal.par" &&
   grep -q '^alpha_52 -0.5 ' "$tmp/a/start_frontal.par" &&
   grep -q '^alpha_48 0 ' "$tmp/a/start_frontal.par" &&
-  grep -q '^bounds alpha_47 0 50$' "$tmp/a/trunk_3d.par"
+  grep -q '^bounds alpha_47 -50 0$' "$tmp/a/trunk_3d.par"
+report $? "balance signs: the hips' frontal and heading gains bounded to the restoring signs, a 0 start moved inside"
 check "transverse stage: 106 of 125 fixed" [ "$(grep -c '^fixed ' "$tmp/a/start_transverse.par")" -eq 106 ]
 check "trunk stage: 54 of 125 fixed" [ "$(grep -c '^fixed ' "$tmp/a/start_trunk.par")" -eq 54 ]
 check "the rotation pairs start with the hip pair's time constants" \
@@ -118,17 +128,17 @@ check "the 3-D stages after the trunk search all parameters" \
 check "omega = S / D = 4.5 / 5e16 before the final stage" \
   [ "$(awk '$1 == "omega" { print $2 }' "$tmp/a/final_start.par")" = 9e-17 ]
 check "each stage ends marked done" [ "$(ls -d "$tmp"/a/*/done | wc -l)" -eq 17 ]
-check "the default shaping: --track-weight 8 --track-sigma 0.6 --track-limit 0.1, and --track-hips 2 in the 3-D stages" \
-  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--track-weight 8 --track-sigma 0.6 --track-limit 0.1 ')" -eq 17 ] &&
+[ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--track-weight 8 --track-sigma 0.6 --track-limit 0.1 ')" -eq 17 ] &&
   [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--track-limit 0.1 --track-hips 2 ')" -eq 15 ]
+report $? "the default shaping: --track-weight 8 --track-sigma 0.6 --track-limit 0.1, and --track-hips 2 in the 3-D stages"
 check "the default limit-cycle rank: --rank-cycle 3 in every stage" \
   [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--rank-cycle 3 --starts')" -eq 17 ]
-check "the default steps: 0.01 up to the trunk stage, 0.002 after it" \
-  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--sigma 0.01 ')" -eq 4 ] &&
+[ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--sigma 0.01 ')" -eq 4 ] &&
   [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--sigma 0.002 ')" -eq 13 ]
-check "every stage evaluates 12 s (MAX_TIME), and the aid's load is measured over 12 s" \
-  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--max-time 12 ')" -eq 17 ] &&
+report $? "the default steps: 0.01 up to the trunk stage, 0.002 after it"
+[ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--max-time 12 ')" -eq 17 ] &&
   [ "$(grep '^simulate' "$tmp/a.log" | grep -vc -- '--duration 12 ')" -eq 0 ]
+report $? "every stage evaluates 12 s (MAX_TIME), and the aid's load is measured over 12 s"
 check "HIPS_FIRST 0: the first hips step starts from the trunk stage's best, as a step" \
   grep -q "^optimize --params $tmp/a/trunk_3d.par .*--out $tmp/a/hips-0.1\$" "$tmp/a.log"
 # each hips stage starts from the one before it
@@ -144,10 +154,10 @@ check "the script ends with 0" [ $? -eq 0 ]
 check "SIGMA up to the trunk stage, STEP_SIGMA after it" \
   [ "$(grep '^optimize --params' "$tmp/g.log" | sed 's/.*--sigma \([^ ]*\) .*\/\([^/]*\)$/\2 \1/' | tr '\n' ' ')" = \
     "sagittal 0.01 frontal 0.01 transverse 0.01 trunk 0.01 hips-0.1 0.002 hips-0.2 0.002 hips-0.3 0.002 hips-0.4 0.002 hips-0.5 0.002 hips-0.6 0.002 hips-0.7 0.002 hips-0.8 0.002 hips-0.9 0.002 hips-1 0.002 pelvis1-0.5 0.002 final 0.002 " ]
-check "from the start: --track-hips 2 in the 3-D stages, from the transverse one on, not before" \
-  [ "$(grep '^optimize --params' "$tmp/g.log" | grep -c -- '--track-hips 2 ')" -eq \
+[ "$(grep '^optimize --params' "$tmp/g.log" | grep -c -- '--track-hips 2 ')" -eq \
     "$(grep '^optimize --params' "$tmp/g.log" | grep -c -- '--stage 3d ')" ] &&
   [ "$(grep '^optimize --params' "$tmp/g.log" | grep -- '--track-hips' | head -n 1 | sed 's/.*\///')" = transverse ]
+report $? "from the start: --track-hips 2 in the 3-D stages, from the transverse one on, not before"
 check "and no stage of a level again" [ -z "$(ls -d "$tmp"/g/hips-*-h 2>/dev/null)" ]
 # run a without the shaping, cut back to its last walked level 0.6, goes on with it
 mkdir "$tmp/h"
@@ -162,14 +172,35 @@ for n in 1 2; do
   [ "$n" = 1 ] && m=$(wc -l < "$tmp/h.log")
 done
 grep '^optimize --params' "$tmp/h.log" | sed 's/.*\///' | tr '\n' ' ' > "$tmp/h.stages"
-check "switched on mid-run: the last walked level again (hips-0.6-h), then the steps, all with it" \
-  [ "$(cat "$tmp/h.stages")" = "hips-0.6-h hips-0.7 hips-0.8 hips-0.9 hips-1 pull pelvis1-0.5 final " ] &&
-  [ "$(grep '^optimize --params' "$tmp/h.log" | grep -c -- '--track-hips 2 ')" -eq 7 ]
+[ "$(cat "$tmp/h.stages")" = "hips-0.6-h hips-0.7 hips-0.8 hips-0.9 hips-1 pull pelvis1-0.5 final " ] &&
+  [ "$(grep '^optimize --params' "$tmp/h.log" | grep -c -- '--track-hips 2 ')" -eq 8 ]
+report $? "switched on mid-run: the last walked level again (hips-0.6-h), then the steps, all with it"
 cat "$tmp/h.stages"; echo
-check "hips-0.6-h starts from hips-0.6's best at its level, and hips-0.7 from hips-0.6-h's" \
-  grep -q "^optimize --params $tmp/h/hips-0.6/best.par .*hips=0.6,heading=0.6 .*--out $tmp/h/hips-0.6-h\$" "$tmp/h.log" &&
+grep -q "^optimize --params $tmp/h/hips-0.6/best.par .*hips=0.6,heading=0.6 .*--out $tmp/h/hips-0.6-h\$" "$tmp/h.log" &&
   grep -q "^optimize --params $tmp/h/hips-0.6-h/best.par .*--out $tmp/h/hips-0.7\$" "$tmp/h.log"
+report $? "hips-0.6-h starts from hips-0.6's best at its level, and hips-0.7 from hips-0.6-h's"
 check "a rerun starts nothing new" [ "$(sed -n "$((m + 1)),\$p" "$tmp/h.log" | grep -c '^optimize')" -eq 0 ]
+
+echo "acquire flow: the balance signs follow the hip pairs' orientation"
+start "$tmp/k"
+# the fit's orientation of the ab/adduction pair (lambda_17 < lambda_18), and the rotation
+# pair turned round (lambda_19 < lambda_20)
+awk '$1 == "lambda_17" { $2 = -12 } $1 == "lambda_18" { $2 = 2.4 } $1 == "lambda_19" { $2 = -3 }
+  $1 == "lambda_20" { $2 = 5 } $1 == "alpha_47" { $2 = 0.25 } $1 == "alpha_52" { $2 = 1 } { print }' \
+  "$tmp/k/start.par" > "$tmp/k/start.tmp" && mv "$tmp/k/start.tmp" "$tmp/k/start.par"
+FAKE_LOG=$tmp/k.log OUT=$tmp/k NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_TRANSVERSE=8 \
+  GEN_FINAL=5 LEVELS="0.5" STALL=60 sh "$here/tools/acquire.sh" > "$tmp/k.out" 2>&1
+check "the script ends with 0" [ $? -eq 0 ]
+[ "$(grep -c '^bounds alpha_' "$tmp/k/start_frontal.par")" -eq 7 ] &&
+  grep -q '^bounds alpha_44 0 50$' "$tmp/k/start_frontal.par" &&
+  grep -q '^bounds alpha_46 0 50$' "$tmp/k/start_frontal.par" &&
+  grep -q '^bounds alpha_51 -50 0$' "$tmp/k/start_frontal.par" &&
+  grep -q '^bounds alpha_52 0 50$' "$tmp/k/start_frontal.par" &&
+  grep -q '^alpha_44 0.5 ' "$tmp/k/start_frontal.par" &&
+  grep -q '^alpha_47 0.25 ' "$tmp/k/start_frontal.par" &&
+  grep -q '^alpha_51 -0.5 ' "$tmp/k/start_frontal.par" &&
+  grep -q '^alpha_52 1 ' "$tmp/k/start_frontal.par"
+report $? "lambda_17 < lambda_18: alpha_44-47, 50 >= 0; lambda_19 < lambda_20: alpha_51 <= 0, alpha_52 >= 0; a start of the right sign kept"
 
 echo "acquire flow: a hips step that never walks"
 start "$tmp/c"
@@ -178,9 +209,9 @@ FAKE_NOWALK_DIR="hips-0.7 hips-0.7-r" FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nm
   TRACK_LIMIT= TRACK_HIPS= CYCLE_REF= SIGN_BOUNDS=0 BALANCE_SIGNS=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
 check "the script ends with 0" [ $? -eq 0 ]
 check "SIGN_BOUNDS=0: no sign bounds" [ "$(grep -c '^bounds ' "$tmp/c/start_sagittal.par")" -eq 0 ]
-check "BALANCE_SIGNS=0: no balance bounds, the start unchanged" \
-  [ "$(grep -c '^bounds ' "$tmp/c/start_frontal.par")" -eq 0 ] &&
+[ "$(grep -c '^bounds ' "$tmp/c/start_frontal.par")" -eq 0 ] &&
   [ "$(grep '^alpha_44 ' "$tmp/c/start_frontal.par" | cut -d' ' -f2)" = 0 ]
+report $? "BALANCE_SIGNS=0: no balance bounds, the start unchanged"
 check "TRACK_WEIGHT and TRACK_SIGMA reach every stage, and an empty TRACK_LIMIT, TRACK_HIPS and CYCLE_REF turn them off" \
   [ "$(grep '^optimize --params' "$tmp/c.log" | grep -c -- '--track-weight 2 --track-sigma 0.3 --starts')" -eq "$(grep -c '^optimize --params' "$tmp/c.log")" ]
 grep '^optimize --params' "$tmp/c.log" | sed -n 's/.*--out .*\/\(hips-[^/ ]*\)$/\1/p' | tr '\n' ' ' \
@@ -188,8 +219,8 @@ grep '^optimize --params' "$tmp/c.log" | sed -n 's/.*--out .*\/\(hips-[^/ ]*\)$/
 check "a stalled step restarts once; the step halves after its restart stalls and doubles back after a walk" \
   [ "$(cat "$tmp/c.hips")" = "hips-0.5 hips-0.6 hips-0.7 hips-0.7-r hips-0.65 hips-0.75 hips-0.85 hips-0.95 hips-1 " ]
 cat "$tmp/c.hips"; echo
-check "the stalled restart is marked gave_up after STALL generations" \
-  [ -f "$tmp/c/hips-0.7-r/gave_up" ] && [ "$(tail -n 1 "$tmp/c/hips-0.7-r/history.csv" | cut -d, -f1)" -le 10 ]
+[ -f "$tmp/c/hips-0.7-r/gave_up" ] && [ "$(tail -n 1 "$tmp/c/hips-0.7-r/history.csv" | cut -d, -f1)" -le 10 ]
+report $? "the stalled restart is marked gave_up after STALL generations"
 check "the restart starts from the stalled step's best with twice its population" \
   grep -q "^optimize --params $tmp/c/hips-0.7/best.par .*--population 32 .*--out $tmp/c/hips-0.7-r\$" "$tmp/c.log"
 check "hips-0.65 starts from hips-0.6's best, not the stalled step's" \
@@ -209,7 +240,8 @@ FAKE_NOWALK_DIR="hips-0.6 hips-0.6-r hips-0.55 hips-0.55-r" FAKE_LOG=$tmp/d.log 
   > "$tmp/d.out" 2>&1
 check "the script stops with an error once the step would fall below HIPS_MIN_STEP" [ $? -ne 0 ]
 check "and says where the springs stand" grep -q "could not go below a share of 0.5 cut" "$tmp/d.out"
-check "after trying 0.6 and 0.55, each with a restart" [ -f "$tmp/d/hips-0.6-r/gave_up" ] && [ -f "$tmp/d/hips-0.55-r/gave_up" ]
+[ -f "$tmp/d/hips-0.6-r/gave_up" ] && [ -f "$tmp/d/hips-0.55-r/gave_up" ]
+report $? "after trying 0.6 and 0.55, each with a restart"
 
 echo "acquire flow: hips steps that reach GEN_STAGE without a walk"
 start "$tmp/e"
@@ -217,9 +249,9 @@ FAKE_NOWALK_DIR="hips-0.6 hips-0.55" FAKE_LOG=$tmp/e.log OUT=$tmp/e NMS=$tmp/nms
   GEN_STAGE=5 GEN_TRANSVERSE=5 HIPS_MIN_STEP=0.05 STALL=100 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" \
   > "$tmp/e.out" 2>&1
 check "the script stops with an error" [ $? -ne 0 ]
-check "each gives up at GEN_STAGE, without a restart" \
-  [ -f "$tmp/e/hips-0.6/gave_up" ] && [ -f "$tmp/e/hips-0.55/gave_up" ] && [ ! -d "$tmp/e/hips-0.6-r" ] &&
+[ -f "$tmp/e/hips-0.6/gave_up" ] && [ -f "$tmp/e/hips-0.55/gave_up" ] && [ ! -d "$tmp/e/hips-0.6-r" ] &&
   grep -q "stage hips-0.55 found no walk in 5 generations" "$tmp/e.out"
+report $? "each gives up at GEN_STAGE, without a restart"
 
 echo "acquire flow: a first stage that never walks"
 start "$tmp/b"
@@ -232,14 +264,16 @@ check "and starts no later stage" [ ! -d "$tmp/b/frontal" ]
 echo "tools/save_state.sh and tools/fragility.sh"
 mkdir -p "$tmp/a/sagittal/best-run" && touch "$tmp/a/sagittal/lock"
 sh "$here/tools/save_state.sh" "$tmp/a" "$tmp/saved" > /dev/null
-check "save_state copies each stage's best.par, checkpoint, history and marks, and the .par files" \
-  [ -f "$tmp/saved/sagittal/best.par" ] && [ -f "$tmp/saved/sagittal/checkpoint" ] &&
+[ -f "$tmp/saved/sagittal/best.par" ] && [ -f "$tmp/saved/sagittal/checkpoint" ] &&
   [ -f "$tmp/saved/sagittal/done" ] && [ -f "$tmp/saved/start.par" ] &&
-  [ ! -e "$tmp/saved/hips-0.6/track_hips" ] &&
+  [ -f "$tmp/a/hips-0.6/track_hips" ] && cmp -s "$tmp/a/hips-0.6/track_hips" "$tmp/saved/hips-0.6/track_hips" &&
+  [ ! -e "$tmp/saved/sagittal/track_hips" ] &&
   cmp -s "$tmp/a/hips-0.6/history.csv" "$tmp/saved/hips-0.6/history.csv"
+report $? "save_state copies each stage's best.par, checkpoint, history and marks, and the .par files"
 sh "$here/tools/save_state.sh" "$tmp/h" "$tmp/saved-h" > /dev/null
 check "and the hip shaping's mark" [ "$(cat "$tmp/saved-h/hips-0.7/track_hips")" = 2 ]
-check "but not the lock nor the re-runs" [ ! -e "$tmp/saved/sagittal/lock" ] && [ ! -e "$tmp/saved/sagittal/best-run" ]
+[ ! -e "$tmp/saved/sagittal/lock" ] && [ ! -e "$tmp/saved/sagittal/best-run" ]
+report $? "but not the lock nor the re-runs"
 # a parameter file as nmsgait writes it: tau_1 searched in [0.005, 0.5], tau_2 fixed
 printf '# A6: tau [s]; default bounds [0.005, 0.5]\ntau_1 0.1\ntau_2 0.2\nfixed tau_2\n' > "$tmp/f.par"
 NMS=$tmp/nmsgait FAKE_LOG=$tmp/f.log FAKE_PARAMS_COPY=$tmp/f0.par sh "$here/tools/fragility.sh" \
@@ -248,15 +282,15 @@ NMS=$tmp/nmsgait FAKE_LOG=$tmp/f.log FAKE_PARAMS_COPY=$tmp/f1.par sh "$here/tool
   "$tmp/f.par" 0.01 1 -- --duration 1 > /dev/null
 check "fragility: a step of 0 leaves the set as it was" \
   [ "$(awk '$1 == "tau_1" { print $2 + 0 }' "$tmp/f0.par")" = 0.1 ]
-check "fragility: a step of 0.01 moves a searched parameter by a few hundredths of its range, not a fixed one" \
-  awk '$1 == "tau_1" { d = $2 - 0.1; if (d < 0) d = -d; ok1 = d > 0 && d < 0.05 * 0.495 }
+awk '$1 == "tau_1" { d = $2 - 0.1; if (d < 0) d = -d; ok1 = d > 0 && d < 0.05 * 0.495 }
+report $? "fragility: a step of 0.01 moves a searched parameter by a few hundredths of its range, not a fixed one"
        $1 == "tau_2" { ok2 = ($2 == 0.2) } END { exit !(ok1 && ok2) }' "$tmp/f1.par"
 check "fragility: it passes the simulate options on" grep -q -- "--duration 1" "$tmp/f.log"
 # a bounds line narrows the range: the step scales with it and the value stays inside
 printf '# A6: tau [s]; default bounds [0.005, 0.5]\ntau_1 0.1\nbounds tau_1 0.1 0.101\n' > "$tmp/g.par"
 NMS=$tmp/nmsgait FAKE_LOG=$tmp/f.log FAKE_PARAMS_COPY=$tmp/g1.par sh "$here/tools/fragility.sh" \
   "$tmp/g.par" 0.5 1 -- --duration 1 > /dev/null
-check "fragility: a bounds line sets the range and the clamp" \
-  awk '$1 == "tau_1" { exit !($2 >= 0.1 && $2 <= 0.101) }' "$tmp/g1.par"
+awk '$1 == "tau_1" { exit !($2 >= 0.1 && $2 <= 0.101) }' "$tmp/g1.par"
+report $? "fragility: a bounds line sets the range and the clamp"
 
 [ "$fails" -eq 0 ]

@@ -144,7 +144,7 @@ last_gain() { awk -F, 'NR > 1 { if ($3 != b) { b = $3; g = $1 } } END { print g 
 # population (as IPOP-CMA-ES does), in NAME-r: a larger population copes better with a rugged,
 # noisy landscape.
 stage() {
-  local dir w g l next pop rc hips
+  local dir w g l next pop rc hips first
   dir=$OUT/$1
   if [ -f "$dir/restarted_to" ]; then
     rc=0
@@ -161,12 +161,14 @@ stage() {
     # track_hips records that a stage has it
     hips=
     [ "${6:-3d}" = 3d ] && hips=$TRACK_HIPS
+    first=$CHUNK
+    [ "$first" -gt "$4" ] && first=$4
     $NMS optimize --params "$2" --algorithm cmaes --sigma "$stage_sigma" --assist "$3" --stage "${6:-3d}" \
       --assist-off "${8:-none}" --max-time "$MAX_TIME" \
       --track data/gait-reference/kinematics.csv --track-cycle 1.1 --track-weight "$TRACK_WEIGHT" \
       --track-sigma "$TRACK_SIGMA" ${TRACK_LIMIT:+--track-limit "$TRACK_LIMIT"} \
       ${hips:+--track-hips "$hips"} ${CYCLE_REF:+--rank-cycle "$CYCLE_REF"} --starts 3 \
-      ${7:+--population "$7"} --seed "$SEED" --generations "$CHUNK" --threads "$THREADS" \
+      ${7:+--population "$7"} --seed "$SEED" --generations "$first" --threads "$THREADS" \
       --out "$dir" || { echo "acquire: stage $1 failed to start"; exit 1; }
     if [ -n "$hips" ]; then echo "$hips" > "$dir/track_hips"; fi
   fi
@@ -249,25 +251,33 @@ stage sagittal "$OUT/start_sagittal.par" 1 "$GEN_STAGE" 1 sagittal
 # then the frontal plane too (the transverse DOF held: pelvis yaw, lumbar and hip rotation),
 # with the full aid; the parameters that act only on the transverse DOF stay fixed
 # With BALANCE_SIGNS (1), the gains of the hips' frontal and heading feedback (A8, feed_23 to
-# feed_29) are bounded to the signs that restore (docs/acquisition.md, "Session 6"): with the
-# model's axes and the half-centre signs of the ab/adduction and rotation pairs, a positive
-# alpha_44, 45 levels the pelvis through the stance hip, a positive alpha_46 is a stance
-# abduction (a swing adduction) bias, a positive alpha_47, 50 places the swing foot toward
-# the centre of gravity and its motion, a positive alpha_51 turns the swing foot's toes back
-# toward the heading and a negative alpha_52 turns the pelvis back through the stance hip.
-# The paper gives no signs; left free, every run so far took the other sign for all but
+# feed_29) are bounded to the signs that restore (docs/acquisition.md, "Session 6";
+# tests/test_balance_signs.c): a feed_23 > 0 drives the right hip toward abduction when its
+# pair has lambda_17 < lambda_18 (the fit's: -12, 2.4), and toward internal rotation when
+# lambda_19 > lambda_20; with those, a positive alpha_44, 45 levels the pelvis through the
+# stance hip, a positive alpha_46 is a stance abduction (a swing adduction) bias, a positive
+# alpha_47, 50 places the swing foot toward the centre of gravity and its motion, a positive
+# alpha_51 turns the swing foot's toes back and a negative alpha_52 turns the pelvis back
+# through the stance hip (the other orientation of a pair flips its gains' signs).  The
+# paper gives no signs; left free, every run so far took the other sign for all but
 # alpha_51 while the aid's pelvis and hip springs held the body (acq51's trunk walker:
 # alpha_44 -2.9, 45 -2.6, 46 -1.1, 47 -0.2, 50 -1.9, 52 +9.6).  A start value of the wrong
 # sign or 0 becomes 0.5 of the right sign.
-balance_bounds() {
+balance_bounds() { # PAR: it, with the bounds (read twice: its lambdas first)
   awk -v on="$BALANCE_SIGNS" '
-    BEGIN { split("44 45 46 47 50 51", p, " "); for (k in p) sgn["alpha_" p[k]] = 1; sgn["alpha_52"] = -1 }
+    FNR == NR { if ($1 ~ /^lambda_(17|18|19|20)$/) l[$1] = $2; next }
+    FNR == 1 {
+      ab = l["lambda_17"] < l["lambda_18"] ? 1 : -1; rot = l["lambda_19"] > l["lambda_20"] ? 1 : -1
+      split("44 45 46 47 50", p, " "); for (k in p) sgn["alpha_" p[k]] = ab
+      sgn["alpha_51"] = rot; sgn["alpha_52"] = -rot }
     on == 1 && ($1 in sgn) { if ($2 * sgn[$1] <= 0) $2 = 0.5 * sgn[$1] }
     { print }
-    END { if (on == 1) for (n in sgn) print "bounds " n (sgn[n] > 0 ? " 0 50" : " -50 0") }'
+    END { if (on == 1) for (n in sgn) print "bounds " n (sgn[n] > 0 ? " 0 50" : " -50 0") }' "$1" "$1"
 }
 if [ ! -f "$OUT/start_frontal.par" ]; then
-  { grep -v '^fixed ' "$STAGE_DIR/best.par" | balance_bounds
+  { grep -v '^fixed ' "$STAGE_DIR/best.par" > "$OUT/start_frontal.par.nofix"
+    balance_bounds "$OUT/start_frontal.par.nofix"
+    rm -f "$OUT/start_frontal.par.nofix"
     for n in 3 4 19 20; do echo "fixed tau_$n"; echo "fixed tau2_$n"; echo "fixed lambda_$n"; done
     for n in 7 8 9 10 51 52 55; do echo "fixed alpha_$n"; done
   } > "$OUT/start_frontal.par.tmp"
