@@ -1,0 +1,231 @@
+/* The signs that tools/acquire.sh (BALANCE_SIGNS) gives the hips' frontal and heading
+ * feedback gains restore: for each gain, with the sign of the rule, the chain
+ *   sensed error (from a real perturbed posture, through senses_compute)
+ *   -> feed_n (feedback_compute, A8, only that alpha nonzero)
+ *   -> the change of the pair's command c_i (a CPG pair run with a constant feed, A6-A7)
+ *   -> the body's acceleration under that command as a joint moment (body_accelerations)
+ * moves the body against the error: the pelvis's roll and heading back, the swing foot
+ * toward the centre of gravity (and its motion) and its toes back, the stance hip toward
+ * abduction for the bias.  The rule depends on the pairs' orientation (lambda_17 < lambda_18,
+ * lambda_19 > lambda_20 as the fit gives them); both orientations are checked, and the
+ * opposite sign of each gain must move the body the other way.
+ *
+ * The accelerations are those of the free body at rest, no contact (the moment's first
+ * effect; a stance foot on the ground only adds the ground's reaction to the same sign). */
+#include <math.h>
+#include <string.h>
+
+#include "body.h"
+#include "cpg.h"
+#include "feedback.h"
+#include "model.h"
+#include "senses.h"
+#include "testutil.h"
+
+NMS_TEST_MODEL_FIXTURE
+
+/* the sign of d(mean c)/d(feed) of one oscillator pair (A6-A7, Taga-like constants and the
+ * pair's mutual inhibition), from runs with a constant feed +-f into its first oscillator
+ * (the second gets -feed, as feedback_compute gives it) */
+static double pair_mean_command(double lambda_odd, double lambda_even, double f) {
+  nms_cpg c;
+  double tau[NMS_NOSC_DISTINCT], tau2[NMS_NOSC_DISTINCT], lam[NMS_NOSC_DISTINCT];
+  static double delta[NMS_NOSC + 1][NMS_NOSC + 1];
+  for (int k = 0; k < NMS_NOSC_DISTINCT; k++) {
+    tau[k] = 0.05;
+    tau2[k] = 0.6;
+    lam[k] = 0.0;
+  }
+  lam[16] = lambda_odd; /* lambda_17, oscillator 23 */
+  lam[17] = lambda_even; /* lambda_18, oscillator 24 */
+  cpg_delta_pairs(delta, -2.0);
+  assert_int_equal(cpg_expand(&c, tau, tau2, lam, 2.5, 1.0, delta), 0);
+  double u[NMS_NOSC + 1] = {0}, z[NMS_NOSC + 1] = {0}, du[NMS_NOSC + 1], dz[NMS_NOSC + 1];
+  double feed[NMS_NOSC + 1] = {0}, cj[NMS_NJOINT + 1];
+  u[23] = 0.1; /* break the symmetry */
+  feed[23] = f;
+  feed[24] = -f;
+  const double h = 1e-3;
+  double sum = 0.0;
+  int n = 0;
+  for (int step = 0; step < 8000; step++) {
+    cpg_derivative(&c, u, z, feed, du, dz);
+    for (int k = 1; k <= NMS_NOSC; k++) {
+      u[k] += h * du[k];
+      z[k] += h * dz[k];
+    }
+    if (step >= 2000) { /* past the transient */
+      cpg_output(&c, u, 0, 0, cj);
+      sum += cj[10];
+      n++;
+    }
+  }
+  return sum / n;
+}
+
+typedef enum { PELVIS_ROLL, PELVIS_YAW, FOOT_R_Y, FOOT_L_Y, FOOT_R_YAW } response;
+
+/* the acceleration measured, per unit moment (1 N m) on paper joint 'joint', at rest in q */
+static double response_per_moment(nms_data *d, const double *q, int joint, response r) {
+  double qd[NMS_NQ] = {0}, f0[NMS_NQ] = {0}, f1[NMS_NQ] = {0}, a0[NMS_NQ], a1[NMS_NQ];
+  body_set_state(M, d, q, qd);
+  f1[M->coord[joint - 1].qpos] = 1.0;
+  body_accelerations(M, d, f0, a0);
+  body_accelerations(M, d, f1, a1);
+  double dq[NMS_NQ];
+  for (int i = 0; i < NMS_NQ; i++) dq[i] = a1[i] - a0[i];
+  /* world accelerations at rest: J qdd (no velocity terms) */
+  memcpy(d->mj->qpos, q, sizeof(double) * NMS_NQ);
+  mj_kinematics(M->mj, d->mj);
+  mj_comPos(M->mj, d->mj);
+  static double jacp[3 * NMS_NQ], jacr[3 * NMS_NQ];
+  int body = r == PELVIS_ROLL || r == PELVIS_YAW ? M->pelvis_body
+             : r == FOOT_L_Y                     ? M->foot_body[1]
+                                                 : M->foot_body[0];
+  mj_jacBody(M->mj, d->mj, jacp, jacr, body);
+  const double *J = r == FOOT_R_Y || r == FOOT_L_Y ? jacp : jacr;
+  int row = r == PELVIS_ROLL ? 0 : r == FOOT_R_Y || r == FOOT_L_Y ? 1 : 2;
+  double a = 0.0;
+  for (int i = 0; i < NMS_NQ; i++) a += J[row * NMS_NQ + i] * dq[i];
+  return a;
+}
+
+typedef struct {
+  int alpha;       /* the gain */
+  int sign_fit;    /* its sign by the rule, for the fit's orientation of the pairs */
+  int pair_ab;     /* 1: the ab/adduction pair (lambda_17, 18), 0: rotation (19, 20) */
+  int feed_n;      /* the oscillator it feeds */
+  int joint;       /* the DOF that pair drives */
+  double gr, gl;
+  /* the posture: coordinate changes (paper q number, rad) from standing */
+  int pq[3];
+  double pv[3];
+  int vel;         /* the sensed error is a rate: the posture's change as a velocity */
+  int cog_rate;    /* the sensed error is the centre of gravity's lateral rate (set to +0.3) */
+  response r;
+  int want;        /* the sign the measured acceleration must have, given the error sensed */
+  const char *what;
+} balance_case;
+
+/* theta_x3 > 0 turns the pelvis about +X (its left side up), theta_z3 > 0 about +Z (to the
+ * left); their restoring accelerations are negative.  The swing foot must move toward the
+ * centre of gravity: the right one (to its right) left, +y; the left one right, -y. */
+static const balance_case cases[] = {
+    {44, +1, 1, 23, 10, 1, 0, {2, 0, 0}, {0.05, 0, 0}, 0, 0, PELVIS_ROLL, -1,
+     "alpha_44: pelvis roll, right stance"},
+    {44, +1, 1, 25, 15, 0, 1, {2, 0, 0}, {0.05, 0, 0}, 0, 0, PELVIS_ROLL, -1,
+     "alpha_44: pelvis roll, left stance"},
+    {44, +1, 1, 25, 15, 0, 1, {2, 0, 0}, {-0.05, 0, 0}, 0, 0, PELVIS_ROLL, +1,
+     "alpha_44: the other roll, left stance"},
+    {45, +1, 1, 23, 10, 1, 0, {2, 0, 0}, {0.3, 0, 0}, 1, 0, PELVIS_ROLL, -1,
+     "alpha_45: pelvis roll rate, right stance"},
+    {46, +1, 1, 23, 10, 1, 0, {0, 0, 0}, {0, 0, 0}, 0, 0, PELVIS_ROLL, +1,
+     "alpha_46: right stance bias, abduction (the free side up)"},
+    {46, +1, 1, 25, 15, 0, 1, {0, 0, 0}, {0, 0, 0}, 0, 0, PELVIS_ROLL, -1,
+     "alpha_46: left stance bias, abduction (the free side up)"},
+    {47, +1, 1, 23, 10, 0, 1, {11, 0, 0}, {0.4, 0, 0}, 0, 0, FOOT_R_Y, +1,
+     "alpha_47: right swing foot toward the centre of gravity"},
+    {47, +1, 1, 25, 15, 1, 0, {16, 0, 0}, {0.4, 0, 0}, 0, 0, FOOT_L_Y, -1,
+     "alpha_47: left swing foot toward the centre of gravity"},
+    {50, +1, 1, 23, 10, 0, 1, {11, 0, 0}, {0.4, 0, 0}, 0, 1, FOOT_R_Y, +1,
+     "alpha_50: right swing foot with the centre of gravity's motion (to the left)"},
+    {50, +1, 1, 25, 15, 1, 0, {16, 0, 0}, {0.4, 0, 0}, 0, 1, FOOT_L_Y, +1,
+     "alpha_50: left swing foot with the centre of gravity's motion (to the left)"},
+    {51, +1, 0, 27, 9, 0, 1, {11, 9, 0}, {0.5, 0.1, 0}, 0, 0, FOOT_R_YAW, -1,
+     "alpha_51: right swing foot's toes turned in (left) come back"},
+    {52, -1, 0, 27, 9, 1, 0, {1, 0, 0}, {0.05, 0, 0}, 0, 0, PELVIS_YAW, -1,
+     "alpha_52: pelvis heading, right stance"},
+    {52, -1, 0, 29, 14, 0, 1, {1, 0, 0}, {0.05, 0, 0}, 0, 0, PELVIS_YAW, -1,
+     "alpha_52: pelvis heading, left stance"},
+};
+
+static void check_orientation(int flip) {
+  nms_error err;
+  nms_data *d = nms_data_make(M, &err);
+  assert_non_null(d);
+  /* the fit's orientation (lambda_17 -12 < lambda_18 2.4; lambda_19 0.5 > lambda_20 -2.2),
+   * or both pairs turned round; the pair's sign of d(mean c)/d(feed), measured */
+  double l17 = flip ? 12 : -12, l18 = flip ? -2.4 : 2.4, l19 = flip ? -0.5 : 0.5,
+         l20 = flip ? 2.2 : -2.2;
+  double g_ab = pair_mean_command(l17, l18, 0.2) - pair_mean_command(l17, l18, -0.2);
+  double g_rot = pair_mean_command(l19, l20, 0.2) - pair_mean_command(l19, l20, -0.2);
+  assert_true(fabs(g_ab) > 0.1 && fabs(g_rot) > 0.01);
+  /* the rule of acquire.sh: alpha_44-47, 50 take the sign of (lambda_17 < lambda_18), alpha_51
+   * that of (lambda_19 > lambda_20), alpha_52 the other */
+  int ab = l17 < l18 ? 1 : -1, rot = l19 > l20 ? 1 : -1;
+  for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+    const balance_case *cs = &cases[k];
+    int sign = cs->sign_fit * (cs->pair_ab ? ab : rot);
+    double q[NMS_NQ], qd[NMS_NQ] = {0};
+    memcpy(q, M->q_stand, sizeof q);
+    for (int j = 0; j < 3; j++)
+      if (cs->pq[j]) (cs->vel ? qd : q)[M->coord[cs->pq[j] - 1].qpos] += cs->pv[j];
+    body_set_state(M, d, q, qd);
+    nms_senses s;
+    senses_compute(M, d, q, qd, &s);
+    s.gr = cs->gr;
+    s.gl = cs->gl;
+    if (cs->cog_rate) s.cogd[1] = 0.3;
+    for (int sg = -1; sg <= 1; sg += 2) { /* the rule's sign, and the other */
+      double alpha[NMS_NALPHA + 1] = {0}, feed[33], er, el;
+      alpha[cs->alpha] = sg * sign;
+      feedback_compute(alpha, &s, feed, &er, &el);
+      double g = cs->pair_ab ? g_ab : g_rot;
+      double dc = feed[cs->feed_n] * g; /* the command's change, up to a positive factor */
+      double a = dc * response_per_moment(d, q, cs->joint, cs->r);
+      if (!(fabs(a) > 0.0)) fail_msg("%s: no response (feed %g)", cs->what, feed[cs->feed_n]);
+      int moves = a > 0 ? 1 : -1;
+      if (sg == 1 && moves != cs->want)
+        fail_msg("%s (pairs %s): the rule's sign moves the body the wrong way", cs->what,
+                 flip ? "turned round" : "as fitted");
+      if (sg == -1 && moves == cs->want)
+        fail_msg("%s: the opposite sign restores too", cs->what);
+    }
+  }
+  nms_data_free(d);
+}
+
+static void test_fit_orientation(void **st) { check_orientation(0); }
+static void test_turned_round(void **st) { check_orientation(1); }
+
+/* the postures sense what the cases say: theta_x3, theta_z3 > 0, the right foot right of the
+ * centre of gravity, the swing knee (ankle) ahead of the hip, the right foot turned in */
+static void test_postures(void **st) {
+  nms_error err;
+  nms_data *d = nms_data_make(M, &err);
+  double q[NMS_NQ], qd[NMS_NQ] = {0};
+  nms_senses s;
+  memcpy(q, M->q_stand, sizeof q);
+  q[M->coord[1].qpos] += 0.05; /* q2 */
+  body_set_state(M, d, q, qd);
+  senses_compute(M, d, q, qd, &s);
+  assert_close(s.theta[3][0], 0.05, 1e-9);
+  memcpy(q, M->q_stand, sizeof q);
+  q[M->coord[0].qpos] += 0.05; /* q1 */
+  body_set_state(M, d, q, qd);
+  senses_compute(M, d, q, qd, &s);
+  assert_close(s.theta[3][2], 0.05, 1e-9);
+  memcpy(q, M->q_stand, sizeof q);
+  q[M->coord[10].qpos] += 0.5; /* q11 */
+  q[M->coord[8].qpos] += 0.1;  /* q9 */
+  body_set_state(M, d, q, qd);
+  senses_compute(M, d, q, qd, &s);
+  assert_true(s.cog[1] - s.p[13][1] > 0.02);
+  assert_true(s.p[12][0] > s.p[10][0] + 0.05 && s.p[13][0] > s.p[11][0] + 0.05);
+  assert_true(s.theta[13][2] > 0.05);
+  memcpy(q, M->q_stand, sizeof q);
+  q[M->coord[15].qpos] += 0.4; /* q16 */
+  body_set_state(M, d, q, qd);
+  senses_compute(M, d, q, qd, &s);
+  assert_true(s.p[18][1] - s.cog[1] > 0.02 && s.p[17][0] > s.p[16][0] + 0.05);
+  nms_data_free(d);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_postures),
+      cmocka_unit_test(test_fit_orientation),
+      cmocka_unit_test(test_turned_round),
+  };
+  return cmocka_run_group_tests_name("balance_signs", tests, setup, teardown);
+}
