@@ -107,7 +107,7 @@ report $? "sign bounds: each pair's two gains keep the signs of the start, oppos
 # the fake's best.par is its start: the sagittal start's alpha_44..52 are taga.par's (0), and
 # its hip pairs have lambda_17 10 > lambda_18 -10 (feed_23 > 0 drives adduction: the restoring
 # signs of alpha_44-47, 50 are negative) and lambda_19 10 > lambda_20 -10 (internal rotation)
-[ "$(grep -c '^bounds alpha_' "$tmp/a/start_frontal.par")" -eq 7 ] &&
+[ "$(grep -c '^bounds alpha_\(4[4-9]\|5[0-2]\) ' "$tmp/a/start_frontal.par")" -eq 7 ] &&
   grep -q '^bounds alpha_44 -50 0$' "$tmp/a/start_frontal.par" &&
   grep -q '^bounds alpha_50 -50 0$' "$tmp/a/start_frontal.par" &&
   grep -q '^bounds alpha_51 0 50$' "$tmp/a/start_frontal.par" &&
@@ -118,6 +118,15 @@ report $? "sign bounds: each pair's two gains keep the signs of the start, oppos
   grep -q '^alpha_48 0 ' "$tmp/a/start_frontal.par" &&
   grep -q '^bounds alpha_47 -50 0$' "$tmp/a/trunk_3d.par"
 report $? "balance signs: the hips' frontal and heading gains bounded to the restoring signs, a 0 start moved inside"
+# and the ankle's (taga.par: lambda_15 10 > lambda_16 -10, a feed_15 > 0 dorsiflexes), from the
+# sagittal stage on
+[ "$(grep -c '^bounds alpha_' "$tmp/a/start_sagittal.par")" -eq 5 ] &&
+  grep -q '^bounds alpha_38 0 50$' "$tmp/a/start_sagittal.par" &&
+  grep -q '^bounds alpha_43 0 50$' "$tmp/a/start_sagittal.par" &&
+  ! grep -q '^bounds alpha_41 ' "$tmp/a/start_sagittal.par" &&
+  grep -q '^alpha_42 0.5 ' "$tmp/a/start_sagittal.par" &&
+  grep -q '^bounds alpha_39 0 50$' "$tmp/a/trunk_3d.par"
+report $? "ankle signs: alpha_38-40, 42, 43 bounded to the signs of push-off and toe clearance, a 0 start moved inside"
 check "transverse stage: 106 of 125 fixed" [ "$(grep -c '^fixed ' "$tmp/a/start_transverse.par")" -eq 106 ]
 check "trunk stage: 54 of 125 fixed" [ "$(grep -c '^fixed ' "$tmp/a/start_trunk.par")" -eq 54 ]
 check "the rotation pairs start with the hip pair's time constants" \
@@ -186,12 +195,13 @@ start "$tmp/k"
 # the fit's orientation of the ab/adduction pair (lambda_17 < lambda_18), and the rotation
 # pair turned round (lambda_19 < lambda_20)
 awk '$1 == "lambda_17" { $2 = -12 } $1 == "lambda_18" { $2 = 2.4 } $1 == "lambda_19" { $2 = -3 }
-  $1 == "lambda_20" { $2 = 5 } $1 == "alpha_47" { $2 = 0.25 } $1 == "alpha_52" { $2 = 1 } { print }' \
+  $1 == "lambda_20" { $2 = 5 } $1 == "alpha_47" { $2 = 0.25 } $1 == "alpha_52" { $2 = 1 }
+  $1 == "lambda_15" { $2 = -2 } $1 == "lambda_16" { $2 = 3 } { print }' \
   "$tmp/k/start.par" > "$tmp/k/start.tmp" && mv "$tmp/k/start.tmp" "$tmp/k/start.par"
 FAKE_LOG=$tmp/k.log OUT=$tmp/k NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_TRANSVERSE=8 \
   GEN_FINAL=5 LEVELS="0.5" STALL=60 sh "$here/tools/acquire.sh" > "$tmp/k.out" 2>&1
 check "the script ends with 0" [ $? -eq 0 ]
-[ "$(grep -c '^bounds alpha_' "$tmp/k/start_frontal.par")" -eq 7 ] &&
+[ "$(grep -c '^bounds alpha_\(4[4-9]\|5[0-2]\) ' "$tmp/k/start_frontal.par")" -eq 7 ] &&
   grep -q '^bounds alpha_44 0 50$' "$tmp/k/start_frontal.par" &&
   grep -q '^bounds alpha_46 0 50$' "$tmp/k/start_frontal.par" &&
   grep -q '^bounds alpha_51 -50 0$' "$tmp/k/start_frontal.par" &&
@@ -201,12 +211,16 @@ check "the script ends with 0" [ $? -eq 0 ]
   grep -q '^alpha_51 -0.5 ' "$tmp/k/start_frontal.par" &&
   grep -q '^alpha_52 1 ' "$tmp/k/start_frontal.par"
 report $? "lambda_17 < lambda_18: alpha_44-47, 50 >= 0; lambda_19 < lambda_20: alpha_51 <= 0, alpha_52 >= 0; a start of the right sign kept"
+grep -q '^bounds alpha_38 -50 0$' "$tmp/k/start_sagittal.par" &&
+  grep -q '^bounds alpha_43 -50 0$' "$tmp/k/start_sagittal.par" &&
+  grep -q '^alpha_43 -0.5 ' "$tmp/k/start_sagittal.par"
+report $? "lambda_15 < lambda_16: the ankle's gains <= 0"
 
 echo "acquire flow: a hips step that never walks"
 start "$tmp/c"
 FAKE_NOWALK_DIR="hips-0.7 hips-0.7-r" FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 \
   GEN_STAGE=20 GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 TRACK_WEIGHT=2 TRACK_SIGMA=0.3 \
-  TRACK_LIMIT= TRACK_HIPS= CYCLE_REF= SIGN_BOUNDS=0 BALANCE_SIGNS=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
+  TRACK_LIMIT= TRACK_HIPS= CYCLE_REF= SIGN_BOUNDS=0 BALANCE_SIGNS=0 ANKLE_SIGNS=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
 check "the script ends with 0" [ $? -eq 0 ]
 check "SIGN_BOUNDS=0: no sign bounds" [ "$(grep -c '^bounds ' "$tmp/c/start_sagittal.par")" -eq 0 ]
 [ "$(grep -c '^bounds ' "$tmp/c/start_frontal.par")" -eq 0 ] &&

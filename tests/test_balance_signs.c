@@ -1,13 +1,15 @@
-/* The signs that tools/acquire.sh (BALANCE_SIGNS) gives the hips' frontal and heading
- * feedback gains restore: for each gain, with the sign of the rule, the chain
+/* The signs that tools/acquire.sh gives the hips' frontal and heading feedback gains
+ * (BALANCE_SIGNS) restore, and those of the ankle's (ANKLE_SIGNS) act as named: for each
+ * gain, with the sign of the rule, the chain
  *   sensed error (from a real perturbed posture, through senses_compute)
  *   -> feed_n (feedback_compute, A8, only that alpha nonzero)
  *   -> the change of the pair's command c_i (a CPG pair run with a constant feed, A6-A7)
  *   -> the body's acceleration under that command as a joint moment (body_accelerations)
  * moves the body against the error: the pelvis's roll and heading back, the swing foot
  * toward the centre of gravity (and its motion) and its toes back, the stance hip toward
- * abduction for the bias.  The rule depends on the pairs' orientation (lambda_17 < lambda_18,
- * lambda_19 > lambda_20 as the fit gives them); both orientations are checked, and the
+ * abduction for the bias; the stance ankle toward plantarflexion, the swing ankle toward
+ * dorsiflexion.  The rule depends on the pairs' orientation (lambda_17 < lambda_18,
+ * lambda_19 > lambda_20, lambda_15 > lambda_16 as the fit gives them); both orientations are checked, and the
  * opposite sign of each gain must move the body the other way.
  *
  * The accelerations are those of the free body at rest, no contact (the moment's first
@@ -63,7 +65,7 @@ static double pair_mean_command(double lambda_odd, double lambda_even, double f)
   return sum / n;
 }
 
-typedef enum { PELVIS_ROLL, PELVIS_YAW, FOOT_R_Y, FOOT_L_Y, FOOT_R_YAW } response;
+typedef enum { PELVIS_ROLL, PELVIS_YAW, FOOT_R_Y, FOOT_L_Y, FOOT_R_YAW, OWN_DOF } response;
 
 /* the acceleration measured, per unit moment (1 N m) on paper joint 'joint', at rest in q */
 static double response_per_moment(nms_data *d, const double *q, int joint, response r) {
@@ -74,6 +76,7 @@ static double response_per_moment(nms_data *d, const double *q, int joint, respo
   body_accelerations(M, d, f1, a1);
   double dq[NMS_NQ];
   for (int i = 0; i < NMS_NQ; i++) dq[i] = a1[i] - a0[i];
+  if (r == OWN_DOF) return dq[M->coord[joint - 1].qpos];
   /* world accelerations at rest: J qdd (no velocity terms) */
   memcpy(d->mj->qpos, q, sizeof(double) * NMS_NQ);
   mj_kinematics(M->mj, d->mj);
@@ -93,7 +96,8 @@ static double response_per_moment(nms_data *d, const double *q, int joint, respo
 typedef struct {
   int alpha;       /* the gain */
   int sign_fit;    /* its sign by the rule, for the fit's orientation of the pairs */
-  int pair_ab;     /* 1: the ab/adduction pair (lambda_17, 18), 0: rotation (19, 20) */
+  int pair;        /* 1: the ab/adduction pair (lambda_17, 18), 0: rotation (19, 20), 2: the
+                      ankle (15, 16) */
   int feed_n;      /* the oscillator it feeds */
   int joint;       /* the DOF that pair drives */
   double gr, gl;
@@ -137,6 +141,21 @@ static const balance_case cases[] = {
      "alpha_52: pelvis heading, right stance"},
     {52, -1, 0, 29, 14, 0, 1, {1, 0, 0}, {0.05, 0, 0}, 0, 0, PELVIS_YAW, -1,
      "alpha_52: pelvis heading, left stance"},
+    /* the ankle (q13 > 0 dorsiflexion): push-off as the leg tilts forward over the stance
+     * foot (hip extended: thigh and shank tops forward, theta_y11, theta_y12 > 0), a stance
+     * plantarflexion bias, a swing dorsiflexion one */
+    {38, +1, 2, 15, 13, 1, 0, {11, 0, 0}, {-0.3, 0, 0}, 0, 0, OWN_DOF, -1,
+     "alpha_38: stance thigh forward, plantarflexion"},
+    {39, +1, 2, 15, 13, 1, 0, {11, 0, 0}, {-0.3, 0, 0}, 0, 0, OWN_DOF, -1,
+     "alpha_39: stance shank forward, plantarflexion"},
+    {40, +1, 2, 15, 13, 1, 0, {11, 0, 0}, {-0.3, 0, 0}, 0, 0, OWN_DOF, -1,
+     "alpha_40: stance shank forward (cubic), plantarflexion"},
+    {42, +1, 2, 15, 13, 1, 0, {0, 0, 0}, {0, 0, 0}, 0, 0, OWN_DOF, -1,
+     "alpha_42: stance bias, plantarflexion"},
+    {43, +1, 2, 15, 13, 0, 1, {0, 0, 0}, {0, 0, 0}, 0, 0, OWN_DOF, +1,
+     "alpha_43: swing bias, dorsiflexion"},
+    {42, +1, 2, 21, 18, 0, 1, {0, 0, 0}, {0, 0, 0}, 0, 0, OWN_DOF, -1,
+     "alpha_42: left stance bias, plantarflexion"},
 };
 
 static void check_orientation(int flip) {
@@ -146,16 +165,18 @@ static void check_orientation(int flip) {
   /* the fit's orientation (lambda_17 -12 < lambda_18 2.4; lambda_19 0.5 > lambda_20 -2.2),
    * or both pairs turned round; the pair's sign of d(mean c)/d(feed), measured */
   double l17 = flip ? 12 : -12, l18 = flip ? -2.4 : 2.4, l19 = flip ? -0.5 : 0.5,
-         l20 = flip ? 2.2 : -2.2;
+         l20 = flip ? 2.2 : -2.2, l15 = flip ? -1 : 1, l16 = flip ? 31 : -31;
   double g_ab = pair_mean_command(l17, l18, 0.2) - pair_mean_command(l17, l18, -0.2);
   double g_rot = pair_mean_command(l19, l20, 0.2) - pair_mean_command(l19, l20, -0.2);
-  assert_true(fabs(g_ab) > 0.1 && fabs(g_rot) > 0.01);
-  /* the rule of acquire.sh: alpha_44-47, 50 take the sign of (lambda_17 < lambda_18), alpha_51
-   * that of (lambda_19 > lambda_20), alpha_52 the other */
-  int ab = l17 < l18 ? 1 : -1, rot = l19 > l20 ? 1 : -1;
+  double g_ank = pair_mean_command(l15, l16, 0.2) - pair_mean_command(l15, l16, -0.2);
+  assert_true(fabs(g_ab) > 0.1 && fabs(g_rot) > 0.01 && fabs(g_ank) > 0.1);
+  /* the rules of acquire.sh: alpha_44-47, 50 take the sign of (lambda_17 < lambda_18), alpha_51
+   * that of (lambda_19 > lambda_20), alpha_52 the other; alpha_38-40, 42, 43 that of
+   * (lambda_15 > lambda_16) */
+  int ab = l17 < l18 ? 1 : -1, rot = l19 > l20 ? 1 : -1, ank = l15 > l16 ? 1 : -1;
   for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
     const balance_case *cs = &cases[k];
-    int sign = cs->sign_fit * (cs->pair_ab ? ab : rot);
+    int sign = cs->sign_fit * (cs->pair == 1 ? ab : cs->pair == 2 ? ank : rot);
     double q[NMS_NQ], qd[NMS_NQ] = {0};
     memcpy(q, M->q_stand, sizeof q);
     for (int j = 0; j < 3; j++)
@@ -170,7 +191,7 @@ static void check_orientation(int flip) {
       double alpha[NMS_NALPHA + 1] = {0}, feed[33], er, el;
       alpha[cs->alpha] = sg * sign;
       feedback_compute(alpha, &s, feed, &er, &el);
-      double g = cs->pair_ab ? g_ab : g_rot;
+      double g = cs->pair == 1 ? g_ab : cs->pair == 2 ? g_ank : g_rot;
       double dc = feed[cs->feed_n] * g; /* the command's change, up to a positive factor */
       double a = dc * response_per_moment(d, q, cs->joint, cs->r);
       if (!(fabs(a) > 0.0)) fail_msg("%s: no response (feed %g)", cs->what, feed[cs->feed_n]);
@@ -218,6 +239,11 @@ static void test_postures(void **st) {
   body_set_state(M, d, q, qd);
   senses_compute(M, d, q, qd, &s);
   assert_true(s.p[18][1] - s.cog[1] > 0.02 && s.p[17][0] > s.p[16][0] + 0.05);
+  memcpy(q, M->q_stand, sizeof q);
+  q[M->coord[10].qpos] -= 0.3; /* q11: hip extended */
+  body_set_state(M, d, q, qd);
+  senses_compute(M, d, q, qd, &s);
+  assert_true(s.theta[11][1] > 0.2 && s.theta[12][1] > 0.2);
   nms_data_free(d);
 }
 

@@ -51,7 +51,8 @@
 # step), SIGN_BOUNDS (1: the gains of each oscillator pair keep opposite signs; see below;
 # runs started before session 5 had none), BALANCE_SIGNS (1: the hips' frontal and heading
 # feedback gains keep the signs that restore, below; runs started before session 6 had
-# none; it acts where start_frontal.par is written), SIGMA (0.01: CMA-ES's initial step, normalized,
+# none; it acts where start_frontal.par is written), ANKLE_SIGNS (1: the same for the ankle's
+# feedback, below; it acts where start_sagittal.par is written), SIGMA (0.01: CMA-ES's initial step, normalized,
 # of the stages up to the trunk one, and hips-HIPS_FIRST) and STEP_SIGMA (0.002: that of the
 # hips steps and the stages after them, each of
 # which starts from a walker of the level before; session 5 measured that at 0.01 none of 12
@@ -91,6 +92,7 @@ TRACK_LIMIT=${TRACK_LIMIT-0.1}  # set but empty: off
 TRACK_HIPS=${TRACK_HIPS-2}  # set but empty: off
 SIGN_BOUNDS=${SIGN_BOUNDS:-1}
 BALANCE_SIGNS=${BALANCE_SIGNS:-1}
+ANKLE_SIGNS=${ANKLE_SIGNS:-1}
 PULL_WITH_HIPS=${PULL_WITH_HIPS:-1}
 HIPS_FIRST=${HIPS_FIRST:-0}
 CYCLE_REF=${CYCLE_REF-3}  # set but empty: off
@@ -232,8 +234,28 @@ fi
 # one-way drives by hips-0.5 (both gains of one sign: knees, ankles, hip rotation, shoulders,
 # lumbar flexion), held against the joint limits and the aid's springs (docs/acquisition.md,
 # "Session 5").
+# With ANKLE_SIGNS (1), the gains of the ankle's feedback (A8, feed_15/21) keep the signs
+# that give its stance and swing their measured actions (docs/acquisition.md, "Session 6";
+# tests/test_balance_signs.c): with the ankle pair oriented as the fit gives it (lambda_15 >
+# lambda_16: a feed_15 > 0 drives dorsiflexion), a positive alpha_38, 39, 40 plantarflexes
+# the stance ankle as the thigh and shank tilt forward over it (push-off), a positive
+# alpha_42 is a stance plantarflexion bias and a positive alpha_43 a swing dorsiflexion one
+# (toe clearance): A8's printed signs with positive gains.  Left free, acq51's sagittal
+# search took alpha_38 -3.0 and alpha_42 -3.3 (then -6.2 and -8.3 by hips-0.1): its ankle
+# pair never alternated (the dorsiflexion neuron on 100 % of a 30 s walk, the plantarflexion
+# one never), so its walkers had no push-off and were propelled by the aid's pull.  A start
+# value of the wrong sign or 0 becomes 0.5 of the right sign.
+ankle_bounds() { # PAR: it, with the bounds (read twice: its lambdas first)
+  awk -v on="$ANKLE_SIGNS" '
+    FNR == NR { if ($1 ~ /^lambda_(15|16)$/) l[$1] = $2; next }
+    FNR == 1 { o = l["lambda_15"] > l["lambda_16"] ? 1 : -1
+      split("38 39 40 42 43", p, " "); for (k in p) sgn["alpha_" p[k]] = o }
+    on == 1 && ($1 in sgn) { if ($2 * sgn[$1] <= 0) $2 = 0.5 * sgn[$1] }
+    { print }
+    END { if (on == 1) for (n in sgn) print "bounds " n (sgn[n] > 0 ? " 0 50" : " -50 0") }' "$1" "$1"
+}
 if [ ! -f "$OUT/start_sagittal.par" ]; then
-  { cat "$OUT/start.par"
+  { ankle_bounds "$OUT/start.par"
     for n in 1 2 3 4 17 18 19 20; do echo "fixed tau_$n"; echo "fixed tau2_$n"; echo "fixed lambda_$n"; done
     for n in 1 2 3 4 5 6 7 8 9 10 41 44 45 46 47 48 49 50 51 52 55; do echo "fixed alpha_$n"; done
     if [ "$SIGN_BOUNDS" = 1 ]; then
