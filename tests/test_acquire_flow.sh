@@ -297,8 +297,8 @@ NMS=$tmp/nmsgait FAKE_LOG=$tmp/f.log FAKE_PARAMS_COPY=$tmp/f1.par sh "$here/tool
 check "fragility: a step of 0 leaves the set as it was" \
   [ "$(awk '$1 == "tau_1" { print $2 + 0 }' "$tmp/f0.par")" = 0.1 ]
 awk '$1 == "tau_1" { d = $2 - 0.1; if (d < 0) d = -d; ok1 = d > 0 && d < 0.05 * 0.495 }
-report $? "fragility: a step of 0.01 moves a searched parameter by a few hundredths of its range, not a fixed one"
        $1 == "tau_2" { ok2 = ($2 == 0.2) } END { exit !(ok1 && ok2) }' "$tmp/f1.par"
+report $? "fragility: a step of 0.01 moves a searched parameter by a few hundredths of its range, not a fixed one"
 check "fragility: it passes the simulate options on" grep -q -- "--duration 1" "$tmp/f.log"
 # a bounds line narrows the range: the step scales with it and the value stays inside
 printf '# A6: tau [s]; default bounds [0.005, 0.5]\ntau_1 0.1\nbounds tau_1 0.1 0.101\n' > "$tmp/g.par"
