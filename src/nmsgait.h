@@ -22,6 +22,7 @@
 #define NMS_MAX_PUSH 16
 #define NMS_ASSIST_NPART 6   /* parts of the search aid (assist.h, NMS_ASSIST_PARTS) */
 #define NMS_MAX_NEURAL 64    /* neural states integrated with the body (issue: CPG) */
+#define NMS_NPAIR 16         /* oscillator pairs (A.6: 32 oscillators, cpg.h) */
 
 /* Exit codes of the command-line tool, and error codes of the library. */
 enum { NMS_OK = 0, NMS_ERR_INTERNAL = 1, NMS_ERR_INPUT = 2 };
@@ -150,6 +151,12 @@ typedef struct {
                                heel strike (a step, simulate.c) to the next, averaged over
                                the pairs of successive ones; NaN with fewer than two */
   long infeasible[NMS_NGROUP]; /* evaluations whose group command no stimulus could meet */
+  /* each oscillator pair (2j+1, 2j+2): the fraction of the time each of its two oscillators
+   * is active (u > 0: it drives its DOF, A7), and how often per second the pair changes
+   * which of the two leads (u_odd > u_even or not); a pair that never changes drives its
+   * DOF one way only.  0 without a neural system. */
+  double pair_active[NMS_NPAIR][2];
+  double pair_switch_hz[NMS_NPAIR];
   int captured;             /* the state at the right heel strike asked for was kept */
   double captured_t_s;
   double captured_x[2 * NMS_NQ + NMS_MAX_NEURAL]; /* q, qd (MuJoCo order), u_1..32, z_1..32 */

@@ -318,6 +318,21 @@ static int write_summary(const nms_model *m, const nms_controller *ctrl, const n
   }
   cJSON_AddNumberToObject(o, "limit_mean_load", r->limit_mean_load);
   json_num(o, "stride_change_deg", r->stride_change_rad * 180.0 / M_PI);
+  if (ctrl) {
+    cJSON *pairs = cJSON_AddArrayToObject(o, "oscillator_pairs");
+    for (int j = 0; j < NMS_NPAIR; j++) {
+      cJSON *e = cJSON_CreateObject();
+      char name[16];
+      snprintf(name, sizeof name, "%d/%d", 2 * j + 1, 2 * j + 2);
+      cJSON_AddStringToObject(e, "oscillators", name);
+      cJSON_AddStringToObject(e, "drives", m->coord[nms_osc_joint(2 * j + 1) - 1].label);
+      cJSON *a = cJSON_AddArrayToObject(e, "active_fraction");
+      cJSON_AddItemToArray(a, cJSON_CreateNumber(r->pair_active[j][0]));
+      cJSON_AddItemToArray(a, cJSON_CreateNumber(r->pair_active[j][1]));
+      cJSON_AddNumberToObject(e, "switches_per_s", r->pair_switch_hz[j]);
+      cJSON_AddItemToArray(pairs, e);
+    }
+  }
   json_num(o, "fall_height_frac", opt->fall_height_frac > 0 ? opt->fall_height_frac : 0.5);
   json_num(o, "fall_tilt_deg", opt->fall_tilt_deg > 0 ? opt->fall_tilt_deg : NAN);
   json_num(o, "fall_yaw_deg", opt->fall_yaw_deg > 0 ? opt->fall_yaw_deg : NAN);
@@ -502,6 +517,9 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
   const long out_every = (long)floor(opt->output_dt_s / h + 0.5);
   double energy_J = 0, tension_int = 0, assist_int = 0, limit_int = 0, x0 = 0, flight_s = 0;
   double assist_part_int[NMS_ASSIST_NPART] = {0};
+  double pair_on[NMS_NPAIR][2] = {{0}};
+  long pair_switches[NMS_NPAIR] = {0};
+  int pair_lead[NMS_NPAIR];
   const double basal_W = energy_basal_rate(m->mass_kg);
   double t0_wall = now_s();
   long step;
@@ -538,6 +556,15 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
     /* eq. 2 and 3: energy and tension-rate integrals over this step */
     energy_J += (energy_muscles_rate(m, d) + basal_W) * h;
     assist_int += d->assist_load * h;
+    if (ctrl) /* the oscillator pairs' activity: u_n is x[2 NQ - 1 + n] */
+      for (int j = 0; j < NMS_NPAIR; j++) {
+        const double ua = x[2 * NMS_NQ + 2 * j], ub = x[2 * NMS_NQ + 2 * j + 1];
+        if (ua > 0) pair_on[j][0] += h;
+        if (ub > 0) pair_on[j][1] += h;
+        const int lead = ua > ub;
+        if (step > 0 && lead != pair_lead[j]) pair_switches[j]++;
+        pair_lead[j] = lead;
+      }
     for (int k = 0; k < NMS_ASSIST_NPART; k++) assist_part_int[k] += d->assist_part_load[k] * h;
     /* the joint-limit load (passive.h: passive_limit_load), from this evaluation's passive
      * moments less their damping */
@@ -567,6 +594,10 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
   for (int k = 0; k < NMS_ASSIST_NPART; k++)
     res->assist_mean_part_load[k] = t > 0 ? assist_part_int[k] / t : 0.0;
   res->limit_mean_load = t > 0 ? limit_int / t : 0.0;
+  for (int j = 0; j < NMS_NPAIR; j++) {
+    for (int k = 0; k < 2; k++) res->pair_active[j][k] = t > 0 ? pair_on[j][k] / t : 0.0;
+    res->pair_switch_hz[j] = t > 0 ? pair_switches[j] / t : 0.0;
+  }
   res->stride_change_rad = gait.nchange ? gait.change_sum / gait.nchange : NAN;
   res->steps = gait.nstrike;
   res->speed_mps = t > 0 ? res->distance_m / t : NAN;

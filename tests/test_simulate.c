@@ -134,6 +134,65 @@ static void test_stride_change(void **st) {
   nms_controller_free(c);
 }
 
+/* the oscillator pairs' activity against a second count from the states of every step,
+ * recorded through the sample hook */
+typedef struct {
+  double h, t_end;
+  double on[NMS_NPAIR][2];
+  long switches[NMS_NPAIR];
+  int lead[NMS_NPAIR], nrec;
+} pair_rec;
+static void pair_record(void *ctx, double t, const double *x, int n) {
+  pair_rec *r = ctx;
+  if (t > r->t_end - 0.5 * r->h) return; /* the last sample ends the run: not a step */
+  for (int j = 0; j < NMS_NPAIR; j++) {
+    double ua = x[2 * NMS_NQ + 2 * j], ub = x[2 * NMS_NQ + 2 * j + 1]; /* u_(2j+1), u_(2j+2) */
+    if (ua > 0) r->on[j][0] += r->h;
+    if (ub > 0) r->on[j][1] += r->h;
+    int lead = ua > ub;
+    if (r->nrec > 0 && lead != r->lead[j]) r->switches[j]++;
+    r->lead[j] = lead;
+  }
+  r->nrec++;
+}
+static void test_oscillator_pairs(void **st) {
+  (void)st;
+  nms_error err;
+  nms_controller *c = nms_controller_load("tests/data/walker_frontal_assisted.par", &err);
+  assert_non_null(c);
+  nms_options opt;
+  nms_options_default(&opt);
+  opt.duration_s = 3.0;
+  opt.assist = 1.0;
+  opt.locked = NMS_LOCK_TRANSVERSE;
+  opt.output_dt_s = opt.dt_s;
+  static pair_rec rec;
+  memset(&rec, 0, sizeof rec);
+  rec.h = opt.dt_s;
+  rec.t_end = opt.duration_s;
+  opt.on_sample = pair_record;
+  opt.on_sample_ctx = &rec;
+  nms_result r;
+  assert_int_equal(nms_simulate(M, c, &opt, NULL, &r, &err), 0);
+  assert_false(r.fell);
+  assert_int_equal(rec.nrec, (int)(opt.duration_s / opt.dt_s + 0.5));
+  for (int j = 0; j < NMS_NPAIR; j++) {
+    for (int k = 0; k < 2; k++) assert_close(r.pair_active[j][k], rec.on[j][k] / r.sim_time_s, 1e-12);
+    assert_close(r.pair_switch_hz[j], rec.switches[j] / r.sim_time_s, 1e-12);
+  }
+  /* the hip flexion pair of a walker leads in turn, twice a cycle (0.6-1.5 s) */
+  assert_true(r.pair_switch_hz[5] > 2 / 1.5 && r.pair_switch_hz[5] < 2 / 0.6);
+  printf("  hip flexion pair: active %.2f / %.2f, %.2f switches/s\n", r.pair_active[5][0],
+         r.pair_active[5][1], r.pair_switch_hz[5]);
+  /* no neural system: all 0 */
+  nms_options o0;
+  nms_options_default(&o0);
+  o0.duration_s = 0.1;
+  assert_int_equal(nms_simulate(M, NULL, &o0, NULL, &r, &err), 0);
+  for (int j = 0; j < NMS_NPAIR; j++) assert_true(r.pair_switch_hz[j] == 0 && r.pair_active[j][0] == 0);
+  nms_controller_free(c);
+}
+
 /* a non-finite state ends the run as diverged, with the time, and no NaN reaches outputs */
 static void test_divergence(void **st) {
   nms_options opt;
@@ -257,6 +316,7 @@ int main(void) {
       cmocka_unit_test(test_so_per_step),
       cmocka_unit_test(test_memory_flat),
       cmocka_unit_test(test_stride_change),
+      cmocka_unit_test(test_oscillator_pairs),
   };
   return cmocka_run_group_tests_name("simulate", tests, setup, teardown);
 }
