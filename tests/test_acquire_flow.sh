@@ -120,13 +120,15 @@ report $? "sign bounds: each pair's two gains keep the signs of the start, oppos
 report $? "balance signs: the hips' frontal and heading gains bounded to the restoring signs, a 0 start moved inside"
 # and the ankle's (taga.par: lambda_15 10 > lambda_16 -10, a feed_15 > 0 dorsiflexes), from the
 # sagittal stage on
-[ "$(grep -c '^bounds alpha_' "$tmp/a/start_sagittal.par")" -eq 5 ] &&
+[ "$(grep -c '^bounds alpha_' "$tmp/a/start_sagittal.par")" -eq 6 ] &&
+  grep -q '^bounds alpha_36 -50 0$' "$tmp/a/start_sagittal.par" &&
+  grep -q '^alpha_36 -0.5 ' "$tmp/a/start_sagittal.par" &&
   grep -q '^bounds alpha_38 0 50$' "$tmp/a/start_sagittal.par" &&
   grep -q '^bounds alpha_43 0 50$' "$tmp/a/start_sagittal.par" &&
   ! grep -q '^bounds alpha_41 ' "$tmp/a/start_sagittal.par" &&
   grep -q '^alpha_42 0.5 ' "$tmp/a/start_sagittal.par" &&
   grep -q '^bounds alpha_39 0 50$' "$tmp/a/trunk_3d.par"
-report $? "ankle signs: alpha_38-40, 42, 43 bounded to the signs of push-off and toe clearance, a 0 start moved inside"
+report $? "ankle and knee signs: alpha_38-40, 42, 43 bounded to the signs of push-off and toe clearance, alpha_36 to a stretch reflex (taga: lambda_13 10 > lambda_14 -10, a feed_13 > 0 flexes), a 0 start moved inside"
 check "transverse stage: 106 of 125 fixed" [ "$(grep -c '^fixed ' "$tmp/a/start_transverse.par")" -eq 106 ]
 check "trunk stage: 54 of 125 fixed" [ "$(grep -c '^fixed ' "$tmp/a/start_trunk.par")" -eq 54 ]
 check "the rotation pairs start with the hip pair's time constants" \
@@ -196,7 +198,8 @@ start "$tmp/k"
 # pair turned round (lambda_19 < lambda_20)
 awk '$1 == "lambda_17" { $2 = -12 } $1 == "lambda_18" { $2 = 2.4 } $1 == "lambda_19" { $2 = -3 }
   $1 == "lambda_20" { $2 = 5 } $1 == "alpha_47" { $2 = 0.25 } $1 == "alpha_52" { $2 = 1 }
-  $1 == "lambda_15" { $2 = -2 } $1 == "lambda_16" { $2 = 3 } { print }' \
+  $1 == "lambda_15" { $2 = -2 } $1 == "lambda_16" { $2 = 3 } $1 == "lambda_13" { $2 = -1 }
+  $1 == "lambda_14" { $2 = 5 } { print }' \
   "$tmp/k/start.par" > "$tmp/k/start.tmp" && mv "$tmp/k/start.tmp" "$tmp/k/start.par"
 FAKE_LOG=$tmp/k.log OUT=$tmp/k NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_TRANSVERSE=8 \
   GEN_FINAL=5 LEVELS="0.5" STALL=60 sh "$here/tools/acquire.sh" > "$tmp/k.out" 2>&1
@@ -213,14 +216,16 @@ check "the script ends with 0" [ $? -eq 0 ]
 report $? "lambda_17 < lambda_18: alpha_44-47, 50 >= 0; lambda_19 < lambda_20: alpha_51 <= 0, alpha_52 >= 0; a start of the right sign kept"
 grep -q '^bounds alpha_38 -50 0$' "$tmp/k/start_sagittal.par" &&
   grep -q '^bounds alpha_43 -50 0$' "$tmp/k/start_sagittal.par" &&
-  grep -q '^alpha_43 -0.5 ' "$tmp/k/start_sagittal.par"
-report $? "lambda_15 < lambda_16: the ankle's gains <= 0"
+  grep -q '^alpha_43 -0.5 ' "$tmp/k/start_sagittal.par" &&
+  grep -q '^bounds alpha_36 0 50$' "$tmp/k/start_sagittal.par" &&
+  grep -q '^alpha_36 0.5 ' "$tmp/k/start_sagittal.par"
+report $? "lambda_15 < lambda_16: the ankle's gains <= 0; lambda_13 < lambda_14: alpha_36 >= 0"
 
 echo "acquire flow: a hips step that never walks"
 start "$tmp/c"
 FAKE_NOWALK_DIR="hips-0.7 hips-0.7-r" FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 \
   GEN_STAGE=20 GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 TRACK_WEIGHT=2 TRACK_SIGMA=0.3 \
-  TRACK_LIMIT= TRACK_HIPS= CYCLE_REF= SIGN_BOUNDS=0 BALANCE_SIGNS=0 ANKLE_SIGNS=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
+  TRACK_LIMIT= TRACK_HIPS= CYCLE_REF= SIGN_BOUNDS=0 BALANCE_SIGNS=0 ANKLE_SIGNS=0 KNEE_SIGNS=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
 check "the script ends with 0" [ $? -eq 0 ]
 check "SIGN_BOUNDS=0: no sign bounds" [ "$(grep -c '^bounds ' "$tmp/c/start_sagittal.par")" -eq 0 ]
 [ "$(grep -c '^bounds ' "$tmp/c/start_frontal.par")" -eq 0 ] &&

@@ -1,5 +1,6 @@
 /* The signs that tools/acquire.sh gives the hips' frontal and heading feedback gains
- * (BALANCE_SIGNS) restore, and those of the ankle's (ANKLE_SIGNS) act as named: for each
+ * (BALANCE_SIGNS) restore, and those of the ankle's (ANKLE_SIGNS) and the stance knee's
+ * (KNEE_SIGNS) act as named: for each
  * gain, with the sign of the rule, the chain
  *   sensed error (from a real perturbed posture, through senses_compute)
  *   -> feed_n (feedback_compute, A8, only that alpha nonzero)
@@ -8,8 +9,8 @@
  * moves the body against the error: the pelvis's roll and heading back, the swing foot
  * toward the centre of gravity (and its motion) and its toes back, the stance hip toward
  * abduction for the bias; the stance ankle toward plantarflexion, the swing ankle toward
- * dorsiflexion.  The rule depends on the pairs' orientation (lambda_17 < lambda_18,
- * lambda_19 > lambda_20, lambda_15 > lambda_16 as the fit gives them); both orientations are checked, and the
+ * dorsiflexion; the stance knee toward straight.  The rule depends on the pairs' orientation (lambda_17 < lambda_18,
+ * lambda_19 > lambda_20, lambda_15 > lambda_16, lambda_13 < lambda_14 as the fit gives them); both orientations are checked, and the
  * opposite sign of each gain must move the body the other way.
  *
  * The accelerations are those of the free body at rest, no contact (the moment's first
@@ -97,7 +98,7 @@ typedef struct {
   int alpha;       /* the gain */
   int sign_fit;    /* its sign by the rule, for the fit's orientation of the pairs */
   int pair;        /* 1: the ab/adduction pair (lambda_17, 18), 0: rotation (19, 20), 2: the
-                      ankle (15, 16) */
+                      ankle (15, 16), 3: the knee (13, 14) */
   int feed_n;      /* the oscillator it feeds */
   int joint;       /* the DOF that pair drives */
   double gr, gl;
@@ -156,6 +157,13 @@ static const balance_case cases[] = {
      "alpha_43: swing bias, dorsiflexion"},
     {42, +1, 2, 21, 18, 0, 1, {0, 0, 0}, {0, 0, 0}, 0, 0, OWN_DOF, -1,
      "alpha_42: left stance bias, plantarflexion"},
+    /* the stance knee (q12 > 0 flexion): a stretch reflex toward straight */
+    {36, +1, 3, 13, 12, 1, 0, {12, 0, 0}, {0.3, 0, 0}, 0, 0, OWN_DOF, -1,
+     "alpha_36: a flexed stance knee extends"},
+    {36, +1, 3, 13, 12, 1, 0, {12, 0, 0}, {-0.2, 0, 0}, 0, 0, OWN_DOF, +1,
+     "alpha_36: a hyperextended stance knee flexes"},
+    {36, +1, 3, 19, 17, 0, 1, {17, 0, 0}, {0.3, 0, 0}, 0, 0, OWN_DOF, -1,
+     "alpha_36: a flexed left stance knee extends"},
 };
 
 static void check_orientation(int flip) {
@@ -165,18 +173,21 @@ static void check_orientation(int flip) {
   /* the fit's orientation (lambda_17 -12 < lambda_18 2.4; lambda_19 0.5 > lambda_20 -2.2),
    * or both pairs turned round; the pair's sign of d(mean c)/d(feed), measured */
   double l17 = flip ? 12 : -12, l18 = flip ? -2.4 : 2.4, l19 = flip ? -0.5 : 0.5,
-         l20 = flip ? 2.2 : -2.2, l15 = flip ? -1 : 1, l16 = flip ? 31 : -31;
+         l20 = flip ? 2.2 : -2.2, l15 = flip ? -1 : 1, l16 = flip ? 31 : -31,
+         l13 = flip ? 0.1 : -0.1, l14 = flip ? -12.5 : 12.5;
   double g_ab = pair_mean_command(l17, l18, 0.2) - pair_mean_command(l17, l18, -0.2);
   double g_rot = pair_mean_command(l19, l20, 0.2) - pair_mean_command(l19, l20, -0.2);
   double g_ank = pair_mean_command(l15, l16, 0.2) - pair_mean_command(l15, l16, -0.2);
-  assert_true(fabs(g_ab) > 0.1 && fabs(g_rot) > 0.01 && fabs(g_ank) > 0.1);
+  double g_knee = pair_mean_command(l13, l14, 0.2) - pair_mean_command(l13, l14, -0.2);
+  assert_true(fabs(g_ab) > 0.1 && fabs(g_rot) > 0.01 && fabs(g_ank) > 0.1 && fabs(g_knee) > 0.1);
   /* the rules of acquire.sh: alpha_44-47, 50 take the sign of (lambda_17 < lambda_18), alpha_51
    * that of (lambda_19 > lambda_20), alpha_52 the other; alpha_38-40, 42, 43 that of
-   * (lambda_15 > lambda_16) */
-  int ab = l17 < l18 ? 1 : -1, rot = l19 > l20 ? 1 : -1, ank = l15 > l16 ? 1 : -1;
+   * (lambda_15 > lambda_16); alpha_36 that of (lambda_13 < lambda_14) */
+  int ab = l17 < l18 ? 1 : -1, rot = l19 > l20 ? 1 : -1, ank = l15 > l16 ? 1 : -1,
+      knee = l13 < l14 ? 1 : -1;
   for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
     const balance_case *cs = &cases[k];
-    int sign = cs->sign_fit * (cs->pair == 1 ? ab : cs->pair == 2 ? ank : rot);
+    int sign = cs->sign_fit * (cs->pair == 1 ? ab : cs->pair == 2 ? ank : cs->pair == 3 ? knee : rot);
     double q[NMS_NQ], qd[NMS_NQ] = {0};
     memcpy(q, M->q_stand, sizeof q);
     for (int j = 0; j < 3; j++)
@@ -191,7 +202,7 @@ static void check_orientation(int flip) {
       double alpha[NMS_NALPHA + 1] = {0}, feed[33], er, el;
       alpha[cs->alpha] = sg * sign;
       feedback_compute(alpha, &s, feed, &er, &el);
-      double g = cs->pair == 1 ? g_ab : cs->pair == 2 ? g_ank : g_rot;
+      double g = cs->pair == 1 ? g_ab : cs->pair == 2 ? g_ank : cs->pair == 3 ? g_knee : g_rot;
       double dc = feed[cs->feed_n] * g; /* the command's change, up to a positive factor */
       double a = dc * response_per_moment(d, q, cs->joint, cs->r);
       if (!(fabs(a) > 0.0)) fail_msg("%s: no response (feed %g)", cs->what, feed[cs->feed_n]);

@@ -52,7 +52,8 @@
 # runs started before session 5 had none), BALANCE_SIGNS (1: the hips' frontal and heading
 # feedback gains keep the signs that restore, below; runs started before session 6 had
 # none; it acts where start_frontal.par is written), ANKLE_SIGNS (1: the same for the ankle's
-# feedback, below; it acts where start_sagittal.par is written), SIGMA (0.01: CMA-ES's initial step, normalized,
+# feedback, below; it acts where start_sagittal.par is written), KNEE_SIGNS (1: the same for
+# the stance knee's, alpha_36, below), SIGMA (0.01: CMA-ES's initial step, normalized,
 # of the stages up to the trunk one, and hips-HIPS_FIRST) and STEP_SIGMA (0.002: that of the
 # hips steps and the stages after them, each of
 # which starts from a walker of the level before; session 5 measured that at 0.01 none of 12
@@ -93,6 +94,7 @@ TRACK_HIPS=${TRACK_HIPS-2}  # set but empty: off
 SIGN_BOUNDS=${SIGN_BOUNDS:-1}
 BALANCE_SIGNS=${BALANCE_SIGNS:-1}
 ANKLE_SIGNS=${ANKLE_SIGNS:-1}
+KNEE_SIGNS=${KNEE_SIGNS:-1}
 PULL_WITH_HIPS=${PULL_WITH_HIPS:-1}
 HIPS_FIRST=${HIPS_FIRST:-0}
 CYCLE_REF=${CYCLE_REF-3}  # set but empty: off
@@ -245,14 +247,21 @@ fi
 # pair never alternated (the dorsiflexion neuron on 100 % of a 30 s walk, the plantarflexion
 # one never), so its walkers had no push-off and were propelled by the aid's pull.  A start
 # value of the wrong sign or 0 becomes 0.5 of the right sign.
+# With KNEE_SIGNS (1), alpha_36 (the stance knee's angle, feed_13) is bounded to the sign of a
+# stretch reflex: with the fit's knee orientation (lambda_13 < lambda_14: a feed_13 > 0
+# extends), a positive alpha_36 extends a flexed stance knee and flexes a hyperextended one.
+# Left free, the three chains' sagittal walkers all took it negative (acq41 -3.1, acq50 -9.3,
+# acq51 -4.0): a positive feedback that locks the stance knee on its hyperextension limit
+# (-20 deg, the limits carrying 75 N m on average in acq51's frontal walker).
 ankle_bounds() { # PAR: it, with the bounds (read twice: its lambdas first)
-  awk -v on="$ANKLE_SIGNS" '
-    FNR == NR { if ($1 ~ /^lambda_(15|16)$/) l[$1] = $2; next }
+  awk -v on="$ANKLE_SIGNS" -v knee="$KNEE_SIGNS" '
+    FNR == NR { if ($1 ~ /^lambda_(13|14|15|16)$/) l[$1] = $2; next }
     FNR == 1 { o = l["lambda_15"] > l["lambda_16"] ? 1 : -1
-      split("38 39 40 42 43", p, " "); for (k in p) sgn["alpha_" p[k]] = o }
-    on == 1 && ($1 in sgn) { if ($2 * sgn[$1] <= 0) $2 = 0.5 * sgn[$1] }
+      if (on == 1) { split("38 39 40 42 43", p, " "); for (k in p) sgn["alpha_" p[k]] = o }
+      if (knee == 1) sgn["alpha_36"] = l["lambda_13"] < l["lambda_14"] ? 1 : -1 }
+    ($1 in sgn) { if ($2 * sgn[$1] <= 0) $2 = 0.5 * sgn[$1] }
     { print }
-    END { if (on == 1) for (n in sgn) print "bounds " n (sgn[n] > 0 ? " 0 50" : " -50 0") }' "$1" "$1"
+    END { for (n in sgn) print "bounds " n (sgn[n] > 0 ? " 0 50" : " -50 0") }' "$1" "$1"
 }
 if [ ! -f "$OUT/start_sagittal.par" ]; then
   { ankle_bounds "$OUT/start.par"
