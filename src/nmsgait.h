@@ -154,7 +154,8 @@ typedef struct {
   /* each oscillator pair (2j+1, 2j+2): the fraction of the time each of its two oscillators
    * is active (u > 0: it drives its DOF, A7), and how often per second the pair changes
    * which of the two leads (u_odd > u_even or not); a pair that never changes drives its
-   * DOF one way only.  0 without a neural system. */
+   * DOF one way only (the lead is the raw comparison, with no dead band).  0 without a
+   * neural system (summary.json then has no oscillator_pairs). */
   double pair_active[NMS_NPAIR][2];
   double pair_switch_hz[NMS_NPAIR];
   int captured;             /* the state at the right heel strike asked for was kept */

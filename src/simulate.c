@@ -325,7 +325,11 @@ static int write_summary(const nms_model *m, const nms_controller *ctrl, const n
       char name[16];
       snprintf(name, sizeof name, "%d/%d", 2 * j + 1, 2 * j + 2);
       cJSON_AddStringToObject(e, "oscillators", name);
-      cJSON_AddStringToObject(e, "drives", m->coord[nms_osc_joint(2 * j + 1) - 1].label);
+      /* the pair 31/32 drives both shoulders, the left in antiphase (cpg.c) */
+      char drives[96];
+      snprintf(drives, sizeof drives, "%s%s", m->coord[nms_osc_joint(2 * j + 1) - 1].label,
+               2 * j + 1 == 31 ? " (and the left shoulder in antiphase)" : "");
+      cJSON_AddStringToObject(e, "drives", drives);
       cJSON *a = cJSON_AddArrayToObject(e, "active_fraction");
       cJSON_AddItemToArray(a, cJSON_CreateNumber(r->pair_active[j][0]));
       cJSON_AddItemToArray(a, cJSON_CreateNumber(r->pair_active[j][1]));
@@ -556,9 +560,10 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
     /* eq. 2 and 3: energy and tension-rate integrals over this step */
     energy_J += (energy_muscles_rate(m, d) + basal_W) * h;
     assist_int += d->assist_load * h;
-    if (ctrl) /* the oscillator pairs' activity: u_n is x[2 NQ - 1 + n] */
+    if (ctrl) /* the oscillator pairs' activity (u_n is x[2 NQ - 1 + n]) */
       for (int j = 0; j < NMS_NPAIR; j++) {
         const double ua = x[2 * NMS_NQ + 2 * j], ub = x[2 * NMS_NQ + 2 * j + 1];
+        _Static_assert(2 * NMS_NPAIR == NMS_NOSC, "a pair is two oscillators");
         if (ua > 0) pair_on[j][0] += h;
         if (ub > 0) pair_on[j][1] += h;
         const int lead = ua > ub;

@@ -221,6 +221,15 @@ grep -q '^bounds alpha_38 -50 0$' "$tmp/k/start_sagittal.par" &&
   grep -q '^alpha_36 0.5 ' "$tmp/k/start_sagittal.par"
 report $? "lambda_15 < lambda_16: the ankle's gains <= 0; lambda_13 < lambda_14: alpha_36 >= 0"
 
+echo "acquire flow: a start without the lambda a sign rule follows"
+start "$tmp/m"
+grep -v '^lambda_15 ' "$tmp/m/start.par" > "$tmp/m/start.tmp" && mv "$tmp/m/start.tmp" "$tmp/m/start.par"
+FAKE_LOG=$tmp/m.log OUT=$tmp/m NMS=$tmp/nmsgait sh "$here/tools/acquire.sh" > "$tmp/m.out" 2>&1
+rc=$?
+[ $rc -ne 0 ] && grep -q "no lambda_16 or lambda_15 line, which the sign of alpha_38 follows" "$tmp/m.out" &&
+  [ ! -e "$tmp/m/start_sagittal.par" ] && [ ! -e "$tmp/m.log" ]
+report $? "it stops with a message naming the file and the lambda, and writes no start"
+
 echo "acquire flow: a hips step that never walks"
 start "$tmp/c"
 FAKE_NOWALK_DIR="hips-0.7 hips-0.7-r" FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 \
@@ -248,9 +257,16 @@ check "hips-0.65 starts from hips-0.6's best, not the stalled step's" \
 n=$(wc -l < "$tmp/c.log")
 FAKE_NOWALK_DIR="hips-0.7 hips-0.7-r" FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 \
   GEN_STAGE=20 GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 TRACK_WEIGHT=2 TRACK_SIGMA=0.3 \
-  TRACK_LIMIT= TRACK_HIPS= CYCLE_REF= SIGN_BOUNDS=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c2.out" 2>&1
-check "a rerun of a finished acquisition starts no optimization" \
+  TRACK_LIMIT= TRACK_HIPS= CYCLE_REF= SIGN_BOUNDS=0 BALANCE_SIGNS=0 ANKLE_SIGNS=0 KNEE_SIGNS=0 \
+  HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c2.out" 2>&1
+check "a rerun of a finished acquisition ends with 0" [ $? -eq 0 ]
+check "and starts no optimization" \
   [ "$(sed -n "$((n + 1)),\$p" "$tmp/c.log" | grep -c '^optimize')" -eq 0 ]
+# the gains' sign rules follow the pairs' orientation, which only SIGN_BOUNDS keeps
+OUT=$tmp/c3 NMS=$tmp/nmsgait FAKE_LOG=$tmp/c3.log SIGN_BOUNDS=0 sh "$here/tools/acquire.sh" > "$tmp/c3.out" 2>&1
+rc=$?
+[ $rc -eq 2 ] && grep -q "need SIGN_BOUNDS=1" "$tmp/c3.out" && [ ! -e "$tmp/c3.log" ]
+report $? "SIGN_BOUNDS=0 with a sign rule on: exit 2, with a message, nothing run"
 
 echo "acquire flow: hips steps that never walk below the smallest step"
 start "$tmp/d"

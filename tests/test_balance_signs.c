@@ -1,17 +1,17 @@
 /* The signs that tools/acquire.sh gives the hips' frontal and heading feedback gains
  * (BALANCE_SIGNS) restore, and those of the ankle's (ANKLE_SIGNS) and the stance knee's
- * (KNEE_SIGNS) act as named: for each
- * gain, with the sign of the rule, the chain
+ * (KNEE_SIGNS) act as named: for each gain, with the sign of the rule, the chain
  *   sensed error (from a real perturbed posture, through senses_compute)
  *   -> feed_n (feedback_compute, A8, only that alpha nonzero)
  *   -> the change of the pair's command c_i (a CPG pair run with a constant feed, A6-A7)
- *   -> the body's acceleration under that command as a joint moment (body_accelerations)
+ *   -> the body's world acceleration under that command as a joint moment
+ *      (body_accelerations and MuJoCo's Jacobians)
  * moves the body against the error: the pelvis's roll and heading back, the swing foot
  * toward the centre of gravity (and its motion) and its toes back, the stance hip toward
- * abduction for the bias; the stance ankle toward plantarflexion, the swing ankle toward
- * dorsiflexion; the stance knee toward straight.  The rule depends on the pairs' orientation (lambda_17 < lambda_18,
- * lambda_19 > lambda_20, lambda_15 > lambda_16, lambda_13 < lambda_14 as the fit gives them); both orientations are checked, and the
- * opposite sign of each gain must move the body the other way.
+ * abduction for the bias; the stance foot's toes down (push-off), the swing foot's up; the
+ * stance knee toward straight.  The rule depends on the pairs' orientation (lambda_17 <
+ * lambda_18, lambda_19 > lambda_20, lambda_15 > lambda_16, lambda_13 < lambda_14 as the fit
+ * gives them); both orientations are checked.
  *
  * The accelerations are those of the free body at rest, no contact (the moment's first
  * effect; a stance foot on the ground only adds the ground's reaction to the same sign). */
@@ -27,9 +27,11 @@
 
 NMS_TEST_MODEL_FIXTURE
 
-/* the sign of d(mean c)/d(feed) of one oscillator pair (A6-A7, Taga-like constants and the
- * pair's mutual inhibition), from runs with a constant feed +-f into its first oscillator
- * (the second gets -feed, as feedback_compute gives it) */
+/* the mean command c of one oscillator pair under a constant feed f into its first
+ * oscillator (the second gets -f, as feedback_compute gives it): A6-A7 with Taga's hip
+ * constants (tau 0.05 s, tau' 0.6 s, beta 2.5) and the pair's mutual inhibition, the pair
+ * modelled in the slot of oscillators 23/24 whatever DOF it stands for; the difference of two
+ * such means gives the sign of d(mean c)/d(feed) */
 static double pair_mean_command(double lambda_odd, double lambda_even, double f) {
   nms_cpg c;
   double tau[NMS_NOSC_DISTINCT], tau2[NMS_NOSC_DISTINCT], lam[NMS_NOSC_DISTINCT];
@@ -39,8 +41,8 @@ static double pair_mean_command(double lambda_odd, double lambda_even, double f)
     tau2[k] = 0.6;
     lam[k] = 0.0;
   }
-  lam[16] = lambda_odd; /* lambda_17, oscillator 23 */
-  lam[17] = lambda_even; /* lambda_18, oscillator 24 */
+  lam[16] = lambda_odd; /* the slot of lambda_17, oscillator 23 */
+  lam[17] = lambda_even;
   cpg_delta_pairs(delta, -2.0);
   assert_int_equal(cpg_expand(&c, tau, tau2, lam, 2.5, 1.0, delta), 0);
   double u[NMS_NOSC + 1] = {0}, z[NMS_NOSC + 1] = {0}, du[NMS_NOSC + 1], dz[NMS_NOSC + 1];
@@ -66,7 +68,12 @@ static double pair_mean_command(double lambda_odd, double lambda_even, double f)
   return sum / n;
 }
 
-typedef enum { PELVIS_ROLL, PELVIS_YAW, FOOT_R_Y, FOOT_L_Y, FOOT_R_YAW, OWN_DOF } response;
+/* the world accelerations measured: angular about X (roll), Z (yaw) or Y (pitch: > 0 turns a
+ * segment's top forward and its lower end back), or a foot origin's lateral (y) one */
+typedef enum {
+  PELVIS_ROLL, PELVIS_YAW, FOOT_R_Y, FOOT_L_Y, FOOT_R_YAW, FOOT_R_PITCH, FOOT_L_PITCH,
+  SHANK_R_PITCH, SHANK_L_PITCH
+} response;
 
 /* the acceleration measured, per unit moment (1 N m) on paper joint 'joint', at rest in q */
 static double response_per_moment(nms_data *d, const double *q, int joint, response r) {
@@ -77,18 +84,20 @@ static double response_per_moment(nms_data *d, const double *q, int joint, respo
   body_accelerations(M, d, f1, a1);
   double dq[NMS_NQ];
   for (int i = 0; i < NMS_NQ; i++) dq[i] = a1[i] - a0[i];
-  if (r == OWN_DOF) return dq[M->coord[joint - 1].qpos];
   /* world accelerations at rest: J qdd (no velocity terms) */
   memcpy(d->mj->qpos, q, sizeof(double) * NMS_NQ);
   mj_kinematics(M->mj, d->mj);
   mj_comPos(M->mj, d->mj);
   static double jacp[3 * NMS_NQ], jacr[3 * NMS_NQ];
-  int body = r == PELVIS_ROLL || r == PELVIS_YAW ? M->pelvis_body
-             : r == FOOT_L_Y                     ? M->foot_body[1]
-                                                 : M->foot_body[0];
+  int body = r == PELVIS_ROLL || r == PELVIS_YAW      ? M->pelvis_body
+             : r == FOOT_L_Y || r == FOOT_L_PITCH     ? M->foot_body[1]
+             : r == SHANK_R_PITCH                     ? mj_name2id(M->mj, mjOBJ_BODY, "shank_r")
+             : r == SHANK_L_PITCH                     ? mj_name2id(M->mj, mjOBJ_BODY, "shank_l")
+                                                      : M->foot_body[0];
+  assert_true(body > 0);
   mj_jacBody(M->mj, d->mj, jacp, jacr, body);
   const double *J = r == FOOT_R_Y || r == FOOT_L_Y ? jacp : jacr;
-  int row = r == PELVIS_ROLL ? 0 : r == FOOT_R_Y || r == FOOT_L_Y ? 1 : 2;
+  int row = r == PELVIS_ROLL ? 0 : r == PELVIS_YAW || r == FOOT_R_YAW ? 2 : 1;
   double a = 0.0;
   for (int i = 0; i < NMS_NQ; i++) a += J[row * NMS_NQ + i] * dq[i];
   return a;
@@ -142,27 +151,28 @@ static const balance_case cases[] = {
      "alpha_52: pelvis heading, right stance"},
     {52, -1, 0, 29, 14, 0, 1, {1, 0, 0}, {0.05, 0, 0}, 0, 0, PELVIS_YAW, -1,
      "alpha_52: pelvis heading, left stance"},
-    /* the ankle (q13 > 0 dorsiflexion): push-off as the leg tilts forward over the stance
-     * foot (hip extended: thigh and shank tops forward, theta_y11, theta_y12 > 0), a stance
-     * plantarflexion bias, a swing dorsiflexion one */
-    {38, +1, 2, 15, 13, 1, 0, {11, 0, 0}, {-0.3, 0, 0}, 0, 0, OWN_DOF, -1,
+    /* the ankle: push-off (plantarflexion: the toes go down, a foot pitch > 0) as the leg
+     * tilts forward over the stance foot (hip extended: thigh and shank tops forward,
+     * theta_y11, theta_y12 > 0), a stance plantarflexion bias, a swing dorsiflexion one */
+    {38, +1, 2, 15, 13, 1, 0, {11, 0, 0}, {-0.3, 0, 0}, 0, 0, FOOT_R_PITCH, +1,
      "alpha_38: stance thigh forward, plantarflexion"},
-    {39, +1, 2, 15, 13, 1, 0, {11, 0, 0}, {-0.3, 0, 0}, 0, 0, OWN_DOF, -1,
+    {39, +1, 2, 15, 13, 1, 0, {11, 0, 0}, {-0.3, 0, 0}, 0, 0, FOOT_R_PITCH, +1,
      "alpha_39: stance shank forward, plantarflexion"},
-    {40, +1, 2, 15, 13, 1, 0, {11, 0, 0}, {-0.3, 0, 0}, 0, 0, OWN_DOF, -1,
+    {40, +1, 2, 15, 13, 1, 0, {11, 0, 0}, {-0.3, 0, 0}, 0, 0, FOOT_R_PITCH, +1,
      "alpha_40: stance shank forward (cubic), plantarflexion"},
-    {42, +1, 2, 15, 13, 1, 0, {0, 0, 0}, {0, 0, 0}, 0, 0, OWN_DOF, -1,
+    {42, +1, 2, 15, 13, 1, 0, {0, 0, 0}, {0, 0, 0}, 0, 0, FOOT_R_PITCH, +1,
      "alpha_42: stance bias, plantarflexion"},
-    {43, +1, 2, 15, 13, 0, 1, {0, 0, 0}, {0, 0, 0}, 0, 0, OWN_DOF, +1,
+    {43, +1, 2, 15, 13, 0, 1, {0, 0, 0}, {0, 0, 0}, 0, 0, FOOT_R_PITCH, -1,
      "alpha_43: swing bias, dorsiflexion"},
-    {42, +1, 2, 21, 18, 0, 1, {0, 0, 0}, {0, 0, 0}, 0, 0, OWN_DOF, -1,
+    {42, +1, 2, 21, 18, 0, 1, {0, 0, 0}, {0, 0, 0}, 0, 0, FOOT_L_PITCH, +1,
      "alpha_42: left stance bias, plantarflexion"},
-    /* the stance knee (q12 > 0 flexion): a stretch reflex toward straight */
-    {36, +1, 3, 13, 12, 1, 0, {12, 0, 0}, {0.3, 0, 0}, 0, 0, OWN_DOF, -1,
+    /* the stance knee: a stretch reflex toward straight (extension turns the shank's lower
+     * end forward: a shank pitch < 0) */
+    {36, +1, 3, 13, 12, 1, 0, {12, 0, 0}, {0.3, 0, 0}, 0, 0, SHANK_R_PITCH, -1,
      "alpha_36: a flexed stance knee extends"},
-    {36, +1, 3, 13, 12, 1, 0, {12, 0, 0}, {-0.2, 0, 0}, 0, 0, OWN_DOF, +1,
+    {36, +1, 3, 13, 12, 1, 0, {12, 0, 0}, {-0.2, 0, 0}, 0, 0, SHANK_R_PITCH, +1,
      "alpha_36: a hyperextended stance knee flexes"},
-    {36, +1, 3, 19, 17, 0, 1, {17, 0, 0}, {0.3, 0, 0}, 0, 0, OWN_DOF, -1,
+    {36, +1, 3, 19, 17, 0, 1, {17, 0, 0}, {0.3, 0, 0}, 0, 0, SHANK_L_PITCH, -1,
      "alpha_36: a flexed left stance knee extends"},
 };
 
@@ -187,7 +197,8 @@ static void check_orientation(int flip) {
       knee = l13 < l14 ? 1 : -1;
   for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
     const balance_case *cs = &cases[k];
-    int sign = cs->sign_fit * (cs->pair == 1 ? ab : cs->pair == 2 ? ank : cs->pair == 3 ? knee : rot);
+    int orient = cs->pair == 1 ? ab : cs->pair == 2 ? ank : cs->pair == 3 ? knee : rot;
+    int sign = cs->sign_fit * orient;
     double q[NMS_NQ], qd[NMS_NQ] = {0};
     memcpy(q, M->q_stand, sizeof q);
     for (int j = 0; j < 3; j++)
@@ -198,21 +209,16 @@ static void check_orientation(int flip) {
     s.gr = cs->gr;
     s.gl = cs->gl;
     if (cs->cog_rate) s.cogd[1] = 0.3;
-    for (int sg = -1; sg <= 1; sg += 2) { /* the rule's sign, and the other */
-      double alpha[NMS_NALPHA + 1] = {0}, feed[33], er, el;
-      alpha[cs->alpha] = sg * sign;
-      feedback_compute(alpha, &s, feed, &er, &el);
-      double g = cs->pair == 1 ? g_ab : cs->pair == 2 ? g_ank : cs->pair == 3 ? g_knee : g_rot;
-      double dc = feed[cs->feed_n] * g; /* the command's change, up to a positive factor */
-      double a = dc * response_per_moment(d, q, cs->joint, cs->r);
-      if (!(fabs(a) > 0.0)) fail_msg("%s: no response (feed %g)", cs->what, feed[cs->feed_n]);
-      int moves = a > 0 ? 1 : -1;
-      if (sg == 1 && moves != cs->want)
-        fail_msg("%s (pairs %s): the rule's sign moves the body the wrong way", cs->what,
-                 flip ? "turned round" : "as fitted");
-      if (sg == -1 && moves == cs->want)
-        fail_msg("%s: the opposite sign restores too", cs->what);
-    }
+    double alpha[NMS_NALPHA + 1] = {0}, feed[33], er, el;
+    alpha[cs->alpha] = sign;
+    feedback_compute(alpha, &s, feed, &er, &el);
+    double g = cs->pair == 1 ? g_ab : cs->pair == 2 ? g_ank : cs->pair == 3 ? g_knee : g_rot;
+    double dc = feed[cs->feed_n] * g; /* the command's change, up to a positive factor */
+    double a = dc * response_per_moment(d, q, cs->joint, cs->r);
+    if (!(fabs(a) > 0.0)) fail_msg("%s: no response (feed %g)", cs->what, feed[cs->feed_n]);
+    if ((a > 0 ? 1 : -1) != cs->want)
+      fail_msg("%s (pairs %s): the rule's sign moves the body the wrong way", cs->what,
+               flip ? "turned round" : "as fitted");
   }
   nms_data_free(d);
 }

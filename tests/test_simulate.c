@@ -145,8 +145,9 @@ typedef struct {
 static void pair_record(void *ctx, double t, const double *x, int n) {
   pair_rec *r = ctx;
   if (t > r->t_end - 0.5 * r->h) return; /* the last sample ends the run: not a step */
+  const double *u = x + 2 * NMS_NQ - 1; /* u_1..u_32, as derivative.c lays them out */
   for (int j = 0; j < NMS_NPAIR; j++) {
-    double ua = x[2 * NMS_NQ + 2 * j], ub = x[2 * NMS_NQ + 2 * j + 1]; /* u_(2j+1), u_(2j+2) */
+    double ua = u[2 * j + 1], ub = u[2 * j + 2];
     if (ua > 0) r->on[j][0] += r->h;
     if (ub > 0) r->on[j][1] += r->h;
     int lead = ua > ub;
@@ -189,7 +190,8 @@ static void test_oscillator_pairs(void **st) {
   nms_options_default(&o0);
   o0.duration_s = 0.1;
   assert_int_equal(nms_simulate(M, NULL, &o0, NULL, &r, &err), 0);
-  for (int j = 0; j < NMS_NPAIR; j++) assert_true(r.pair_switch_hz[j] == 0 && r.pair_active[j][0] == 0);
+  for (int j = 0; j < NMS_NPAIR; j++)
+    assert_true(r.pair_switch_hz[j] == 0 && r.pair_active[j][0] == 0 && r.pair_active[j][1] == 0);
   nms_controller_free(c);
 }
 

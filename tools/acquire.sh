@@ -103,6 +103,12 @@ STEP_SIGMA=${STEP_SIGMA:-0.002}
 stage_sigma=$SIGMA  # the initial step of the stages started from here on
 MAX_TIME=${MAX_TIME:-12}
 NMS=${NMS:-./build/nmsgait}  # a frozen copy keeps a long run on one binary
+# the sign rules of the feedback gains follow each pair's orientation, which only the sign
+# bounds on the lambdas keep for the rest of the run
+if [ "$SIGN_BOUNDS" != 1 ] && { [ "$BALANCE_SIGNS" = 1 ] || [ "$ANKLE_SIGNS" = 1 ] || [ "$KNEE_SIGNS" = 1 ]; }; then
+  echo "acquire: BALANCE_SIGNS, ANKLE_SIGNS and KNEE_SIGNS need SIGN_BOUNDS=1 (set them to 0 too)" >&2
+  exit 2
+fi
 mkdir -p "$OUT"
 start=$(date +%s)
 
@@ -253,15 +259,33 @@ fi
 # Left free, the three chains' sagittal walkers all took it negative (acq41 -3.1, acq50 -9.3,
 # acq51 -4.0): a positive feedback that locks the stance knee on its hyperextension limit
 # (-20 deg, the limits carrying 75 N m on average in acq51's frontal walker).
-ankle_bounds() { # PAR: it, with the bounds (read twice: its lambdas first)
-  awk -v on="$ANKLE_SIGNS" -v knee="$KNEE_SIGNS" '
-    FNR == NR { if ($1 ~ /^lambda_(13|14|15|16)$/) l[$1] = $2; next }
-    FNR == 1 { o = l["lambda_15"] > l["lambda_16"] ? 1 : -1
-      if (on == 1) { split("38 39 40 42 43", p, " "); for (k in p) sgn["alpha_" p[k]] = o }
-      if (knee == 1) sgn["alpha_36"] = l["lambda_13"] < l["lambda_14"] ? 1 : -1 }
+# gain_signs PAR SPEC...: PAR with each gain of SPEC bounded to one sign ([0, 50] or [-50, 0])
+# and a start of the wrong sign or 0 set to 0.5 of the right one.  A SPEC item "alpha_N:A<B"
+# takes the positive sign when lambda_A < lambda_B (the pair's orientation in PAR), else the
+# negative; bounds lines PAR had for these gains are replaced.  PAR is read twice (its
+# lambdas first); a lambda missing from it is an error.
+gain_signs() {
+  f=$1; shift
+  awk -v spec="$*" -v file="$f" '
+    BEGIN { n = split(spec, it, " ")
+      for (k = 1; k <= n; k++) { split(it[k], a, ":"); split(a[2], ab, "<")
+        name[k] = a[1]; la[k] = "lambda_" ab[1]; lb[k] = "lambda_" ab[2] } }
+    FNR == NR { if ($1 ~ /^lambda_[0-9]+$/) l[$1] = $2; next }
+    FNR == 1 { for (k = 1; k <= n; k++) {
+        if (!(la[k] in l) || !(lb[k] in l)) {
+          printf "acquire: %s: no %s or %s line, which the sign of %s follows\n", file, la[k], lb[k], name[k] > "/dev/stderr"
+          bad = 1; exit 1 }
+        sgn[name[k]] = l[la[k]] < l[lb[k]] ? 1 : -1 } }
+    $1 == "bounds" && ($2 in sgn) { next }
     ($1 in sgn) { if ($2 * sgn[$1] <= 0) $2 = 0.5 * sgn[$1] }
     { print }
-    END { for (n in sgn) print "bounds " n (sgn[n] > 0 ? " 0 50" : " -50 0") }' "$1" "$1"
+    END { if (bad) exit 1
+      for (k = 1; k <= n; k++) print "bounds " name[k] (sgn[name[k]] > 0 ? " 0 50" : " -50 0") }' "$f" "$f"
+}
+ankle_bounds() { # PAR: it, with the ankle's and the knee's gains bounded as asked
+  set --  "$1" $([ "$ANKLE_SIGNS" = 1 ] && echo alpha_38:16\<15 alpha_39:16\<15 alpha_40:16\<15 \
+    alpha_42:16\<15 alpha_43:16\<15) $([ "$KNEE_SIGNS" = 1 ] && echo alpha_36:13\<14)
+  if [ $# -gt 1 ]; then gain_signs "$@"; else cat "$1"; fi
 }
 if [ ! -f "$OUT/start_sagittal.par" ]; then
   { ankle_bounds "$OUT/start.par"
@@ -294,16 +318,11 @@ stage sagittal "$OUT/start_sagittal.par" 1 "$GEN_STAGE" 1 sagittal
 # alpha_51 while the aid's pelvis and hip springs held the body (acq51's trunk walker:
 # alpha_44 -2.9, 45 -2.6, 46 -1.1, 47 -0.2, 50 -1.9, 52 +9.6).  A start value of the wrong
 # sign or 0 becomes 0.5 of the right sign.
-balance_bounds() { # PAR: it, with the bounds (read twice: its lambdas first)
-  awk -v on="$BALANCE_SIGNS" '
-    FNR == NR { if ($1 ~ /^lambda_(17|18|19|20)$/) l[$1] = $2; next }
-    FNR == 1 {
-      ab = l["lambda_17"] < l["lambda_18"] ? 1 : -1; rot = l["lambda_19"] > l["lambda_20"] ? 1 : -1
-      split("44 45 46 47 50", p, " "); for (k in p) sgn["alpha_" p[k]] = ab
-      sgn["alpha_51"] = rot; sgn["alpha_52"] = -rot }
-    on == 1 && ($1 in sgn) { if ($2 * sgn[$1] <= 0) $2 = 0.5 * sgn[$1] }
-    { print }
-    END { if (on == 1) for (n in sgn) print "bounds " n (sgn[n] > 0 ? " 0 50" : " -50 0") }' "$1" "$1"
+balance_bounds() { # PAR: it, with the hips' frontal and heading gains bounded as asked
+  if [ "$BALANCE_SIGNS" = 1 ]; then
+    gain_signs "$1" alpha_44:17\<18 alpha_45:17\<18 alpha_46:17\<18 alpha_47:17\<18 \
+      alpha_50:17\<18 alpha_51:20\<19 alpha_52:19\<20
+  else cat "$1"; fi
 }
 if [ ! -f "$OUT/start_frontal.par" ]; then
   { grep -v '^fixed ' "$STAGE_DIR/best.par" > "$OUT/start_frontal.par.nofix"
