@@ -120,7 +120,7 @@ report $? "sign bounds: each pair's two gains keep the signs of the start, oppos
 report $? "balance signs: the hips' frontal and heading gains bounded to the restoring signs, a 0 start moved inside"
 # and the ankle's (taga.par: lambda_15 10 > lambda_16 -10, a feed_15 > 0 dorsiflexes), from the
 # sagittal stage on
-[ "$(grep -c '^bounds alpha_' "$tmp/a/start_sagittal.par")" -eq 6 ] &&
+[ "$(grep -c '^bounds alpha_\(3[6-9]\|4[0-3]\) ' "$tmp/a/start_sagittal.par")" -eq 6 ] &&
   grep -q '^bounds alpha_36 -50 0$' "$tmp/a/start_sagittal.par" &&
   grep -q '^alpha_36 -0.5 ' "$tmp/a/start_sagittal.par" &&
   grep -q '^bounds alpha_38 0 50$' "$tmp/a/start_sagittal.par" &&
@@ -129,6 +129,19 @@ report $? "balance signs: the hips' frontal and heading gains bounded to the res
   grep -q '^alpha_42 0.5 ' "$tmp/a/start_sagittal.par" &&
   grep -q '^bounds alpha_39 0 50$' "$tmp/a/trunk_3d.par"
 report $? "ankle and knee signs: alpha_38-40, 42, 43 bounded to the signs of push-off and toe clearance, alpha_36 to a stretch reflex (taga: lambda_13 10 > lambda_14 -10, a feed_13 > 0 flexes), a 0 start moved inside"
+# and the trunk's (taga: every trunk pair lambda_odd 10 > lambda_even -10), from the sagittal
+# stage on, and again, not twice, where the trunk stage starts
+[ "$(grep -c '^bounds alpha_\([1-9]\|1[0-9]\|2[0-2]\) ' "$tmp/a/start_sagittal.par")" -eq 17 ] &&
+  grep -q '^bounds alpha_1 0 50$' "$tmp/a/start_sagittal.par" &&
+  grep -q '^bounds alpha_7 0 50$' "$tmp/a/start_sagittal.par" &&
+  grep -q '^bounds alpha_11 -50 0$' "$tmp/a/start_sagittal.par" &&
+  grep -q '^bounds alpha_22 -50 0$' "$tmp/a/start_sagittal.par" &&
+  ! grep -q '^bounds alpha_8 ' "$tmp/a/start_sagittal.par" &&
+  grep -q '^alpha_11 -0.5 ' "$tmp/a/start_sagittal.par" &&
+  [ "$(grep -c '^bounds alpha_11 ' "$tmp/a/start_trunk.par")" -eq 1 ] &&
+  [ "$(grep -c '^bounds alpha_38 ' "$tmp/a/start_trunk.par")" -eq 1 ] &&
+  grep -q '^fixed alpha_38$' "$tmp/a/start_trunk.par" && ! grep -q '^fixed alpha_11$' "$tmp/a/start_trunk.par"
+report $? "trunk signs: alpha_1-4, 7 >= 0 and alpha_11-22 <= 0 (taga's orientation), bounded once in the trunk stage, whose fixed lines stay as they were"
 check "transverse stage: 106 of 125 fixed" [ "$(grep -c '^fixed ' "$tmp/a/start_transverse.par")" -eq 106 ]
 check "trunk stage: 54 of 125 fixed" [ "$(grep -c '^fixed ' "$tmp/a/start_trunk.par")" -eq 54 ]
 check "the rotation pairs start with the hip pair's time constants" \
@@ -234,7 +247,7 @@ echo "acquire flow: a hips step that never walks"
 start "$tmp/c"
 FAKE_NOWALK_DIR="hips-0.7 hips-0.7-r" FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 \
   GEN_STAGE=20 GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 TRACK_WEIGHT=2 TRACK_SIGMA=0.3 \
-  TRACK_LIMIT= TRACK_HIPS= CYCLE_REF= SIGN_BOUNDS=0 BALANCE_SIGNS=0 ANKLE_SIGNS=0 KNEE_SIGNS=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
+  TRACK_LIMIT= TRACK_HIPS= CYCLE_REF= SIGN_BOUNDS=0 BALANCE_SIGNS=0 ANKLE_SIGNS=0 KNEE_SIGNS=0 TRUNK_SIGNS=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
 check "the script ends with 0" [ $? -eq 0 ]
 check "SIGN_BOUNDS=0: no sign bounds" [ "$(grep -c '^bounds ' "$tmp/c/start_sagittal.par")" -eq 0 ]
 [ "$(grep -c '^bounds ' "$tmp/c/start_frontal.par")" -eq 0 ] &&
@@ -258,12 +271,12 @@ n=$(wc -l < "$tmp/c.log")
 FAKE_NOWALK_DIR="hips-0.7 hips-0.7-r" FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 \
   GEN_STAGE=20 GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 TRACK_WEIGHT=2 TRACK_SIGMA=0.3 \
   TRACK_LIMIT= TRACK_HIPS= CYCLE_REF= SIGN_BOUNDS=0 BALANCE_SIGNS=0 ANKLE_SIGNS=0 KNEE_SIGNS=0 \
-  HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c2.out" 2>&1
+  TRUNK_SIGNS=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c2.out" 2>&1
 check "a rerun of a finished acquisition ends with 0" [ $? -eq 0 ]
 check "and starts no optimization" \
   [ "$(sed -n "$((n + 1)),\$p" "$tmp/c.log" | grep -c '^optimize')" -eq 0 ]
 # the gains' sign rules follow the pairs' orientation, which only SIGN_BOUNDS keeps
-OUT=$tmp/c3 NMS=$tmp/nmsgait FAKE_LOG=$tmp/c3.log SIGN_BOUNDS=0 sh "$here/tools/acquire.sh" > "$tmp/c3.out" 2>&1
+OUT=$tmp/c3 NMS=$tmp/nmsgait FAKE_LOG=$tmp/c3.log SIGN_BOUNDS=0 BALANCE_SIGNS=0 ANKLE_SIGNS=0 KNEE_SIGNS=0 sh "$here/tools/acquire.sh" > "$tmp/c3.out" 2>&1
 rc=$?
 [ $rc -eq 2 ] && grep -q "need SIGN_BOUNDS=1" "$tmp/c3.out" && [ ! -e "$tmp/c3.log" ]
 report $? "SIGN_BOUNDS=0 with a sign rule on: exit 2, with a message, nothing run"

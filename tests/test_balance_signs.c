@@ -9,7 +9,8 @@
  * moves the body against the error: the pelvis's roll and heading back, the swing foot
  * toward the centre of gravity (and its motion) and its toes back, the stance hip toward
  * abduction for the bias; the stance foot's toes down (push-off), the swing foot's up; the
- * stance knee toward straight.  The rule depends on the pairs' orientation (lambda_17 <
+ * stance knee toward straight; the trunk's segments back toward upright, their joints toward
+ * neutral, damped (TRUNK_SIGNS).  The rule depends on the pairs' orientation (lambda_17 <
  * lambda_18, lambda_19 > lambda_20, lambda_15 > lambda_16, lambda_13 < lambda_14 as the fit
  * gives them); both orientations are checked.
  *
@@ -72,7 +73,8 @@ static double pair_mean_command(double lambda_odd, double lambda_even, double f)
  * segment's top forward and its lower end back), or a foot origin's lateral (y) one */
 typedef enum {
   PELVIS_ROLL, PELVIS_YAW, FOOT_R_Y, FOOT_L_Y, FOOT_R_YAW, FOOT_R_PITCH, FOOT_L_PITCH,
-  SHANK_R_PITCH, SHANK_L_PITCH
+  SHANK_R_PITCH, SHANK_L_PITCH, LUMBAR_LOWER_ROLL, LUMBAR_LOWER_YAW, LUMBAR_LOWER_PITCH,
+  LUMBAR_UPPER_PITCH, THORAX_PITCH
 } response;
 
 /* the acceleration measured, per unit moment (1 N m) on paper joint 'joint', at rest in q */
@@ -89,15 +91,21 @@ static double response_per_moment(nms_data *d, const double *q, int joint, respo
   mj_kinematics(M->mj, d->mj);
   mj_comPos(M->mj, d->mj);
   static double jacp[3 * NMS_NQ], jacr[3 * NMS_NQ];
-  int body = r == PELVIS_ROLL || r == PELVIS_YAW      ? M->pelvis_body
-             : r == FOOT_L_Y || r == FOOT_L_PITCH     ? M->foot_body[1]
-             : r == SHANK_R_PITCH                     ? mj_name2id(M->mj, mjOBJ_BODY, "shank_r")
-             : r == SHANK_L_PITCH                     ? mj_name2id(M->mj, mjOBJ_BODY, "shank_l")
-                                                      : M->foot_body[0];
+  int body = r == PELVIS_ROLL || r == PELVIS_YAW  ? M->pelvis_body
+             : r == FOOT_L_Y || r == FOOT_L_PITCH ? M->foot_body[1]
+             : r == FOOT_R_Y || r == FOOT_R_YAW || r == FOOT_R_PITCH ? M->foot_body[0]
+             : mj_name2id(M->mj, mjOBJ_BODY,
+                          r == SHANK_R_PITCH        ? "shank_r"
+                          : r == SHANK_L_PITCH      ? "shank_l"
+                          : r == LUMBAR_UPPER_PITCH ? "lumbar_upper"
+                          : r == THORAX_PITCH       ? "thorax"
+                                                    : "lumbar_lower");
   assert_true(body > 0);
   mj_jacBody(M->mj, d->mj, jacp, jacr, body);
   const double *J = r == FOOT_R_Y || r == FOOT_L_Y ? jacp : jacr;
-  int row = r == PELVIS_ROLL ? 0 : r == PELVIS_YAW || r == FOOT_R_YAW ? 2 : 1;
+  int row = r == PELVIS_ROLL || r == LUMBAR_LOWER_ROLL                   ? 0
+            : r == PELVIS_YAW || r == FOOT_R_YAW || r == LUMBAR_LOWER_YAW ? 2
+                                                                          : 1;
   double a = 0.0;
   for (int i = 0; i < NMS_NQ; i++) a += J[row * NMS_NQ + i] * dq[i];
   return a;
@@ -107,7 +115,7 @@ typedef struct {
   int alpha;       /* the gain */
   int sign_fit;    /* its sign by the rule, for the fit's orientation of the pairs */
   int pair;        /* 1: the ab/adduction pair (lambda_17, 18), 0: rotation (19, 20), 2: the
-                      ankle (15, 16), 3: the knee (13, 14) */
+                      ankle (15, 16), 3: the knee (13, 14), 4: a trunk pair (1/2 .. 9/10) */
   int feed_n;      /* the oscillator it feeds */
   int joint;       /* the DOF that pair drives */
   double gr, gl;
@@ -174,6 +182,43 @@ static const balance_case cases[] = {
      "alpha_36: a hyperextended stance knee flexes"},
     {36, +1, 3, 19, 17, 0, 1, {17, 0, 0}, {0.3, 0, 0}, 0, 0, SHANK_L_PITCH, -1,
      "alpha_36: a flexed left stance knee extends"},
+    /* the trunk: its segments back toward upright and its joints toward neutral, damped
+     * (q4 rolls the lumbar segments about +X, q5 turns them about +Z, q6..q8 pitch them
+     * forward); the fit gives every trunk pair lambda_odd 2 > lambda_even -2 */
+    {1, +1, 4, 1, 4, 1, 1, {4, 0, 0}, {0.1, 0, 0}, 0, 0, LUMBAR_LOWER_ROLL, -1,
+     "alpha_1: lumbar bending back"},
+    {2, +1, 4, 1, 4, 1, 1, {4, 0, 0}, {0.3, 0, 0}, 1, 0, LUMBAR_LOWER_ROLL, -1,
+     "alpha_2: lumbar bending rate damped"},
+    {3, +1, 4, 1, 4, 1, 1, {4, 0, 0}, {0.1, 0, 0}, 0, 0, LUMBAR_LOWER_ROLL, -1,
+     "alpha_3: the spine's lateral lean back"},
+    {4, +1, 4, 1, 4, 1, 1, {4, 0, 0}, {0.3, 0, 0}, 1, 0, LUMBAR_LOWER_ROLL, -1,
+     "alpha_4: the spine's lateral lean rate damped"},
+    {7, +1, 4, 3, 5, 1, 1, {5, 0, 0}, {0.1, 0, 0}, 0, 0, LUMBAR_LOWER_YAW, -1,
+     "alpha_7: lumbar rotation back"},
+    {11, -1, 4, 5, 6, 1, 1, {6, 0, 0}, {0.1, 0, 0}, 0, 0, LUMBAR_LOWER_PITCH, -1,
+     "alpha_11: lower lumbar segment leaning forward, back"},
+    {12, -1, 4, 5, 6, 1, 1, {6, 0, 0}, {0.3, 0, 0}, 1, 0, LUMBAR_LOWER_PITCH, -1,
+     "alpha_12: its pitch rate damped"},
+    {13, -1, 4, 5, 6, 1, 1, {6, 0, 0}, {0.1, 0, 0}, 0, 0, LUMBAR_LOWER_PITCH, -1,
+     "alpha_13: lower lumbar flexion back"},
+    {14, -1, 4, 5, 6, 1, 1, {6, 0, 0}, {0.3, 0, 0}, 1, 0, LUMBAR_LOWER_PITCH, -1,
+     "alpha_14: its rate damped"},
+    {15, -1, 4, 7, 7, 1, 1, {7, 0, 0}, {0.1, 0, 0}, 0, 0, LUMBAR_UPPER_PITCH, -1,
+     "alpha_15: upper lumbar segment leaning forward, back"},
+    {16, -1, 4, 7, 7, 1, 1, {7, 0, 0}, {0.3, 0, 0}, 1, 0, LUMBAR_UPPER_PITCH, -1,
+     "alpha_16: its pitch rate damped"},
+    {17, -1, 4, 7, 7, 1, 1, {7, 0, 0}, {0.1, 0, 0}, 0, 0, LUMBAR_UPPER_PITCH, -1,
+     "alpha_17: upper lumbar flexion back"},
+    {18, -1, 4, 7, 7, 1, 1, {7, 0, 0}, {0.3, 0, 0}, 1, 0, LUMBAR_UPPER_PITCH, -1,
+     "alpha_18: its rate damped"},
+    {19, -1, 4, 9, 8, 1, 1, {8, 0, 0}, {0.1, 0, 0}, 0, 0, THORAX_PITCH, -1,
+     "alpha_19: thorax leaning forward, back"},
+    {20, -1, 4, 9, 8, 1, 1, {8, 0, 0}, {0.3, 0, 0}, 1, 0, THORAX_PITCH, -1,
+     "alpha_20: its pitch rate damped"},
+    {21, -1, 4, 9, 8, 1, 1, {8, 0, 0}, {0.1, 0, 0}, 0, 0, THORAX_PITCH, -1,
+     "alpha_21: thorax flexion back"},
+    {22, -1, 4, 9, 8, 1, 1, {8, 0, 0}, {0.3, 0, 0}, 1, 0, THORAX_PITCH, -1,
+     "alpha_22: its rate damped"},
 };
 
 static void check_orientation(int flip) {
@@ -184,20 +229,27 @@ static void check_orientation(int flip) {
    * or both pairs turned round; the pair's sign of d(mean c)/d(feed), measured */
   double l17 = flip ? 12 : -12, l18 = flip ? -2.4 : 2.4, l19 = flip ? -0.5 : 0.5,
          l20 = flip ? 2.2 : -2.2, l15 = flip ? -1 : 1, l16 = flip ? 31 : -31,
-         l13 = flip ? 0.1 : -0.1, l14 = flip ? -12.5 : 12.5;
+         l13 = flip ? 0.1 : -0.1, l14 = flip ? -12.5 : 12.5, lt1 = flip ? -2 : 2, lt2 = -lt1;
   double g_ab = pair_mean_command(l17, l18, 0.2) - pair_mean_command(l17, l18, -0.2);
   double g_rot = pair_mean_command(l19, l20, 0.2) - pair_mean_command(l19, l20, -0.2);
   double g_ank = pair_mean_command(l15, l16, 0.2) - pair_mean_command(l15, l16, -0.2);
   double g_knee = pair_mean_command(l13, l14, 0.2) - pair_mean_command(l13, l14, -0.2);
-  assert_true(fabs(g_ab) > 0.1 && fabs(g_rot) > 0.01 && fabs(g_ank) > 0.1 && fabs(g_knee) > 0.1);
+  double g_trunk = pair_mean_command(lt1, lt2, 0.2) - pair_mean_command(lt1, lt2, -0.2);
+  assert_true(fabs(g_ab) > 0.1 && fabs(g_rot) > 0.01 && fabs(g_ank) > 0.1 && fabs(g_knee) > 0.1 &&
+              fabs(g_trunk) > 0.01);
   /* the rules of acquire.sh: alpha_44-47, 50 take the sign of (lambda_17 < lambda_18), alpha_51
    * that of (lambda_19 > lambda_20), alpha_52 the other; alpha_38-40, 42, 43 that of
-   * (lambda_15 > lambda_16); alpha_36 that of (lambda_13 < lambda_14) */
+   * (lambda_15 > lambda_16); alpha_36 that of (lambda_13 < lambda_14); alpha_1-4, 7 that of
+   * (lambda_odd > lambda_even) of their pair, alpha_11-22 the other */
   int ab = l17 < l18 ? 1 : -1, rot = l19 > l20 ? 1 : -1, ank = l15 > l16 ? 1 : -1,
-      knee = l13 < l14 ? 1 : -1;
+      knee = l13 < l14 ? 1 : -1, trunk = lt1 > lt2 ? 1 : -1;
   for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
     const balance_case *cs = &cases[k];
-    int orient = cs->pair == 1 ? ab : cs->pair == 2 ? ank : cs->pair == 3 ? knee : rot;
+    int orient = cs->pair == 1   ? ab
+                 : cs->pair == 2 ? ank
+                 : cs->pair == 3 ? knee
+                 : cs->pair == 4 ? trunk
+                                 : rot;
     int sign = cs->sign_fit * orient;
     double q[NMS_NQ], qd[NMS_NQ] = {0};
     memcpy(q, M->q_stand, sizeof q);
@@ -212,7 +264,11 @@ static void check_orientation(int flip) {
     double alpha[NMS_NALPHA + 1] = {0}, feed[33], er, el;
     alpha[cs->alpha] = sign;
     feedback_compute(alpha, &s, feed, &er, &el);
-    double g = cs->pair == 1 ? g_ab : cs->pair == 2 ? g_ank : cs->pair == 3 ? g_knee : g_rot;
+    double g = cs->pair == 1   ? g_ab
+               : cs->pair == 2 ? g_ank
+               : cs->pair == 3 ? g_knee
+               : cs->pair == 4 ? g_trunk
+                               : g_rot;
     double dc = feed[cs->feed_n] * g; /* the command's change, up to a positive factor */
     double a = dc * response_per_moment(d, q, cs->joint, cs->r);
     if (!(fabs(a) > 0.0)) fail_msg("%s: no response (feed %g)", cs->what, feed[cs->feed_n]);
@@ -261,6 +317,16 @@ static void test_postures(void **st) {
   body_set_state(M, d, q, qd);
   senses_compute(M, d, q, qd, &s);
   assert_true(s.theta[11][1] > 0.2 && s.theta[12][1] > 0.2);
+  /* the trunk's postures: q4 > 0 rolls segment 6 about +X, q5 > 0 turns it about +Z, q6 > 0
+   * pitches it forward (and q7, q8 the segments above) */
+  const int tq[5] = {4, 5, 6, 7, 8}, seg[5] = {6, 6, 6, 7, 8}, ax[5] = {0, 2, 1, 1, 1};
+  for (int k = 0; k < 5; k++) {
+    memcpy(q, M->q_stand, sizeof q);
+    q[M->coord[tq[k] - 1].qpos] += 0.1;
+    body_set_state(M, d, q, qd);
+    senses_compute(M, d, q, qd, &s);
+    assert_true(s.theta[seg[k]][ax[k]] - (ax[k] == 1 ? s.thetabar[seg[k]][1] : 0.0) > 0.05);
+  }
   nms_data_free(d);
 }
 

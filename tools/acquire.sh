@@ -53,7 +53,8 @@
 # feedback gains keep the signs that restore, below; runs started before session 6 had
 # none; it acts where start_frontal.par is written), ANKLE_SIGNS (1: the same for the ankle's
 # feedback, below; it acts where start_sagittal.par is written), KNEE_SIGNS (1: the same for
-# the stance knee's, alpha_36, below), SIGMA (0.01: CMA-ES's initial step, normalized,
+# the stance knee's, alpha_36, below), TRUNK_SIGNS (1: the same for the trunk's, below; it
+# acts where start_sagittal.par and start_trunk.par are written), SIGMA (0.01: CMA-ES's initial step, normalized,
 # of the stages up to the trunk one, and hips-HIPS_FIRST) and STEP_SIGMA (0.002: that of the
 # hips steps and the stages after them, each of
 # which starts from a walker of the level before; session 5 measured that at 0.01 none of 12
@@ -95,6 +96,7 @@ SIGN_BOUNDS=${SIGN_BOUNDS:-1}
 BALANCE_SIGNS=${BALANCE_SIGNS:-1}
 ANKLE_SIGNS=${ANKLE_SIGNS:-1}
 KNEE_SIGNS=${KNEE_SIGNS:-1}
+TRUNK_SIGNS=${TRUNK_SIGNS:-1}
 PULL_WITH_HIPS=${PULL_WITH_HIPS:-1}
 HIPS_FIRST=${HIPS_FIRST:-0}
 CYCLE_REF=${CYCLE_REF-3}  # set but empty: off
@@ -105,8 +107,9 @@ MAX_TIME=${MAX_TIME:-12}
 NMS=${NMS:-./build/nmsgait}  # a frozen copy keeps a long run on one binary
 # the sign rules of the feedback gains follow each pair's orientation, which only the sign
 # bounds on the lambdas keep for the rest of the run
-if [ "$SIGN_BOUNDS" != 1 ] && { [ "$BALANCE_SIGNS" = 1 ] || [ "$ANKLE_SIGNS" = 1 ] || [ "$KNEE_SIGNS" = 1 ]; }; then
-  echo "acquire: BALANCE_SIGNS, ANKLE_SIGNS and KNEE_SIGNS need SIGN_BOUNDS=1 (set them to 0 too)" >&2
+if [ "$SIGN_BOUNDS" != 1 ] && { [ "$BALANCE_SIGNS" = 1 ] || [ "$ANKLE_SIGNS" = 1 ] ||
+   [ "$KNEE_SIGNS" = 1 ] || [ "$TRUNK_SIGNS" = 1 ]; }; then
+  echo "acquire: BALANCE_SIGNS, ANKLE_SIGNS, KNEE_SIGNS and TRUNK_SIGNS need SIGN_BOUNDS=1 (set them to 0 too)" >&2
   exit 2
 fi
 mkdir -p "$OUT"
@@ -282,13 +285,32 @@ gain_signs() {
     END { if (bad) exit 1
       for (k = 1; k <= n; k++) print "bounds " name[k] (sgn[name[k]] > 0 ? " 0 50" : " -50 0") }' "$f" "$f"
 }
+# With TRUNK_SIGNS (1), the trunk's feedback gains (A8, feed_1 to feed_9) keep the signs that
+# bring its segments back upright and its joints back to neutral, damped (tests/
+# test_balance_signs.c): with a trunk pair oriented as the fit sets it (lambda_odd 2 >
+# lambda_even -2: a feed > 0 drives the DOF positive), alpha_1-4 (lateral bending, the
+# spine's lateral lean) and alpha_7 (lumbar rotation) positive, alpha_11-22 (the lumbar and
+# thorax flexion: segment pitch, joint angle and their rates, printed with + in A8)
+# negative.  Until the trunk stage the aid's thorax spring holds the trunk, and acq51's
+# sagittal walker had 6 of these 12 flexion gains of the other sign; without the spring,
+# acq53's frontal walker falls in 0.31 s (the thorax past 45 deg).  It acts where
+# start_sagittal.par and start_trunk.par are written.
+trunk_bounds() { # PAR: it, with the trunk's gains bounded as asked
+  if [ "$TRUNK_SIGNS" = 1 ]; then
+    gain_signs "$1" alpha_1:2\<1 alpha_2:2\<1 alpha_3:2\<1 alpha_4:2\<1 alpha_7:4\<3 \
+      alpha_11:5\<6 alpha_12:5\<6 alpha_13:5\<6 alpha_14:5\<6 alpha_15:7\<8 alpha_16:7\<8 \
+      alpha_17:7\<8 alpha_18:7\<8 alpha_19:9\<10 alpha_20:9\<10 alpha_21:9\<10 alpha_22:9\<10
+  else cat "$1"; fi
+}
 ankle_bounds() { # PAR: it, with the ankle's and the knee's gains bounded as asked
   set --  "$1" $([ "$ANKLE_SIGNS" = 1 ] && echo alpha_38:16\<15 alpha_39:16\<15 alpha_40:16\<15 \
     alpha_42:16\<15 alpha_43:16\<15) $([ "$KNEE_SIGNS" = 1 ] && echo alpha_36:13\<14)
   if [ $# -gt 1 ]; then gain_signs "$@"; else cat "$1"; fi
 }
 if [ ! -f "$OUT/start_sagittal.par" ]; then
-  { ankle_bounds "$OUT/start.par"
+  { ankle_bounds "$OUT/start.par" > "$OUT/start_sagittal.par.signs"
+    trunk_bounds "$OUT/start_sagittal.par.signs"
+    rm -f "$OUT/start_sagittal.par.signs"
     for n in 1 2 3 4 17 18 19 20; do echo "fixed tau_$n"; echo "fixed tau2_$n"; echo "fixed lambda_$n"; done
     for n in 1 2 3 4 5 6 7 8 9 10 41 44 45 46 47 48 49 50 51 52 55; do echo "fixed alpha_$n"; done
     if [ "$SIGN_BOUNDS" = 1 ]; then
@@ -365,13 +387,16 @@ stage transverse "$OUT/start_transverse.par" 1 "$GEN_TRANSVERSE" 2 3d 16
 # its thorax tilted 45 deg, and with the whole aid at levels 0.35 and 0.2 it fell the same
 # way: the trunk, whose gains no stage had needed, held the body back.  From here on the
 # thorax spring stays off.
+# With TRUNK_SIGNS the trunk's gains are bounded here too (for the runs begun before the rule;
+# for the others it is the same bounds again).
 if [ ! -f "$OUT/start_trunk.par" ]; then
-  awk '$1 == "fixed" { next }
+  grep -v '^fixed ' "$STAGE_DIR/best.par" > "$OUT/start_trunk.par.nofix"
+  trunk_bounds "$OUT/start_trunk.par.nofix" | awk '
     { print
       if ($1 ~ /^(tau|tau2|lambda)_(1[1-8])$|^alpha_(2[3-9]|3[0-9]|4[0-9]|50)$|^beta$|^u0$/)
         fixed[++nf] = $1 }
-    END { for (k = 1; k <= nf; k++) print "fixed " fixed[k] }' \
-    "$STAGE_DIR/best.par" > "$OUT/start_trunk.par.tmp"
+    END { for (k = 1; k <= nf; k++) print "fixed " fixed[k] }' > "$OUT/start_trunk.par.tmp"
+  rm -f "$OUT/start_trunk.par.nofix"
   mv "$OUT/start_trunk.par.tmp" "$OUT/start_trunk.par"
 fi
 stage trunk "$OUT/start_trunk.par" 1 "$GEN_STAGE" 1 3d "" thorax
