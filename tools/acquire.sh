@@ -268,8 +268,8 @@ fi
 # negative; bounds lines PAR had for these gains are replaced.  PAR is read twice (its
 # lambdas first); a lambda missing from it is an error.
 gain_signs() {
-  f=$1; shift
-  awk -v spec="$*" -v file="$f" '
+  gs_file=$1; shift
+  awk -v spec="$*" -v file="$gs_file" '
     BEGIN { n = split(spec, it, " ")
       for (k = 1; k <= n; k++) { split(it[k], a, ":"); split(a[2], ab, "<")
         name[k] = a[1]; la[k] = "lambda_" ab[1]; lb[k] = "lambda_" ab[2] } }
@@ -283,7 +283,8 @@ gain_signs() {
     ($1 in sgn) { if ($2 * sgn[$1] <= 0) $2 = 0.5 * sgn[$1] }
     { print }
     END { if (bad) exit 1
-      for (k = 1; k <= n; k++) print "bounds " name[k] (sgn[name[k]] > 0 ? " 0 50" : " -50 0") }' "$f" "$f"
+      for (k = 1; k <= n; k++) print "bounds " name[k] (sgn[name[k]] > 0 ? " 0 50" : " -50 0") }' \
+    "$gs_file" "$gs_file"
 }
 # With TRUNK_SIGNS (1), the trunk's feedback gains (A8, feed_1 to feed_9) keep the signs that
 # bring its segments back upright and its joints back to neutral, damped (tests/
@@ -391,12 +392,14 @@ stage transverse "$OUT/start_transverse.par" 1 "$GEN_TRANSVERSE" 2 3d 16
 # for the others it is the same bounds again).
 if [ ! -f "$OUT/start_trunk.par" ]; then
   grep -v '^fixed ' "$STAGE_DIR/best.par" > "$OUT/start_trunk.par.nofix"
-  trunk_bounds "$OUT/start_trunk.par.nofix" | awk '
+  trunk_bounds "$OUT/start_trunk.par.nofix" > "$OUT/start_trunk.par.signs"
+  awk '
     { print
       if ($1 ~ /^(tau|tau2|lambda)_(1[1-8])$|^alpha_(2[3-9]|3[0-9]|4[0-9]|50)$|^beta$|^u0$/)
         fixed[++nf] = $1 }
-    END { for (k = 1; k <= nf; k++) print "fixed " fixed[k] }' > "$OUT/start_trunk.par.tmp"
-  rm -f "$OUT/start_trunk.par.nofix"
+    END { for (k = 1; k <= nf; k++) print "fixed " fixed[k] }' "$OUT/start_trunk.par.signs" \
+    > "$OUT/start_trunk.par.tmp"
+  rm -f "$OUT/start_trunk.par.nofix" "$OUT/start_trunk.par.signs"
   mv "$OUT/start_trunk.par.tmp" "$OUT/start_trunk.par"
 fi
 stage trunk "$OUT/start_trunk.par" 1 "$GEN_STAGE" 1 3d "" thorax
