@@ -73,8 +73,9 @@ void assist_forces(const nms_model *m, nms_data *d, double level, const double *
   if (m->thorax_body > 0 && lth != 0.0) {
     assist_torque(m, d, m->thorax_body, lth * NMS_ASSIST_THORAX_K, lth * NMS_ASSIST_THORAX_C, tau);
     apply_moment(m, d, m->thorax_body, tau, qfrc);
-    load += hypot(tau[0], tau[1]) / weight_N;
-    part[NMS_ASSIST_thorax] += hypot(tau[0], tau[1]) / weight_N;
+    const double l = hypot(tau[0], tau[1]) / weight_N;
+    load += l;
+    part[NMS_ASSIST_thorax] += l;
   }
   /* the harness: the pelvis origin's height and rate come straight from its vertical slide */
   const double *pp = body_xpos(d, m->pelvis_body);

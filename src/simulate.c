@@ -47,6 +47,7 @@ typedef struct {
 
 #define MAX_COLS (4 * NMS_MAX_MUSCLE + 4)
 _Static_assert(MAX_COLS >= 2 * NMS_NOSC + 19 + NMS_NGROUP, "column buffer");
+_Static_assert(2 * NMS_NPAIR == NMS_NOSC, "a pair is two oscillators");
 
 static int outputs_open(const nms_model *m, int neural, const char *dir, outputs *o, nms_error *err) {
   memset(o, 0, sizeof *o);
@@ -563,7 +564,6 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
     if (ctrl) /* the oscillator pairs' activity (u_n is x[2 NQ - 1 + n]) */
       for (int j = 0; j < NMS_NPAIR; j++) {
         const double ua = x[2 * NMS_NQ + 2 * j], ub = x[2 * NMS_NQ + 2 * j + 1];
-        _Static_assert(2 * NMS_NPAIR == NMS_NOSC, "a pair is two oscillators");
         if (ua > 0) pair_on[j][0] += h;
         if (ub > 0) pair_on[j][1] += h;
         const int lead = ua > ub;

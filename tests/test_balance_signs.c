@@ -243,14 +243,12 @@ static void check_orientation(int flip) {
    * (lambda_odd > lambda_even) of their pair, alpha_11-22 the other */
   int ab = l17 < l18 ? 1 : -1, rot = l19 > l20 ? 1 : -1, ank = l15 > l16 ? 1 : -1,
       knee = l13 < l14 ? 1 : -1, trunk = lt1 > lt2 ? 1 : -1;
+  /* by balance_case.pair */
+  const int orient[5] = {rot, ab, ank, knee, trunk};
+  const double g[5] = {g_rot, g_ab, g_ank, g_knee, g_trunk};
   for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
     const balance_case *cs = &cases[k];
-    int orient = cs->pair == 1   ? ab
-                 : cs->pair == 2 ? ank
-                 : cs->pair == 3 ? knee
-                 : cs->pair == 4 ? trunk
-                                 : rot;
-    int sign = cs->sign_fit * orient;
+    int sign = cs->sign_fit * orient[cs->pair];
     double q[NMS_NQ], qd[NMS_NQ] = {0};
     memcpy(q, M->q_stand, sizeof q);
     for (int j = 0; j < 3; j++)
@@ -264,12 +262,7 @@ static void check_orientation(int flip) {
     double alpha[NMS_NALPHA + 1] = {0}, feed[33], er, el;
     alpha[cs->alpha] = sign;
     feedback_compute(alpha, &s, feed, &er, &el);
-    double g = cs->pair == 1   ? g_ab
-               : cs->pair == 2 ? g_ank
-               : cs->pair == 3 ? g_knee
-               : cs->pair == 4 ? g_trunk
-                               : g_rot;
-    double dc = feed[cs->feed_n] * g; /* the command's change, up to a positive factor */
+    double dc = feed[cs->feed_n] * g[cs->pair]; /* the command's change, up to a positive factor */
     double a = dc * response_per_moment(d, q, cs->joint, cs->r);
     if (!(fabs(a) > 0.0)) fail_msg("%s: no response (feed %g)", cs->what, feed[cs->feed_n]);
     if ((a > 0 ? 1 : -1) != cs->want)

@@ -85,6 +85,18 @@ static void test_deterministic(void **st) {
   assert_true(a.n_eval == b.n_eval);
 }
 
+/* the assisted walker of tests/data (full aid, transverse DOF held) for duration_s */
+static nms_controller *walker_options(nms_options *opt, double duration_s) {
+  nms_error err;
+  nms_controller *c = nms_controller_load("tests/data/walker_frontal_assisted.par", &err);
+  assert_non_null(c);
+  nms_options_default(opt);
+  opt->duration_s = duration_s;
+  opt->assist = 1.0;
+  opt->locked = NMS_LOCK_TRANSVERSE;
+  return c;
+}
+
 /* The stride-to-stride change (nms_result.stride_change_rad) against a second route to the
  * same postures: runs that keep the state at the k-th right heel strike (capture_right_strike
  * = k, the search's initial-condition update), from which the RMS change of the 19 anatomical
@@ -93,13 +105,8 @@ static void test_deterministic(void **st) {
 static void test_stride_change(void **st) {
   (void)st;
   nms_error err;
-  nms_controller *c = nms_controller_load("tests/data/walker_frontal_assisted.par", &err);
-  assert_non_null(c);
   nms_options opt;
-  nms_options_default(&opt);
-  opt.duration_s = 4.0;
-  opt.assist = 1.0;
-  opt.locked = NMS_LOCK_TRANSVERSE;
+  nms_controller *c = walker_options(&opt, 4.0);
   nms_result r;
   assert_int_equal(nms_simulate(M, c, &opt, NULL, &r, &err), 0);
   assert_false(r.fell);
@@ -159,13 +166,8 @@ static void pair_record(void *ctx, double t, const double *x, int n) {
 static void test_oscillator_pairs(void **st) {
   (void)st;
   nms_error err;
-  nms_controller *c = nms_controller_load("tests/data/walker_frontal_assisted.par", &err);
-  assert_non_null(c);
   nms_options opt;
-  nms_options_default(&opt);
-  opt.duration_s = 3.0;
-  opt.assist = 1.0;
-  opt.locked = NMS_LOCK_TRANSVERSE;
+  nms_controller *c = walker_options(&opt, 3.0);
   opt.output_dt_s = opt.dt_s;
   static pair_rec rec;
   memset(&rec, 0, sizeof rec);
