@@ -41,7 +41,9 @@
 # "0.7 0.5 0.35 0.25 0.15 0.08 0.04"), GEN_STAGE (400), EXTRA (30),
 # GEN_TRANSVERSE (80: the transverse stage hands on its best after this many generations,
 # walking or not; the trunk stage that follows searches the rotation pairs too),
-# LOAD_OK (0.05),
+# LOAD_OK (0.05), WALK_FRAC (0.33; empty for off: a stage that has walked also ends once
+# one generation has this share of its population walking; session 6's stages handed on lone
+# walkers, of which 1-2 of 12 perturbed copies walked),
 # GEN_FINAL (3000), SEED (1), THREADS (0 = all cores), OUT (runs/acquire), CHUNK (10), STALL
 # (60: generations without a better best before a stage restarts with twice the population),
 # HIPS_STEP (0.1) and HIPS_MIN_STEP (0.02): the largest and smallest steps by which the hip
@@ -63,7 +65,8 @@
 # CYCLE_REF= HIPS_FIRST=0.5 to go on as it did), HIPS_FIRST (0: the hips steps start from
 # the trunk stage's best; 0.5: a first stage takes half of the hip and heading springs away at
 # once, as before session 5), PULL_WITH_HIPS (1: the pull goes step by step with the hip
-# springs, below; 0: in one stage after them, as before session 5), CYCLE_REF (3 deg; empty
+# springs, below; 0: in one stage after them, as before session 5), PELVIS_WITH_HIPS (0: the
+# share of the pelvis spring cut along with the hips steps, below), CYCLE_REF (3 deg; empty
 # for off: the --rank-cycle of the stages begun from here on: walks on a limit cycle rank
 # first; the walkers of session 5 changed 7-23 deg RMS from one right heel strike to the next
 # and fell soon after the 12 s they were evaluated), TRACK_WEIGHT (8),
@@ -79,6 +82,7 @@ LEVELS=${LEVELS:-"0.7 0.5 0.35 0.25 0.15 0.08 0.04"}
 GEN_STAGE=${GEN_STAGE:-400}
 GEN_TRANSVERSE=${GEN_TRANSVERSE:-80}
 EXTRA=${EXTRA:-30}
+WALK_FRAC=${WALK_FRAC-0.33}  # set but empty: off
 LOAD_OK=${LOAD_OK:-0.05}
 GEN_FINAL=${GEN_FINAL:-3000}
 SEED=${SEED:-1}
@@ -98,6 +102,7 @@ ANKLE_SIGNS=${ANKLE_SIGNS:-1}
 KNEE_SIGNS=${KNEE_SIGNS:-1}
 TRUNK_SIGNS=${TRUNK_SIGNS:-1}
 PULL_WITH_HIPS=${PULL_WITH_HIPS:-1}
+PELVIS_WITH_HIPS=${PELVIS_WITH_HIPS:-0}
 HIPS_FIRST=${HIPS_FIRST:-0}
 CYCLE_REF=${CYCLE_REF-3}  # set but empty: off
 SIGMA=${SIGMA:-0.01}
@@ -139,6 +144,8 @@ keep_better() {
     STAGE_DIR=$1
   fi
 }
+# the most candidates of one generation that walked, as a share of the population
+walk_share() { awk -F, 'NR == 2 { p = $2 } NR > 1 && $6 > m { m = $6 } END { if (p > 0) printf "%g", m / p; else print 0 }' "$1/history.csv"; }
 # twice a run's population (its evaluations after generation 1)
 double_pop() { awk -F, 'NR == 2 { print 2 * $2 }' "$1/history.csv"; }
 # the generation at which a run's best score last changed
@@ -207,6 +214,8 @@ stage() {
     fi
     if [ "$5" != 0 ] && [ -n "$w" ]; then
       [ "$g" -ge $((w + EXTRA)) ] && break
+      # the population walks, not one lone candidate: hand on
+      [ -n "$WALK_FRAC" ] && awk -v s="$(walk_share "$dir")" -v f="$WALK_FRAC" 'BEGIN { exit !(s >= f) }' && break
       l=$(best_load "$dir" "$3" "${6:-3d}" "${8:-none}")
       [ -n "$l" ] && awk -v l="$l" -v ok="$LOAD_OK" 'BEGIN { exit !(l < ok) }' && break
     fi
@@ -428,10 +437,15 @@ stage trunk "$OUT/start_trunk.par" 1 "$GEN_STAGE" 1 3d "" thorax
 # walkers of session 5 fell within 1-2 s once the pull was gone at once (acq41's at
 # hips-0.775 after 65 steps with it, acq51's frontal one as well), so that a single pull
 # stage at the end would be a cliff
+# With PELVIS_WITH_HIPS P > 0 the pelvis tilt spring goes along too, a share P CUT of it cut
+# (P 0.5: half of it by the last hips step), and the pelvis levels after the steps are those of
+# LEVELS below 1 - P: the pelvis spring was the cliff of every chain (acq53's hips-0.2 walker
+# walked 12 s with it at 0.65, 8.6 s at 0.5 and 0.3 s without it, the thorax toppling)
 hips_parts() {
-  awk -v c="$1" -v p="$PULL_WITH_HIPS" 'BEGIN {
+  awk -v c="$1" -v p="$PULL_WITH_HIPS" -v pv="$PELVIS_WITH_HIPS" 'BEGIN {
     s = sprintf("thorax,harness,hips=%g,heading=%g", c, c)
     if (p == 1 && c > 0.5) s = s sprintf(",pull=%g", 2 * (c - 0.5))
+    if (pv > 0) s = s sprintf(",pelvis=%g", pv * c)
     print s }'
 }
 # With HIPS_FIRST 0 (the default since session 5) there is no first half: the steps start
@@ -480,6 +494,7 @@ fi
 prev=$STAGE_DIR/best.par
 i=0
 for L in $LEVELS; do
+  awk -v l="$L" -v p="$PELVIS_WITH_HIPS" 'BEGIN { exit !(l < 1 - p - 1e-9) }' || continue
   i=$((i + 1))
   stage "pelvis$i-$L" "$prev" "$L" "$GEN_STAGE" 1 3d "" thorax,hips,heading,harness,pull
   prev=$STAGE_DIR/best.par
