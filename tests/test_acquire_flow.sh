@@ -5,7 +5,9 @@
 # documented sizes; omega is set to S/D of the walk handed to the final stage; and a stage
 # that never walks stops the script with an error.  No simulation runs: the stand-in writes
 # a history whose best walks from the third generation (or never, FAKE_NOWALK=1, or never in
-# the stages named in FAKE_NOWALK_DIR).  The hips stages' step control: a stage that stalls
+# the stages named in FAKE_NOWALK_DIR), FAKE_WALKED (1) of 16 candidates walking in each
+# generation once it walks.  A stage hands on once WALK_FRAC of a generation walks; with
+# PELVIS_WITH_HIPS the pelvis spring goes along with the hips steps.  The hips stages' step control: a stage that stalls
 # restarts once and then gives up, the step halves, doubles back after a walk, and below
 # HIPS_MIN_STEP the script stops.  And the two helpers: tools/save_state.sh copies what
 # resumes a run and nothing else; tools/fragility.sh moves only searched parameters, by the
@@ -51,7 +53,10 @@ if [ "$cmd" = optimize ]; then
     sc=5
     [ "$g" -ge 3 ] && [ -z "${FAKE_NOWALK:-}" ] && sc=1000.2
     for n in ${FAKE_NOWALK_DIR:-}; do [ "$(basename "$dir")" = "$n" ] && sc=5; done
-    echo "$g,$((g * 16)),$sc" >> "$dir/history.csv"
+    # walked_count (column 6): FAKE_WALKED of the 16 once it walks
+    wk=0
+    [ "$sc" != 5 ] && wk=${FAKE_WALKED:-1}
+    echo "$g,$((g * 16)),$sc,0,0,$wk" >> "$dir/history.csv"
   done
   touch "$dir/checkpoint"
 elif [ "$cmd" = simulate ]; then
@@ -63,6 +68,7 @@ fi
 exit 0
 FAKE
 chmod +x "$tmp/nmsgait"
+done_gens() { tail -n 1 "$1/history.csv" | cut -d, -f1; }
 start() { # OUT: the recipe's start without running reference_init
   mkdir -p "$1"
   { grep -v '^omega ' "$here/params/taga.par"; echo "omega 4e-22"; } > "$1/start.par"
@@ -308,6 +314,43 @@ FAKE_NOWALK=1 FAKE_LOG=$tmp/b.log OUT=$tmp/b NMS=$tmp/nmsgait GEN_STAGE=20 STALL
 check "the script stops with an error" [ $? -ne 0 ]
 check "and says which stage found no walk" grep -q "stage sagittal (assist 1) found no walk" "$tmp/b.out"
 check "and starts no later stage" [ ! -d "$tmp/b/frontal" ]
+
+echo "acquire flow: a stage hands on once a share WALK_FRAC of a generation walks"
+# 6 of 16 walk (0.375 >= 0.33): every stage that walks (from generation 3) ends at the first
+# check, after its first chunk of 5; with 5 of 16 (0.31) only EXTRA ends it, at 3 + 8
+for wk in 6 5; do
+  start "$tmp/w$wk"
+  FAKE_WALKED=$wk FAKE_LOG=$tmp/w$wk.log OUT=$tmp/w$wk NMS=$tmp/nmsgait EXTRA=8 CHUNK=5 GEN_STAGE=40 \
+    GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=60 sh "$here/tools/acquire.sh" > "$tmp/w$wk.out" 2>&1
+  check "FAKE_WALKED=$wk: the script ends with 0" [ $? -eq 0 ]
+done
+check "6 of 16: the sagittal stage ends after 5 generations" [ "$(done_gens "$tmp/w6/sagittal")" = 5 ]
+check "6 of 16: so does hips-0.4" [ "$(done_gens "$tmp/w6/hips-0.4")" = 5 ]
+check "5 of 16: the sagittal stage ends after 3 + EXTRA, in chunks of 5: 15" [ "$(done_gens "$tmp/w5/sagittal")" = 15 ]
+check "6 of 16: the transverse stage too (it ends once it walks, or at GEN_TRANSVERSE 8)" [ "$(done_gens "$tmp/w6/transverse")" = 5 ]
+start "$tmp/w0"
+WALK_FRAC= FAKE_WALKED=16 FAKE_LOG=$tmp/w0.log OUT=$tmp/w0 NMS=$tmp/nmsgait EXTRA=8 CHUNK=5 GEN_STAGE=40 \
+  GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=60 sh "$here/tools/acquire.sh" > "$tmp/w0.out" 2>&1
+check "WALK_FRAC empty: off (all 16 walk, the sagittal stage runs 15)" [ "$(done_gens "$tmp/w0/sagittal")" = 15 ]
+
+echo "acquire flow: the pelvis spring along with the hips steps (PELVIS_WITH_HIPS)"
+start "$tmp/p"
+FAKE_LOG=$tmp/p.log OUT=$tmp/p NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_TRANSVERSE=8 HIPS_STEP=0.25 \
+  GEN_FINAL=5 LEVELS="0.7 0.5 0.35 0.1" STALL=60 PELVIS_WITH_HIPS=0.5 sh "$here/tools/acquire.sh" \
+  > "$tmp/p.out" 2>&1
+check "the script ends with 0" [ $? -eq 0 ]
+grep '^optimize --params' "$tmp/p.log" | sed -n 's/.*--assist \([^ ]*\) --stage 3d --assist-off \([^ ]*\).*--out .*\/\(hips[^/ ]*\|pelvis[^/ ]*\)$/\3 \1 \2/p' \
+  > "$tmp/p.stages"
+cat > "$tmp/p.expect" <<'EXP'
+hips-0.25 1 thorax,harness,hips=0.25,heading=0.25,pelvis=0.125
+hips-0.5 1 thorax,harness,hips=0.5,heading=0.5,pelvis=0.25
+hips-0.75 1 thorax,harness,hips=0.75,heading=0.75,pull=0.5,pelvis=0.375
+hips-1 1 thorax,harness,hips=1,heading=1,pull=1,pelvis=0.5
+pelvis1-0.35 0.35 thorax,hips,heading,harness,pull
+pelvis2-0.1 0.1 thorax,hips,heading,harness,pull
+EXP
+check "a share 0.5 CUT of the pelvis spring cut in each step; the levels from below 0.5 on" cmp -s "$tmp/p.stages" "$tmp/p.expect"
+cmp -s "$tmp/p.stages" "$tmp/p.expect" || { echo "    got:"; sed 's/^/      /' "$tmp/p.stages"; }
 
 echo "tools/save_state.sh and tools/fragility.sh"
 mkdir -p "$tmp/a/sagittal/best-run" && touch "$tmp/a/sagittal/lock"
