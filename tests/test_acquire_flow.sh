@@ -113,7 +113,7 @@ report $? "sign bounds: each pair's two gains keep the signs of the start, oppos
 # the fake's best.par is its start: the sagittal start's alpha_44..52 are taga.par's (0), and
 # its hip pairs have lambda_17 10 > lambda_18 -10 (feed_23 > 0 drives adduction: the restoring
 # signs of alpha_44-47, 50 are negative) and lambda_19 10 > lambda_20 -10 (internal rotation)
-[ "$(grep -c '^bounds alpha_\(4[4-9]\|5[0-2]\) ' "$tmp/a/start_frontal.par")" -eq 7 ] &&
+[ "$(grep -c '^bounds alpha_\(4[4-7]\|5[0-2]\) ' "$tmp/a/start_frontal.par")" -eq 7 ] &&
   grep -q '^bounds alpha_44 -50 0$' "$tmp/a/start_frontal.par" &&
   grep -q '^bounds alpha_50 -50 0$' "$tmp/a/start_frontal.par" &&
   grep -q '^bounds alpha_51 0 50$' "$tmp/a/start_frontal.par" &&
@@ -148,6 +148,12 @@ report $? "ankle and knee signs: alpha_38-40, 42, 43 bounded to the signs of pus
   [ "$(grep -c '^bounds alpha_38 ' "$tmp/a/start_trunk.par")" -eq 1 ] &&
   grep -q '^fixed alpha_38$' "$tmp/a/start_trunk.par" && ! grep -q '^fixed alpha_11$' "$tmp/a/start_trunk.par"
 report $? "trunk signs: alpha_1-4, 7 >= 0 and alpha_11-22 <= 0 (taga's orientation), bounded once in the trunk stage, whose fixed lines stay as they were"
+grep -q '^bounds alpha_24 -0.5 0.5$' "$tmp/a/start_sagittal.par" &&
+  grep -q '^bounds alpha_48 -0.15 0.15$' "$tmp/a/start_sagittal.par" &&
+  grep -q '^bounds alpha_57 -2.2 0$' "$tmp/a/start_sagittal.par" &&
+  grep -q '^bounds alpha_35 -0.5 0.5$' "$tmp/a/trunk_3d.par" &&
+  grep -q '^bounds alpha_48 -0.15 0.15$' "$tmp/a/trunk_3d.par"
+report $? "offset bounds: alpha_24, 35 +-0.5 rad, alpha_48 +-0.15 m, alpha_57 [-2.2, 0] rad, from the sagittal stage on"
 check "transverse stage: 106 of 125 fixed" [ "$(grep -c '^fixed ' "$tmp/a/start_transverse.par")" -eq 106 ]
 check "trunk stage: 54 of 125 fixed" [ "$(grep -c '^fixed ' "$tmp/a/start_trunk.par")" -eq 54 ]
 check "the rotation pairs start with the hip pair's time constants" \
@@ -223,7 +229,7 @@ awk '$1 == "lambda_17" { $2 = -12 } $1 == "lambda_18" { $2 = 2.4 } $1 == "lambda
 FAKE_LOG=$tmp/k.log OUT=$tmp/k NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_TRANSVERSE=8 \
   GEN_FINAL=5 LEVELS="0.5" STALL=60 sh "$here/tools/acquire.sh" > "$tmp/k.out" 2>&1
 check "the script ends with 0" [ $? -eq 0 ]
-[ "$(grep -c '^bounds alpha_\(4[4-9]\|5[0-2]\) ' "$tmp/k/start_frontal.par")" -eq 7 ] &&
+[ "$(grep -c '^bounds alpha_\(4[4-7]\|5[0-2]\) ' "$tmp/k/start_frontal.par")" -eq 7 ] &&
   grep -q '^bounds alpha_44 0 50$' "$tmp/k/start_frontal.par" &&
   grep -q '^bounds alpha_46 0 50$' "$tmp/k/start_frontal.par" &&
   grep -q '^bounds alpha_51 -50 0$' "$tmp/k/start_frontal.par" &&
@@ -253,9 +259,9 @@ echo "acquire flow: a hips step that never walks"
 start "$tmp/c"
 FAKE_NOWALK_DIR="hips-0.7 hips-0.7-r" FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 \
   GEN_STAGE=20 GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 TRACK_WEIGHT=2 TRACK_SIGMA=0.3 \
-  TRACK_LIMIT= TRACK_HIPS= CYCLE_REF= SIGN_BOUNDS=0 BALANCE_SIGNS=0 ANKLE_SIGNS=0 KNEE_SIGNS=0 TRUNK_SIGNS=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
+  TRACK_LIMIT= TRACK_HIPS= CYCLE_REF= SIGN_BOUNDS=0 BALANCE_SIGNS=0 ANKLE_SIGNS=0 KNEE_SIGNS=0 TRUNK_SIGNS=0 OFFSET_BOUNDS=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
 check "the script ends with 0" [ $? -eq 0 ]
-check "SIGN_BOUNDS=0: no sign bounds" [ "$(grep -c '^bounds ' "$tmp/c/start_sagittal.par")" -eq 0 ]
+check "SIGN_BOUNDS=0 (and OFFSET_BOUNDS=0): no bounds" [ "$(grep -c '^bounds ' "$tmp/c/start_sagittal.par")" -eq 0 ]
 [ "$(grep -c '^bounds ' "$tmp/c/start_frontal.par")" -eq 0 ] &&
   [ "$(grep '^alpha_44 ' "$tmp/c/start_frontal.par" | cut -d' ' -f2)" = 0 ]
 report $? "BALANCE_SIGNS=0: no balance bounds, the start unchanged"

@@ -66,7 +66,9 @@
 # the trunk stage's best; 0.5: a first stage takes half of the hip and heading springs away at
 # once, as before session 5), PULL_WITH_HIPS (1: the pull goes step by step with the hip
 # springs, below; 0: in one stage after them, as before session 5), PELVIS_WITH_HIPS (0: the
-# share of the pelvis spring cut along with the hips steps, below), CYCLE_REF (3 deg; empty
+# share of the pelvis spring cut along with the hips steps, below), OFFSET_BOUNDS (1: the
+# offsets of A8 bounded to their variables' range, below; it acts where start_sagittal.par
+# is written), CYCLE_REF (3 deg; empty
 # for off: the --rank-cycle of the stages begun from here on: walks on a limit cycle rank
 # first; the walkers of session 5 changed 7-23 deg RMS from one right heel strike to the next
 # and fell soon after the 12 s they were evaluated), TRACK_WEIGHT (8),
@@ -103,6 +105,7 @@ KNEE_SIGNS=${KNEE_SIGNS:-1}
 TRUNK_SIGNS=${TRUNK_SIGNS:-1}
 PULL_WITH_HIPS=${PULL_WITH_HIPS:-1}
 PELVIS_WITH_HIPS=${PELVIS_WITH_HIPS:-0}
+OFFSET_BOUNDS=${OFFSET_BOUNDS:-1}
 HIPS_FIRST=${HIPS_FIRST:-0}
 CYCLE_REF=${CYCLE_REF-3}  # set but empty: off
 SIGMA=${SIGMA:-0.01}
@@ -247,6 +250,14 @@ fi
 # parameters that act only on the held DOF (the lumbar bending and rotation pairs, the hip
 # ab/adduction and rotation pairs, their feedback terms, the foot-roll and yaw terms) are
 # fixed there, so that the search does not spend its steps on dimensions without effect
+# With OFFSET_BOUNDS (1), the four offsets of A8, which share the gains' default bounds
+# [-50, 50] though they are angles and a distance, are bounded to the range their variable
+# spans: alpha_24 and alpha_35 (thigh angle, inside the cubic terms of the hip and knee) to
+# +-0.5 rad, alpha_48 (lateral foot placement) to +-0.15 m, alpha_57 (the elbow's set angle,
+# -q20) to [-2.2, 0] rad.  Left at [-50, 50], a step of 0.01 of the range is 1 rad or 1 m, and
+# acq53's sagittal search took alpha_24 from 0 to 2.32 rad (the cubic then a constant drive
+# and a gain) and its frontal one alpha_48 to 3.4 m (the alpha_47 term a constant); runs begun
+# before session 7 had none.
 # With SIGN_BOUNDS (1), each oscillator pair stays a half-centre that can drive its DOF both
 # ways: the two gains lambda of a pair (A7, distinct k = 2j-1, 2j) are bounded to opposite
 # signs, those of the start (the fit's; where the odd one is 0, the even one's opposite):
@@ -323,6 +334,10 @@ if [ ! -f "$OUT/start_sagittal.par" ]; then
     rm -f "$OUT/start_sagittal.par.signs"
     for n in 1 2 3 4 17 18 19 20; do echo "fixed tau_$n"; echo "fixed tau2_$n"; echo "fixed lambda_$n"; done
     for n in 1 2 3 4 5 6 7 8 9 10 41 44 45 46 47 48 49 50 51 52 55; do echo "fixed alpha_$n"; done
+    if [ "$OFFSET_BOUNDS" = 1 ]; then
+      echo "bounds alpha_24 -0.5 0.5"; echo "bounds alpha_35 -0.5 0.5"
+      echo "bounds alpha_48 -0.15 0.15"; echo "bounds alpha_57 -2.2 0"
+    fi
     if [ "$SIGN_BOUNDS" = 1 ]; then
       awk '$1 ~ /^lambda_[0-9]+$/ { v[substr($1, 8) + 0] = $2 }
         END { for (j = 1; j <= 11; j++) {
