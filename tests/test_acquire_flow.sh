@@ -134,10 +134,16 @@ report $? "balance signs: the hips' frontal and heading gains bounded to the res
   ! grep -q '^bounds alpha_41 ' "$tmp/a/start_sagittal.par" &&
   grep -q '^alpha_42 0.5 ' "$tmp/a/start_sagittal.par" &&
   grep -q '^bounds alpha_39 0 50$' "$tmp/a/trunk_3d.par"
+grep -q '^bounds alpha_28 0 50$' "$tmp/a/start_sagittal.par" &&
+  grep -q '^bounds alpha_30 0 50$' "$tmp/a/start_sagittal.par" &&
+  grep -q '^alpha_28 0.5 ' "$tmp/a/start_sagittal.par" &&
+  grep -q '^bounds alpha_30 0 50$' "$tmp/a/trunk_3d.par" && ! grep -q '^bounds alpha_29 ' "$tmp/a/start_sagittal.par"
+report $? "hip signs: alpha_28, 30 >= 0 (taga: lambda_11 10 > lambda_12 -10), a 0 start moved inside, alpha_29 free"
 report $? "ankle and knee signs: alpha_38-40, 42, 43 bounded to the signs of push-off and toe clearance, alpha_36 to a stretch reflex (taga: lambda_13 10 > lambda_14 -10, a feed_13 > 0 flexes), a 0 start moved inside"
 # and the trunk's (taga: every trunk pair lambda_odd 10 > lambda_even -10), from the sagittal
 # stage on, and again, not twice, where the trunk stage starts
-[ "$(grep -c '^bounds alpha_\([1-9]\|1[0-9]\|2[0-2]\) ' "$tmp/a/start_sagittal.par")" -eq 17 ] &&
+[ "$(grep -c '^bounds alpha_\([1-9]\|1[0-9]\|2[0-2]\) ' "$tmp/a/start_sagittal.par")" -eq 18 ] &&
+  grep -q '^bounds alpha_10 0 50$' "$tmp/a/start_sagittal.par" &&
   grep -q '^bounds alpha_1 0 50$' "$tmp/a/start_sagittal.par" &&
   grep -q '^bounds alpha_7 0 50$' "$tmp/a/start_sagittal.par" &&
   grep -q '^bounds alpha_11 -50 0$' "$tmp/a/start_sagittal.par" &&
@@ -147,7 +153,7 @@ report $? "ankle and knee signs: alpha_38-40, 42, 43 bounded to the signs of pus
   [ "$(grep -c '^bounds alpha_11 ' "$tmp/a/start_trunk.par")" -eq 1 ] &&
   [ "$(grep -c '^bounds alpha_38 ' "$tmp/a/start_trunk.par")" -eq 1 ] &&
   grep -q '^fixed alpha_38$' "$tmp/a/start_trunk.par" && ! grep -q '^fixed alpha_11$' "$tmp/a/start_trunk.par"
-report $? "trunk signs: alpha_1-4, 7 >= 0 and alpha_11-22 <= 0 (taga's orientation), bounded once in the trunk stage, whose fixed lines stay as they were"
+report $? "trunk signs: alpha_1-4, 7, 10 >= 0 and alpha_11-22 <= 0 (taga's orientation), bounded once in the trunk stage, whose fixed lines stay as they were"
 grep -q '^bounds alpha_24 -0.5 0.5$' "$tmp/a/start_sagittal.par" &&
   grep -q '^bounds alpha_48 -0.15 0.15$' "$tmp/a/start_sagittal.par" &&
   grep -q '^bounds alpha_57 -2.2 0$' "$tmp/a/start_sagittal.par" &&
@@ -224,7 +230,8 @@ start "$tmp/k"
 awk '$1 == "lambda_17" { $2 = -12 } $1 == "lambda_18" { $2 = 2.4 } $1 == "lambda_19" { $2 = -3 }
   $1 == "lambda_20" { $2 = 5 } $1 == "alpha_47" { $2 = 0.25 } $1 == "alpha_52" { $2 = 1 }
   $1 == "lambda_15" { $2 = -2 } $1 == "lambda_16" { $2 = 3 } $1 == "lambda_13" { $2 = -1 }
-  $1 == "lambda_14" { $2 = 5 } { print }' \
+  $1 == "lambda_14" { $2 = 5 } $1 == "lambda_11" { $2 = -2 } $1 == "lambda_12" { $2 = 3 }
+  $1 == "alpha_30" { $2 = -1 } { print }' \
   "$tmp/k/start.par" > "$tmp/k/start.tmp" && mv "$tmp/k/start.tmp" "$tmp/k/start.par"
 FAKE_LOG=$tmp/k.log OUT=$tmp/k NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_TRANSVERSE=8 \
   GEN_FINAL=5 LEVELS="0.5" STALL=60 sh "$here/tools/acquire.sh" > "$tmp/k.out" 2>&1
@@ -244,6 +251,10 @@ grep -q '^bounds alpha_38 -50 0$' "$tmp/k/start_sagittal.par" &&
   grep -q '^alpha_43 -0.5 ' "$tmp/k/start_sagittal.par" &&
   grep -q '^bounds alpha_36 0 50$' "$tmp/k/start_sagittal.par" &&
   grep -q '^alpha_36 0.5 ' "$tmp/k/start_sagittal.par"
+grep -q '^bounds alpha_28 -50 0$' "$tmp/k/start_sagittal.par" &&
+  grep -q '^bounds alpha_30 -50 0$' "$tmp/k/start_sagittal.par" &&
+  grep -q '^alpha_28 -0.5 ' "$tmp/k/start_sagittal.par" && grep -q '^alpha_30 -1 ' "$tmp/k/start_sagittal.par"
+report $? "lambda_11 < lambda_12: alpha_28, 30 <= 0, a start of the right sign kept"
 report $? "lambda_15 < lambda_16: the ankle's gains <= 0; lambda_13 < lambda_14: alpha_36 >= 0"
 
 echo "acquire flow: a start without the lambda a sign rule follows"
@@ -259,7 +270,7 @@ echo "acquire flow: a hips step that never walks"
 start "$tmp/c"
 FAKE_NOWALK_DIR="hips-0.7 hips-0.7-r" FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 \
   GEN_STAGE=20 GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 TRACK_WEIGHT=2 TRACK_SIGMA=0.3 \
-  TRACK_LIMIT= TRACK_HIPS= CYCLE_REF= SIGN_BOUNDS=0 BALANCE_SIGNS=0 ANKLE_SIGNS=0 KNEE_SIGNS=0 TRUNK_SIGNS=0 OFFSET_BOUNDS=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
+  TRACK_LIMIT= TRACK_HIPS= CYCLE_REF= SIGN_BOUNDS=0 BALANCE_SIGNS=0 ANKLE_SIGNS=0 KNEE_SIGNS=0 HIP_SIGNS=0 TRUNK_SIGNS=0 OFFSET_BOUNDS=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
 check "the script ends with 0" [ $? -eq 0 ]
 check "SIGN_BOUNDS=0 (and OFFSET_BOUNDS=0): no bounds" [ "$(grep -c '^bounds ' "$tmp/c/start_sagittal.par")" -eq 0 ]
 [ "$(grep -c '^bounds ' "$tmp/c/start_frontal.par")" -eq 0 ] &&
@@ -283,7 +294,7 @@ n=$(wc -l < "$tmp/c.log")
 FAKE_NOWALK_DIR="hips-0.7 hips-0.7-r" FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 \
   GEN_STAGE=20 GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 TRACK_WEIGHT=2 TRACK_SIGMA=0.3 \
   TRACK_LIMIT= TRACK_HIPS= CYCLE_REF= SIGN_BOUNDS=0 BALANCE_SIGNS=0 ANKLE_SIGNS=0 KNEE_SIGNS=0 \
-  TRUNK_SIGNS=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c2.out" 2>&1
+  HIP_SIGNS=0 TRUNK_SIGNS=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c2.out" 2>&1
 check "a rerun of a finished acquisition ends with 0" [ $? -eq 0 ]
 check "and starts no optimization" \
   [ "$(sed -n "$((n + 1)),\$p" "$tmp/c.log" | grep -c '^optimize')" -eq 0 ]
@@ -292,6 +303,10 @@ OUT=$tmp/c3 NMS=$tmp/nmsgait FAKE_LOG=$tmp/c3.log SIGN_BOUNDS=0 BALANCE_SIGNS=0 
 rc=$?
 [ $rc -eq 2 ] && grep -q "need SIGN_BOUNDS=1" "$tmp/c3.out" && [ ! -e "$tmp/c3.log" ]
 report $? "SIGN_BOUNDS=0 with a sign rule on: exit 2, with a message, nothing run"
+OUT=$tmp/c4 NMS=$tmp/nmsgait FAKE_LOG=$tmp/c4.log SIGN_BOUNDS=0 BALANCE_SIGNS=0 ANKLE_SIGNS=0 KNEE_SIGNS=0 TRUNK_SIGNS=0 sh "$here/tools/acquire.sh" > "$tmp/c4.out" 2>&1
+rc=$?
+[ $rc -eq 2 ] && grep -q "need SIGN_BOUNDS=1" "$tmp/c4.out" && [ ! -e "$tmp/c4.log" ]
+report $? "SIGN_BOUNDS=0 with HIP_SIGNS on: the same"
 
 echo "acquire flow: hips steps that never walk below the smallest step"
 start "$tmp/d"

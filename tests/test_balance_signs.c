@@ -1,6 +1,6 @@
 /* The signs that tools/acquire.sh gives the hips' frontal and heading feedback gains
- * (BALANCE_SIGNS) restore, and those of the ankle's (ANKLE_SIGNS) and the stance knee's
- * (KNEE_SIGNS) act as named: for each gain, with the sign of the rule, the chain
+ * (BALANCE_SIGNS) restore, and those of the ankle's (ANKLE_SIGNS), the stance knee's
+ * (KNEE_SIGNS) and the stance hip's pelvis-pitch terms (HIP_SIGNS) act as named: for each gain, with the sign of the rule, the chain
  *   sensed error (from a real perturbed posture, through senses_compute)
  *   -> feed_n (feedback_compute, A8, only that alpha nonzero)
  *   -> the change of the pair's command c_i (a CPG pair run with a constant feed, A6-A7)
@@ -10,9 +10,10 @@
  * toward the centre of gravity (and its motion) and its toes back, the stance hip toward
  * abduction for the bias; the stance foot's toes down (push-off), the swing foot's up; the
  * stance knee toward straight; the trunk's segments back toward upright, their joints toward
- * neutral, damped (TRUNK_SIGNS).  The rule depends on the pairs' orientation (lambda_17 <
- * lambda_18, lambda_19 > lambda_20, lambda_15 > lambda_16, lambda_13 < lambda_14 as the fit
- * gives them); both orientations are checked.
+ * neutral, damped, and the thorax's heading back (TRUNK_SIGNS); the pelvis's pitch back
+ * through the stance hip, damped (HIP_SIGNS).  The rule depends on the pairs' orientation (lambda_17 <
+ * lambda_18, lambda_19 > lambda_20, lambda_15 > lambda_16, lambda_13 < lambda_14, lambda_11 >
+ * lambda_12 as the fit gives them); both orientations are checked.
  *
  * The accelerations are those of the free body at rest, no contact (the moment's first
  * effect; a stance foot on the ground only adds the ground's reaction to the same sign). */
@@ -27,6 +28,7 @@
 #include "testutil.h"
 
 NMS_TEST_MODEL_FIXTURE
+
 
 /* the mean command c of one oscillator pair under a constant feed f into its first
  * oscillator (the second gets -f, as feedback_compute gives it): A6-A7 with Taga's hip
@@ -74,7 +76,7 @@ static double pair_mean_command(double lambda_odd, double lambda_even, double f)
 typedef enum {
   PELVIS_ROLL, PELVIS_YAW, FOOT_R_Y, FOOT_L_Y, FOOT_R_YAW, FOOT_R_PITCH, FOOT_L_PITCH,
   SHANK_R_PITCH, SHANK_L_PITCH, LUMBAR_LOWER_ROLL, LUMBAR_LOWER_YAW, LUMBAR_LOWER_PITCH,
-  LUMBAR_UPPER_PITCH, THORAX_PITCH
+  LUMBAR_UPPER_PITCH, THORAX_PITCH, PELVIS_PITCH, THORAX_YAW
 } response;
 
 /* the acceleration measured, per unit moment (1 N m) on paper joint 'joint', at rest in q */
@@ -91,21 +93,22 @@ static double response_per_moment(nms_data *d, const double *q, int joint, respo
   mj_kinematics(M->mj, d->mj);
   mj_comPos(M->mj, d->mj);
   static double jacp[3 * NMS_NQ], jacr[3 * NMS_NQ];
-  int body = r == PELVIS_ROLL || r == PELVIS_YAW  ? M->pelvis_body
+  int body = r == PELVIS_ROLL || r == PELVIS_YAW || r == PELVIS_PITCH ? M->pelvis_body
              : r == FOOT_L_Y || r == FOOT_L_PITCH ? M->foot_body[1]
              : r == FOOT_R_Y || r == FOOT_R_YAW || r == FOOT_R_PITCH ? M->foot_body[0]
              : mj_name2id(M->mj, mjOBJ_BODY,
                           r == SHANK_R_PITCH        ? "shank_r"
                           : r == SHANK_L_PITCH      ? "shank_l"
                           : r == LUMBAR_UPPER_PITCH ? "lumbar_upper"
-                          : r == THORAX_PITCH       ? "thorax"
+                          : r == THORAX_PITCH || r == THORAX_YAW ? "thorax"
                                                     : "lumbar_lower");
   assert_true(body > 0);
   mj_jacBody(M->mj, d->mj, jacp, jacr, body);
   const double *J = r == FOOT_R_Y || r == FOOT_L_Y ? jacp : jacr;
-  int row = r == PELVIS_ROLL || r == LUMBAR_LOWER_ROLL                   ? 0
-            : r == PELVIS_YAW || r == FOOT_R_YAW || r == LUMBAR_LOWER_YAW ? 2
-                                                                          : 1;
+  int row = r == PELVIS_ROLL || r == LUMBAR_LOWER_ROLL ? 0
+            : r == PELVIS_YAW || r == FOOT_R_YAW || r == LUMBAR_LOWER_YAW || r == THORAX_YAW
+                ? 2
+                : 1;
   double a = 0.0;
   for (int i = 0; i < NMS_NQ; i++) a += J[row * NMS_NQ + i] * dq[i];
   return a;
@@ -115,7 +118,8 @@ typedef struct {
   int alpha;       /* the gain */
   int sign_fit;    /* its sign by the rule, for the fit's orientation of the pairs */
   int pair;        /* 1: the ab/adduction pair (lambda_17, 18), 0: rotation (19, 20), 2: the
-                      ankle (15, 16), 3: the knee (13, 14), 4: a trunk pair (1/2 .. 9/10) */
+                      ankle (15, 16), 3: the knee (13, 14), 4: a trunk pair (1/2 .. 9/10),
+                      5: the hip flexion pair (11, 12) */
   int feed_n;      /* the oscillator it feeds */
   int joint;       /* the DOF that pair drives */
   double gr, gl;
@@ -219,6 +223,18 @@ static const balance_case cases[] = {
      "alpha_21: thorax flexion back"},
     {22, -1, 4, 9, 8, 1, 1, {8, 0, 0}, {0.3, 0, 0}, 1, 0, THORAX_PITCH, -1,
      "alpha_22: its rate damped"},
+    /* the thorax's heading back through the lumbar rotation (the whole body turned left by
+     * q1: theta_z8 > 0) */
+    {10, +1, 4, 3, 5, 1, 1, {1, 0, 0}, {0.05, 0, 0}, 0, 0, THORAX_YAW, -1,
+     "alpha_10: the thorax's heading back"},
+    /* the stance hip holds the pelvis upright in the sagittal plane (q3 > 0 pitches the
+     * pelvis forward: theta_y3 > 0): the work of the aid's pelvis spring */
+    {28, +1, 5, 11, 11, 1, 0, {3, 0, 0}, {0.05, 0, 0}, 0, 0, PELVIS_PITCH, -1,
+     "alpha_28: pelvis pitched forward, right stance hip brings it back"},
+    {28, +1, 5, 17, 16, 0, 1, {3, 0, 0}, {-0.05, 0, 0}, 0, 0, PELVIS_PITCH, +1,
+     "alpha_28: pelvis pitched back, left stance hip brings it forward"},
+    {30, +1, 5, 11, 11, 1, 0, {3, 0, 0}, {0.3, 0, 0}, 1, 0, PELVIS_PITCH, -1,
+     "alpha_30: pelvis pitch rate damped through the right stance hip"},
 };
 
 static void check_orientation(int flip) {
@@ -229,23 +245,26 @@ static void check_orientation(int flip) {
    * or both pairs turned round; the pair's sign of d(mean c)/d(feed), measured */
   double l17 = flip ? 12 : -12, l18 = flip ? -2.4 : 2.4, l19 = flip ? -0.5 : 0.5,
          l20 = flip ? 2.2 : -2.2, l15 = flip ? -1 : 1, l16 = flip ? 31 : -31,
-         l13 = flip ? 0.1 : -0.1, l14 = flip ? -12.5 : 12.5, lt1 = flip ? -2 : 2, lt2 = -lt1;
+         l13 = flip ? 0.1 : -0.1, l14 = flip ? -12.5 : 12.5, lt1 = flip ? -2 : 2, lt2 = -lt1,
+         l11 = flip ? -6.4 : 6.4, l12 = flip ? 11.6 : -11.6;
   double g_ab = pair_mean_command(l17, l18, 0.2) - pair_mean_command(l17, l18, -0.2);
   double g_rot = pair_mean_command(l19, l20, 0.2) - pair_mean_command(l19, l20, -0.2);
   double g_ank = pair_mean_command(l15, l16, 0.2) - pair_mean_command(l15, l16, -0.2);
   double g_knee = pair_mean_command(l13, l14, 0.2) - pair_mean_command(l13, l14, -0.2);
   double g_trunk = pair_mean_command(lt1, lt2, 0.2) - pair_mean_command(lt1, lt2, -0.2);
+  double g_hip = pair_mean_command(l11, l12, 0.2) - pair_mean_command(l11, l12, -0.2);
   assert_true(fabs(g_ab) > 0.1 && fabs(g_rot) > 0.01 && fabs(g_ank) > 0.1 && fabs(g_knee) > 0.1 &&
-              fabs(g_trunk) > 0.01);
+              fabs(g_trunk) > 0.01 && fabs(g_hip) > 0.1);
   /* the rules of acquire.sh: alpha_44-47, 50 take the sign of (lambda_17 < lambda_18), alpha_51
    * that of (lambda_19 > lambda_20), alpha_52 the other; alpha_38-40, 42, 43 that of
    * (lambda_15 > lambda_16); alpha_36 that of (lambda_13 < lambda_14); alpha_1-4, 7 that of
-   * (lambda_odd > lambda_even) of their pair, alpha_11-22 the other */
+   * (lambda_odd > lambda_even) of their pair (alpha_10 too), alpha_11-22 the other; alpha_28,
+   * 30 that of (lambda_11 > lambda_12) */
   int ab = l17 < l18 ? 1 : -1, rot = l19 > l20 ? 1 : -1, ank = l15 > l16 ? 1 : -1,
-      knee = l13 < l14 ? 1 : -1, trunk = lt1 > lt2 ? 1 : -1;
+      knee = l13 < l14 ? 1 : -1, trunk = lt1 > lt2 ? 1 : -1, hip = l11 > l12 ? 1 : -1;
   /* by balance_case.pair */
-  const int orient[5] = {rot, ab, ank, knee, trunk};
-  const double g[5] = {g_rot, g_ab, g_ank, g_knee, g_trunk};
+  const int orient[6] = {rot, ab, ank, knee, trunk, hip};
+  const double g[6] = {g_rot, g_ab, g_ank, g_knee, g_trunk, g_hip};
   for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
     const balance_case *cs = &cases[k];
     int sign = cs->sign_fit * orient[cs->pair];
@@ -292,6 +311,12 @@ static void test_postures(void **st) {
   body_set_state(M, d, q, qd);
   senses_compute(M, d, q, qd, &s);
   assert_close(s.theta[3][2], 0.05, 1e-9);
+  assert_true(s.theta[8][2] > 0.04); /* the whole body turns: the thorax too */
+  memcpy(q, M->q_stand, sizeof q);
+  q[M->coord[2].qpos] += 0.05; /* q3: the pelvis pitched forward */
+  body_set_state(M, d, q, qd);
+  senses_compute(M, d, q, qd, &s);
+  assert_true(s.theta[3][1] - s.thetabar[3][1] > 0.04);
   memcpy(q, M->q_stand, sizeof q);
   q[M->coord[10].qpos] += 0.5; /* q11 */
   q[M->coord[8].qpos] += 0.1;  /* q9 */

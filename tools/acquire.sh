@@ -55,8 +55,10 @@
 # feedback gains keep the signs that restore, below; runs started before session 6 had
 # none; it acts where start_frontal.par is written), ANKLE_SIGNS (1: the same for the ankle's
 # feedback, below; it acts where start_sagittal.par is written), KNEE_SIGNS (1: the same for
-# the stance knee's, alpha_36, below), TRUNK_SIGNS (1: the same for the trunk's, below; it
-# acts where start_sagittal.par and start_trunk.par are written), SIGMA (0.01: CMA-ES's initial step, normalized,
+# the stance knee's, alpha_36, below), HIP_SIGNS (1: the same for the stance hip's pelvis
+# pitch terms, alpha_28 and 30, below; runs begun before session 7 had none), TRUNK_SIGNS
+# (1: the same for the trunk's, below; it acts where start_sagittal.par and start_trunk.par
+# are written), SIGMA (0.01: CMA-ES's initial step, normalized,
 # of the stages up to the trunk one, and hips-HIPS_FIRST) and STEP_SIGMA (0.002: that of the
 # hips steps and the stages after them, each of
 # which starts from a walker of the level before; session 5 measured that at 0.01 none of 12
@@ -102,6 +104,7 @@ SIGN_BOUNDS=${SIGN_BOUNDS:-1}
 BALANCE_SIGNS=${BALANCE_SIGNS:-1}
 ANKLE_SIGNS=${ANKLE_SIGNS:-1}
 KNEE_SIGNS=${KNEE_SIGNS:-1}
+HIP_SIGNS=${HIP_SIGNS:-1}
 TRUNK_SIGNS=${TRUNK_SIGNS:-1}
 PULL_WITH_HIPS=${PULL_WITH_HIPS:-1}
 PELVIS_WITH_HIPS=${PELVIS_WITH_HIPS:-0}
@@ -116,8 +119,8 @@ NMS=${NMS:-./build/nmsgait}  # a frozen copy keeps a long run on one binary
 # the sign rules of the feedback gains follow each pair's orientation, which only the sign
 # bounds on the lambdas keep for the rest of the run
 if [ "$SIGN_BOUNDS" != 1 ] && { [ "$BALANCE_SIGNS" = 1 ] || [ "$ANKLE_SIGNS" = 1 ] ||
-   [ "$KNEE_SIGNS" = 1 ] || [ "$TRUNK_SIGNS" = 1 ]; }; then
-  echo "acquire: BALANCE_SIGNS, ANKLE_SIGNS, KNEE_SIGNS and TRUNK_SIGNS need SIGN_BOUNDS=1 (set them to 0 too)" >&2
+   [ "$KNEE_SIGNS" = 1 ] || [ "$HIP_SIGNS" = 1 ] || [ "$TRUNK_SIGNS" = 1 ]; }; then
+  echo "acquire: BALANCE_SIGNS, ANKLE_SIGNS, KNEE_SIGNS, HIP_SIGNS and TRUNK_SIGNS need SIGN_BOUNDS=1 (set them to 0 too)" >&2
   exit 2
 fi
 mkdir -p "$OUT"
@@ -282,6 +285,12 @@ fi
 # Left free, the three chains' sagittal walkers all took it negative (acq41 -3.1, acq50 -9.3,
 # acq51 -4.0): a positive feedback that locks the stance knee on its hyperextension limit
 # (-20 deg, the limits carrying 75 N m on average in acq51's frontal walker).
+# With HIP_SIGNS (1), alpha_28 and alpha_30 (the pelvis's pitch and its rate, through the
+# stance hip, feed_11/17) are bounded to the signs that bring the pelvis back upright: with
+# the fit's hip orientation (lambda_11 > lambda_12: a feed_11 > 0 flexes), positive, A8's
+# printed signs.  Left free, every chain took one of the two of the other sign (acq53's
+# sagittal walker alpha_28 -5.9, acq51's hips-0.1 one alpha_30 -3.8, acq54's frontal one
+# alpha_30 -0.3), as the aid's pelvis spring did their work.
 # gain_signs PAR SPEC...: PAR with each gain of SPEC bounded to one sign ([0, 50] or [-50, 0])
 # and a start of the wrong sign or 0 set to 0.5 of the right one.  A SPEC item "alpha_N:A<B"
 # takes the positive sign when lambda_A < lambda_B (the pair's orientation in PAR), else the
@@ -310,7 +319,8 @@ gain_signs() {
 # bring its segments back upright and its joints back to neutral, damped (tests/
 # test_balance_signs.c): with a trunk pair oriented as the fit sets it (lambda_odd 2 >
 # lambda_even -2: a feed > 0 drives the DOF positive), alpha_1-4 (lateral bending, the
-# spine's lateral lean) and alpha_7 (lumbar rotation) positive, alpha_11-22 (the lumbar and
+# spine's lateral lean), alpha_7 (lumbar rotation) and alpha_10 (the thorax's heading,
+# through the lumbar rotation; since session 7) positive, alpha_11-22 (the lumbar and
 # thorax flexion: segment pitch, joint angle and their rates, printed with + in A8)
 # negative.  Until the trunk stage the aid's thorax spring holds the trunk, and acq51's
 # sagittal walker had 6 of these 12 flexion gains of the other sign; without the spring,
@@ -318,14 +328,15 @@ gain_signs() {
 # start_sagittal.par and start_trunk.par are written.
 trunk_bounds() { # PAR: it, with the trunk's gains bounded as asked
   if [ "$TRUNK_SIGNS" = 1 ]; then
-    gain_signs "$1" alpha_1:2\<1 alpha_2:2\<1 alpha_3:2\<1 alpha_4:2\<1 alpha_7:4\<3 \
+    gain_signs "$1" alpha_1:2\<1 alpha_2:2\<1 alpha_3:2\<1 alpha_4:2\<1 alpha_7:4\<3 alpha_10:4\<3 \
       alpha_11:5\<6 alpha_12:5\<6 alpha_13:5\<6 alpha_14:5\<6 alpha_15:7\<8 alpha_16:7\<8 \
       alpha_17:7\<8 alpha_18:7\<8 alpha_19:9\<10 alpha_20:9\<10 alpha_21:9\<10 alpha_22:9\<10
   else cat "$1"; fi
 }
-ankle_bounds() { # PAR: it, with the ankle's and the knee's gains bounded as asked
+ankle_bounds() { # PAR: it, with the ankle's, the knee's and the hip's gains bounded as asked
   set --  "$1" $([ "$ANKLE_SIGNS" = 1 ] && echo alpha_38:16\<15 alpha_39:16\<15 alpha_40:16\<15 \
-    alpha_42:16\<15 alpha_43:16\<15) $([ "$KNEE_SIGNS" = 1 ] && echo alpha_36:13\<14)
+    alpha_42:16\<15 alpha_43:16\<15) $([ "$KNEE_SIGNS" = 1 ] && echo alpha_36:13\<14) \
+    $([ "$HIP_SIGNS" = 1 ] && echo alpha_28:12\<11 alpha_30:12\<11)
   if [ $# -gt 1 ]; then gain_signs "$@"; else cat "$1"; fi
 }
 if [ ! -f "$OUT/start_sagittal.par" ]; then
