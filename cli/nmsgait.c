@@ -45,8 +45,9 @@ static void usage(FILE *f) {
         "  --fall-yaw DEG  ... or the pelvis heading over DEG from +X (default off)\n"
         "  --fall-flight S  ... or both feet off the ground for over S seconds (default off)\n"
         "  --assist-off PARTS  with --assist: these parts of the aid off, comma-separated:\n"
-        "                thorax, pelvis, heading, harness, pull, hips (default none); NAME=F\n"
-        "                takes away the share F of a part (hips=0.5: the hip springs at half)\n",
+        "                thorax, pelvis, heading, harness, pull, hips, pelvis_pitch (the\n"
+        "                pelvis spring's pitch part alone) (default none); NAME=F takes away\n"
+        "                the share F of a part (hips=0.5: the hip springs at half)\n",
         f);
 }
 

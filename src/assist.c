@@ -58,14 +58,28 @@ void assist_forces(const nms_model *m, nms_data *d, double level, const double *
     body_angular_velocity(m, d, m->pelvis_body, w);
     tilt_torque(R, w, lt * NMS_ASSIST_PELVIS_K, lt * NMS_ASSIST_PELVIS_C, tau);
     double psi = atan2(R[3], R[0]); /* heading of the pelvis x axis */
+    /* the tilt moment's roll and pitch components, about the heading's forward and lateral
+     * axes; the pitch part scaled by its own share (and the moment recomposed only then, so
+     * that without that part's cut the aid is the same to the bit as before it existed) */
+    const double cps = cos(psi), sps = sin(psi);
+    const double roll = tau[0] * cps + tau[1] * sps;
+    double pitch = -tau[0] * sps + tau[1] * cps;
+    if (cut && cut[NMS_ASSIST_pelvis_pitch] != 0.0) {
+      pitch *= 1.0 - cut[NMS_ASSIST_pelvis_pitch];
+      tau[0] = roll * cps - pitch * sps;
+      tau[1] = roll * sps + pitch * cps;
+    }
     tau[2] = -ly * (NMS_ASSIST_YAW_K * psi + NMS_ASSIST_YAW_C * w[2]);
     apply_moment(m, d, m->pelvis_body, tau, qfrc);
     const double tilt = hypot(tau[0], tau[1]), yaw = fabs(tau[2]);
     const double mag = hypot(tilt, yaw) / weight_N;
     load += mag;
-    /* by part, the one moment's load is shared in proportion to its tilt and heading parts */
+    /* by part, the one moment's load is shared in proportion to its tilt and heading parts,
+     * and the tilt's share in proportion to its roll and pitch components */
     if (tilt + yaw > 0) {
-      part[NMS_ASSIST_pelvis] += mag * tilt / (tilt + yaw);
+      const double t = mag * tilt / (tilt + yaw), ar = fabs(roll), ap = fabs(pitch);
+      part[NMS_ASSIST_pelvis] += ar + ap > 0 ? t * ar / (ar + ap) : 0.0;
+      part[NMS_ASSIST_pelvis_pitch] += ar + ap > 0 ? t * ap / (ar + ap) : 0.0;
       part[NMS_ASSIST_heading] += mag * yaw / (tilt + yaw);
     }
   }

@@ -35,8 +35,18 @@
  *   load = (|tau_pelvis| + |tau_thorax| + sum |n_hip|) / (M g 1 m) + (F_z + |F_x|) / (M g)
  * is kept in nms_data.assist_load at every evaluation, and by part in assist_part_load (the
  * pelvis moment's term shared between the tilt and heading parts in proportion to the
- * magnitudes of its tilt and heading components); a run reports their time averages, and the
- * assisted stages of the search rank walks by the total (the less help, the better). */
+ * magnitudes of its tilt and heading components, and the tilt part's share between its roll
+ * (part pelvis) and pitch (part pelvis_pitch) components in proportion to their magnitudes);
+ * a run reports their time averages, and the assisted stages of the search rank walks by
+ * the total (the less help, the better).
+ *
+ * The tilt spring's pitch part can go on its own (part pelvis_pitch): the tilt moment's
+ * component about the pelvis heading's lateral axis, e_lat = (-sin psi, cos psi, 0), is
+ * scaled by (1 - cut[pelvis_pitch]) on top of the part pelvis's level; its roll component,
+ * about e_fwd = (cos psi, sin psi, 0), is not.  Session 7 measured that acq53's sagittal
+ * walker walks 12 s in the sagittal plane with no pelvis spring at all, while its frontal
+ * walker, searched with the whole tilt spring on, falls in 1.9 s once the pitch part goes: the
+ * 3-D stages learnt to lean on the pitch part. */
 #ifndef NMS_ASSIST_H
 #define NMS_ASSIST_H
 
@@ -65,7 +75,8 @@
   X(heading, 2, "the pelvis heading spring")                         \
   X(harness, 3, "the harness")                                       \
   X(pull, 4, "the forward pull")                                     \
-  X(hips, 5, "the hip ab/adduction and rotation springs")
+  X(hips, 5, "the hip ab/adduction and rotation springs")                 \
+  X(pelvis_pitch, 6, "the pelvis tilt spring's pitch part")
 enum {
 #define X(name, index, what) NMS_ASSIST_##name = index,
   NMS_ASSIST_PARTS(X)

@@ -20,7 +20,7 @@
 #define NMS_NCONTACT 8       /* 4 points per foot (A.4) */
 #define NMS_MAX_FALLCHECK 16
 #define NMS_MAX_PUSH 16
-#define NMS_ASSIST_NPART 6   /* parts of the search aid (assist.h, NMS_ASSIST_PARTS) */
+#define NMS_ASSIST_NPART 7   /* parts of the search aid (assist.h, NMS_ASSIST_PARTS) */
 #define NMS_MAX_NEURAL 64    /* neural states integrated with the body (issue: CPG) */
 #define NMS_NPAIR 16         /* oscillator pairs (A.6: 32 oscillators, cpg.h) */
 

@@ -373,6 +373,29 @@ EXP
 check "a share 0.5 CUT of the pelvis spring cut in each step; the levels from below 0.5 on" cmp -s "$tmp/p.stages" "$tmp/p.expect"
 cmp -s "$tmp/p.stages" "$tmp/p.expect" || { echo "    got:"; sed 's/^/      /' "$tmp/p.stages"; }
 
+echo "acquire flow: the pelvis spring's pitch part off from the frontal stage on (PELVIS_PITCH_OFF)"
+start "$tmp/q"
+FAKE_LOG=$tmp/q.log OUT=$tmp/q NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_TRANSVERSE=8 HIPS_STEP=0.5 \
+  GEN_FINAL=5 LEVELS="0.5" STALL=60 PELVIS_PITCH_OFF=1 sh "$here/tools/acquire.sh" > "$tmp/q.out" 2>&1
+check "the script ends with 0" [ $? -eq 0 ]
+grep '^optimize --params' "$tmp/q.log" |
+  sed 's/.*--assist \([^ ]*\) --stage \([^ ]*\) --assist-off \([^ ]*\).*--out .*\/\([^/ ]*\)$/\4 \1 \3/' > "$tmp/q.stages"
+cat > "$tmp/q.expect" <<'EXP'
+sagittal 1 none
+frontal 1 pelvis_pitch
+transverse 1 pelvis_pitch
+trunk 1 thorax,pelvis_pitch
+hips-0.5 1 thorax,harness,hips=0.5,heading=0.5,pelvis_pitch
+hips-1 1 thorax,harness,hips=1,heading=1,pull=1,pelvis_pitch
+pelvis1-0.5 0.5 thorax,hips,heading,harness,pull,pelvis_pitch
+final 0 none
+EXP
+check "stages and their parts off" cmp -s "$tmp/q.stages" "$tmp/q.expect"
+cmp -s "$tmp/q.stages" "$tmp/q.expect" || { echo "    got:"; sed 's/^/      /' "$tmp/q.stages"; }
+[ "$(grep '^simulate' "$tmp/q.log" | grep -c -- '--assist-off [^ ]*pelvis_pitch')" -eq \
+  "$(grep '^simulate' "$tmp/q.log" | grep -vc -- '--hold sagittal')" ]
+report $? "the aid's load of every stage after the sagittal one is measured with the pitch part off too"
+
 echo "tools/save_state.sh and tools/fragility.sh"
 mkdir -p "$tmp/a/sagittal/best-run" && touch "$tmp/a/sagittal/lock"
 sh "$here/tools/save_state.sh" "$tmp/a" "$tmp/saved" > /dev/null

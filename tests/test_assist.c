@@ -29,7 +29,7 @@ static void test_generalized_forces(void **st) {
   nms_error err;
   nms_data *d = nms_data_make(M, &err);
   uint64_t seed = 21;
-  for (int trial = 0; trial < 128; trial++) {
+  for (int trial = 0; trial < 256; trial++) {
     double q[NMS_NQ], qd[NMS_NQ];
     memcpy(q, M->q_stand, sizeof q);
     for (int i = 0; i < NMS_NQ; i++) {
@@ -40,12 +40,12 @@ static void test_generalized_forces(void **st) {
     q[M->coord[24].qpos] = M->q_stand[M->coord[24].qpos] + (trial % 2 ? -0.25 : 0.1);
     if (trial % 2) qd[M->coord[24].qpos] = -0.5; /* sinking: the harness pulls */
     double level = test_rand(&seed, 0.1, 1.5);
-    /* the parts taken away: every subset of the six, wholly (trials 0-63) and by random
-     * shares (64-127); lv: each part's level */
-    unsigned off = (unsigned)trial % 64u;
+    /* the parts taken away: every subset of the seven, wholly (trials 0-127) and by random
+     * shares (128-255); lv: each part's level */
+    unsigned off = (unsigned)trial % 128u;
     double cut[NMS_ASSIST_NPART], lv[NMS_ASSIST_NPART];
     for (int k = 0; k < NMS_ASSIST_NPART; k++) {
-      cut[k] = off >> k & 1u ? (trial >= 64 ? test_rand(&seed, 0, 1) : 1.0) : 0.0;
+      cut[k] = off >> k & 1u ? (trial >= 128 ? test_rand(&seed, 0, 1) : 1.0) : 0.0;
       lv[k] = level * (1.0 - cut[k]);
     }
     body_set_state(M, d, q, qd);
@@ -64,19 +64,30 @@ static void test_generalized_forces(void **st) {
     for (int b = 0; b < 2; b++) {
       double lb = b == 0 ? lv[NMS_ASSIST_pelvis] : lv[NMS_ASSIST_thorax];
       hand_torque(d->mj, bodies[b], qd, lb * K[b], lb * C[b], tau, jacr);
-      if (b == 0) { /* the pelvis heading spring */
+      double roll = 0, pitch = 0;
+      if (b == 0) { /* the pelvis tilt's pitch part, and the heading spring */
         const double *R = d->mj->xmat + 9 * bodies[0];
+        const double psi = atan2(R[3], R[0]);
+        /* about the heading's forward axis (cos, sin, 0) and lateral axis (-sin, cos, 0) */
+        roll = tau[0] * cos(psi) + tau[1] * sin(psi);
+        pitch = (1.0 - cut[NMS_ASSIST_pelvis_pitch]) * (-tau[0] * sin(psi) + tau[1] * cos(psi));
+        tau[0] = roll * cos(psi) - pitch * sin(psi);
+        tau[1] = roll * sin(psi) + pitch * cos(psi);
         double wz = 0;
         for (int i = 0; i < NMS_NQ; i++) wz += jacr[2 * NMS_NQ + i] * qd[i];
-        tau[2] = -lv[NMS_ASSIST_heading] *
-                 (NMS_ASSIST_YAW_K * atan2(R[3], R[0]) + NMS_ASSIST_YAW_C * wz);
+        tau[2] = -lv[NMS_ASSIST_heading] * (NMS_ASSIST_YAW_K * psi + NMS_ASSIST_YAW_C * wz);
       }
       for (int i = 0; i < NMS_NQ; i++)
         for (int k = 0; k < 3; k++) expect[i] += jacr[k * NMS_NQ + i] * tau[k];
       double tilt = sqrt(tau[0] * tau[0] + tau[1] * tau[1]) / W, yaw = fabs(tau[2]) / W;
       if (b == 1) part[NMS_ASSIST_thorax] = tilt;
-      else if (tilt + yaw > 0) { /* |tau| shared as its tilt and heading components */
-        part[NMS_ASSIST_pelvis] = sqrt(tilt * tilt + yaw * yaw) * tilt / (tilt + yaw);
+      else if (tilt + yaw > 0) { /* |tau| shared as its tilt and heading components, the
+                                    tilt's share as its roll and pitch ones */
+        double t = sqrt(tilt * tilt + yaw * yaw) * tilt / (tilt + yaw);
+        if (fabs(roll) + fabs(pitch) > 0) {
+          part[NMS_ASSIST_pelvis] = t * fabs(roll) / (fabs(roll) + fabs(pitch));
+          part[NMS_ASSIST_pelvis_pitch] = t * fabs(pitch) / (fabs(roll) + fabs(pitch));
+        }
         part[NMS_ASSIST_heading] = sqrt(tilt * tilt + yaw * yaw) * yaw / (tilt + yaw);
       }
     }

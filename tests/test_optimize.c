@@ -14,6 +14,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "assist.h"
 #include "io/params.h"
 #include "nmsgait.h"
 #include "search/objective.h"
@@ -602,6 +603,63 @@ static int teardown(void **st) {
   return system(cmd) ? -1 : 0;
 }
 
+/* A version-1 checkpoint (tests/data/checkpoint-v1: written by the build of session 6, whose
+ * aid had one part fewer; 2 generations of u0 alone, population 4, 0.3 s evaluations, the aid
+ * at 1 with "thorax,hips=0.5" off, fall tilt and heading 45 deg, the hip shaping 2, the
+ * limit-cycle rank 3 deg, two starts): its options read as they were given on that command
+ * line, the new part not cut, and the walking simulation resumed from it gives generation 3 as
+ * the session-6 build gave it (its history row, all but the wall time, and its best.par). */
+static void test_checkpoint_v1(void **st) {
+  char d[128], cmd[512];
+  dir(d, sizeof d, "v1");
+  snprintf(cmd, sizeof cmd, "mkdir -p %s && cp tests/data/checkpoint-v1/* %s/", d, d);
+  assert_int_equal(system(cmd), 0);
+  nms_optimize_options o;
+  int done = 0;
+  nms_error err;
+  if (nms_optimize_peek(d, &o, &done, &err)) fail_msg("peek: %s", err.msg);
+  assert_int_equal(done, 2);
+  assert_int_equal(o.population, 4);
+  assert_int_equal(o.walk.starts, 2);
+  assert_close(o.walk.max_time_s, 0.3, 1e-15);
+  assert_close(o.walk.sim.assist, 1.0, 0);
+  assert_close(o.walk.sim.assist_cut[NMS_ASSIST_thorax], 1.0, 0);
+  assert_close(o.walk.sim.assist_cut[NMS_ASSIST_hips], 0.5, 0);
+  assert_close(o.walk.sim.assist_cut[NMS_ASSIST_pelvis], 0.0, 0);
+  assert_close(o.walk.sim.assist_cut[NMS_ASSIST_pelvis_pitch], 0.0, 0);
+  assert_close(o.walk.sim.fall_tilt_deg, 45.0, 0);
+  assert_close(o.walk.sim.fall_yaw_deg, 45.0, 0);
+  assert_true(o.walk.track.on);
+  assert_close(o.walk.track_hips.weight, 2.0, 0);
+  assert_close(o.walk.cycle_ref_rad, 3.0 * M_PI / 180.0, 1e-15);
+  nms_optimize_options ses;
+  memset(&ses, 0, sizeof ses);
+  ses.threads = 1;
+  ses.progress = 0;
+  nms_optimize_result r;
+  if (nms_optimize_resume(model, d, 3, &ses, &r, &err)) fail_msg("resume: %s", err.msg);
+  assert_int_equal(r.failed_evaluations, 0);
+  char path[192];
+  snprintf(path, sizeof path, "%s/history.csv", d);
+  size_t n;
+  char *h = slurp(path, &n);
+  char *last = strstr(h, "\n3,");
+  assert_non_null(last);
+  /* the session-6 build's generation 3, up to the wall time */
+  const char *want = "3,12,0.959454414692,0.954402118601,0.959454414692,0,0.0337483783789,"
+                     "0.1808,9.30087477053,1.0533789664e+14,9.48488487625e-05,0.0360415803277,";
+  if (strncmp(last + 1, want, strlen(want)))
+    fail_msg("generation 3 differs from the session-6 build's:\n  got  %.*s\n  want %s",
+             (int)strlen(want), last + 1, want);
+  free(h);
+  snprintf(path, sizeof path, "%s/best.par", d);
+  char *b = slurp(path, &n);
+  char *b6 = slurp("tests/data/checkpoint-v1/best3.par", &n);
+  assert_string_equal(b, b6);
+  free(b);
+  free(b6);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_threads),
@@ -609,6 +667,7 @@ int main(void) {
       cmocka_unit_test(test_kill_resume),
       cmocka_unit_test(test_initial_condition_update),
       cmocka_unit_test(test_bad_checkpoint),
+      cmocka_unit_test(test_checkpoint_v1),
       cmocka_unit_test(test_cli_run),
       cmocka_unit_test(test_mpi),
   };

@@ -70,7 +70,8 @@
 # springs, below; 0: in one stage after them, as before session 5), PELVIS_WITH_HIPS (0: the
 # share of the pelvis spring cut along with the hips steps, below), OFFSET_BOUNDS (1: the
 # offsets of A8 bounded to their variables' range, below; it acts where start_sagittal.par
-# is written), CYCLE_REF (3 deg; empty
+# is written), PELVIS_PITCH_OFF (0: 1 takes the pelvis spring's pitch part away from the
+# frontal stage on, below), CYCLE_REF (3 deg; empty
 # for off: the --rank-cycle of the stages begun from here on: walks on a limit cycle rank
 # first; the walkers of session 5 changed 7-23 deg RMS from one right heel strike to the next
 # and fell soon after the 12 s they were evaluated), TRACK_WEIGHT (8),
@@ -109,6 +110,7 @@ TRUNK_SIGNS=${TRUNK_SIGNS:-1}
 PULL_WITH_HIPS=${PULL_WITH_HIPS:-1}
 PELVIS_WITH_HIPS=${PELVIS_WITH_HIPS:-0}
 OFFSET_BOUNDS=${OFFSET_BOUNDS:-1}
+PELVIS_PITCH_OFF=${PELVIS_PITCH_OFF:-0}
 HIPS_FIRST=${HIPS_FIRST:-0}
 CYCLE_REF=${CYCLE_REF-3}  # set but empty: off
 SIGMA=${SIGMA:-0.01}
@@ -249,6 +251,18 @@ if [ ! -f "$OUT/start.par" ]; then
     --write "$OUT/fit.par"
   { grep -v '^omega ' "$OUT/fit.par"; echo "omega 4e-22"; } > "$OUT/start.par"
 fi
+# With PELVIS_PITCH_OFF (1), the pitch part of the aid's pelvis tilt spring (src/assist.h) is
+# off from the frontal stage on: acq53's sagittal walker walks 12 s in the sagittal plane with
+# no pelvis spring at all, but its frontal walker, searched with the whole spring, fell in 1.9
+# s once the pitch part went, its trunk walker in 0.4 s and its hips-0.2 one in 0.3 s (the
+# thorax toppling; the pitch part carried 0.10 body weights, 67 N m, of its 0.32): every 3-D
+# stage learnt to lean on it, and it was the cliff at the end of every chain.  The roll part
+# stays to the pelvis levels.  pp PARTS: PARTS with the pitch part off when asked.
+pp() {
+  if [ "$PELVIS_PITCH_OFF" = 1 ]; then
+    case "$1" in none | "") echo pelvis_pitch ;; *) echo "$1,pelvis_pitch" ;; esac
+  else echo "${1:-none}"; fi
+}
 # first the sagittal plane (frontal and transverse DOF held exactly), with the full aid; the 45
 # parameters that act only on the held DOF (the lumbar bending and rotation pairs, the hip
 # ab/adduction and rotation pairs, their feedback terms, the foot-roll and yaw terms) are
@@ -391,7 +405,7 @@ if [ ! -f "$OUT/start_frontal.par" ]; then
   } > "$OUT/start_frontal.par.tmp"
   mv "$OUT/start_frontal.par.tmp" "$OUT/start_frontal.par"
 fi
-stage frontal "$OUT/start_frontal.par" 1 "$GEN_STAGE" 1 frontal
+stage frontal "$OUT/start_frontal.par" 1 "$GEN_STAGE" 1 frontal "" "$(pp none)"
 # then full 3-D with the full aid, searching first only the 19 parameters that act on the
 # transverse DOF alone (held until now, so never searched): the lumbar and hip rotation pairs
 # and their feedback terms.  Those pairs start with the hip flexion pair's time constants, as
@@ -415,7 +429,7 @@ if [ ! -f "$OUT/start_transverse.par" ]; then
     "$STAGE_DIR/best.par" "$STAGE_DIR/best.par" > "$OUT/start_transverse.par.tmp"
   mv "$OUT/start_transverse.par.tmp" "$OUT/start_transverse.par"
 fi
-stage transverse "$OUT/start_transverse.par" 1 "$GEN_TRANSVERSE" 2 3d 16
+stage transverse "$OUT/start_transverse.par" 1 "$GEN_TRANSVERSE" 2 3d 16 "$(pp none)"
 # then the trunk holds itself up: the aid's thorax spring goes (the pelvis stays held), and
 # only the upper body's parameters are searched (the spine's and the arms' oscillator pairs
 # and feedback, alpha_1..22 and 53..57, and the rotation pairs, whose hips turn the trunk);
@@ -437,7 +451,7 @@ if [ ! -f "$OUT/start_trunk.par" ]; then
   rm -f "$OUT/start_trunk.par.nofix" "$OUT/start_trunk.par.signs"
   mv "$OUT/start_trunk.par.tmp" "$OUT/start_trunk.par"
 fi
-stage trunk "$OUT/start_trunk.par" 1 "$GEN_STAGE" 1 3d "" thorax
+stage trunk "$OUT/start_trunk.par" 1 "$GEN_STAGE" 1 3d "" "$(pp thorax)"
 # then the hips and the heading hold themselves too: the hip springs and the heading spring
 # go step by step (first half of each, then in steps of at most HIPS_STEP; the harness goes
 # at once), with every parameter searched.  Measured on acq24's trunk stage's best (full aid
@@ -468,6 +482,9 @@ stage trunk "$OUT/start_trunk.par" 1 "$GEN_STAGE" 1 3d "" thorax
 # LEVELS below 1 - P: the pelvis spring was the cliff of every chain (acq53's hips-0.2 walker
 # walked 12 s with it at 0.65, 8.6 s at 0.5 and 0.3 s without it, the thorax toppling)
 hips_parts() {
+  pp "$(hips_parts_ "$1")"
+}
+hips_parts_() {
   awk -v c="$1" -v p="$PULL_WITH_HIPS" -v pv="$PELVIS_WITH_HIPS" 'BEGIN {
     s = sprintf("thorax,harness,hips=%g,heading=%g", c, c)
     if (p == 1 && c > 0.5) s = s sprintf(",pull=%g", 2 * (c - 0.5))
@@ -513,7 +530,7 @@ done
 # then the pull toward 1.3 m/s goes (the walk must propel itself), with every parameter
 # searched again; with PULL_WITH_HIPS it went with the hip springs
 if [ "$PULL_WITH_HIPS" != 1 ]; then
-  stage pull "$prev" 1 "$GEN_STAGE" 1 3d "" thorax,hips,heading,harness,pull
+  stage pull "$prev" 1 "$GEN_STAGE" 1 3d "" "$(pp thorax,hips,heading,harness,pull)"
 fi
 # and last the pelvis spring, the one part without which every candidate fell at once,
 # lowered level by level (LEVELS) to 0
@@ -522,7 +539,7 @@ i=0
 for L in $LEVELS; do
   awk -v l="$L" -v p="$PELVIS_WITH_HIPS" 'BEGIN { exit !(l < 1 - p - 1e-9) }' || continue
   i=$((i + 1))
-  stage "pelvis$i-$L" "$prev" "$L" "$GEN_STAGE" 1 3d "" thorax,hips,heading,harness,pull
+  stage "pelvis$i-$L" "$prev" "$L" "$GEN_STAGE" 1 3d "" "$(pp thorax,hips,heading,harness,pull)"
   prev=$STAGE_DIR/best.par
 done
 # The paper does not give omega.  Before the criterion stage it is set so that omega D = S
@@ -534,7 +551,7 @@ if [ ! -f "$OUT/final_start.par" ]; then
   lastL=0
   for L in $LEVELS; do lastL=$L; done
   rm -f "$STAGE_DIR/best-run/summary.json"
-  best_load "$STAGE_DIR" "$lastL" 3d thorax,hips,heading,harness,pull > /dev/null || true
+  best_load "$STAGE_DIR" "$lastL" 3d "$(pp thorax,hips,heading,harness,pull)" > /dev/null || true
   S=$(json_field "$STAGE_DIR/best-run/summary.json" specific_power)
   D=$(json_field "$STAGE_DIR/best-run/summary.json" tension_rate)
   w=$(awk -v s="$S" -v d="$D" 'BEGIN { if (s > 0 && d > 0) printf "%.6g", s / d }')

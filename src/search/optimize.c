@@ -22,7 +22,8 @@
 #endif
 
 #define CKPT_MAGIC "NMSOPTCK"
-#define CKPT_VERSION 1u
+/* 2 since session 7 (the aid's part pelvis_pitch); 1: one part fewer, read still */
+#define CKPT_VERSION 2u
 #define MSG_CAP 256
 
 void nms_optimize_options_default(nms_optimize_options *o) {
@@ -154,7 +155,8 @@ static void put_walk(nms_wbuf *b, const nms_walk_options *w) {
   nms_wbuf_bytes(b, w, sizeof *w);
 }
 
-static void get_walk(nms_rbuf *b, nms_walk_options *w) {
+/* ver: the checkpoint's version (1: the aid's cut array one part shorter) */
+static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
   nms_walk_options_default(w);
   w->steps = (int)nms_rbuf_u32(b);
   w->max_time_s = nms_rbuf_f64(b);
@@ -186,15 +188,30 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w) {
     return;
   }
   /* the layouts of earlier builds end before a field appended since (each off at 0): the
-   * joint-limit shaping (session 4), the hip shaping and the limit-cycle rank (session 5) */
+   * joint-limit shaping (session 4), the hip shaping and the limit-cycle rank (session 5);
+   * and in version 1 (before session 7) the aid had one part fewer (pelvis_pitch, the last
+   * of nms_options.assist_cut): those layouts are one double shorter from there on (the size
+   * alone cannot tell: a version-1 layout with every field is as long as a version-2 one
+   * without the last) */
   const size_t known[] = {sizeof *w, offsetof(nms_walk_options, cycle_ref_rad),
                           offsetof(nms_walk_options, track_hips),
                           offsetof(nms_walk_options, limit_ref_bw_m)};
-  int ok = 0;
-  for (size_t k = 0; k < sizeof known / sizeof *known; k++) ok |= size == known[k];
+  const size_t cut_end = offsetof(nms_walk_options, sim) + offsetof(nms_options, assist_cut) +
+                         sizeof w->sim.assist_cut, short_by = sizeof w->sim.assist_cut[0];
+  int ok = 0, old_parts = 0;
+  for (size_t k = 0; k < sizeof known / sizeof *known; k++) {
+    if (ver >= 2) ok |= size == known[k];
+    else old_parts |= size + short_by == known[k];
+  }
   if (ok) {
     nms_rbuf_bytes(b, w, size);
     memset((char *)w + size, 0, sizeof *w - size);
+  } else if (old_parts) {
+    char *dst = (char *)w;
+    nms_rbuf_bytes(b, dst, cut_end - short_by);
+    memset(dst + cut_end - short_by, 0, short_by); /* the new part: not cut */
+    nms_rbuf_bytes(b, dst + cut_end, size - (cut_end - short_by));
+    memset(dst + size + short_by, 0, sizeof *w - size - short_by);
   } else {
     /* another build's layout: the aid, the fall criteria, the shaping and the starts would
      * silently take this build's defaults and change the run's objective; refuse instead */
@@ -277,7 +294,7 @@ static void put_run(nms_wbuf *b, const run_t *r) {
 }
 
 /* returns 0, or -1 with the reason in why */
-static int get_run(nms_rbuf *b, run_t *r, char *why, size_t cap) {
+static int get_run(nms_rbuf *b, run_t *r, unsigned ver, char *why, size_t cap) {
   nms_optimize_options *o = &r->opt;
   nms_optimize_options_default(o);
   o->algorithm = (nms_algorithm)nms_rbuf_u32(b);
@@ -285,7 +302,7 @@ static int get_run(nms_rbuf *b, run_t *r, char *why, size_t cap) {
   o->generations = (int)nms_rbuf_u32(b);
   o->seed = nms_rbuf_u64(b);
   o->sigma0 = nms_rbuf_f64(b);
-  get_walk(b, &o->walk);
+  get_walk(b, &o->walk, ver);
   nms_rbuf_str(b, o->model_path, sizeof o->model_path);
   nms_rbuf_str(b, o->params_path, sizeof o->params_path);
   if (b->layout) {
@@ -529,8 +546,9 @@ static run_t *read_checkpoint(const char *dir, nms_error *err) {
     nms_rbuf h = {data, len, 8, 0, 0};
     uint32_t ver = nms_rbuf_u32(&h);
     uint64_t plen = nms_rbuf_u64(&h);
-    if (ver != CKPT_VERSION)
-      snprintf(why, sizeof why, "checkpoint version %u, this build reads version %u", ver, CKPT_VERSION);
+    if (ver != CKPT_VERSION && ver != 1u)
+      snprintf(why, sizeof why, "checkpoint version %u, this build reads versions 1 and %u", ver,
+               CKPT_VERSION);
     else if (plen != len - 28)
       snprintf(why, sizeof why, "truncated or padded: %zu bytes, the header says %llu",
                len, (unsigned long long)(plen + 28));
@@ -544,7 +562,7 @@ static run_t *read_checkpoint(const char *dir, nms_error *err) {
         if (!r) snprintf(why, sizeof why, "out of memory");
         else {
           nms_rbuf pb = {data + 20, (size_t)plen, 0, 0, 0};
-          if (get_run(&pb, r, why, sizeof why)) {
+          if (get_run(&pb, r, ver, why, sizeof why)) {
             run_free(r);
             r = NULL;
           }
