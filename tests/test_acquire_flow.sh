@@ -373,7 +373,7 @@ EXP
 check "a share 0.5 CUT of the pelvis spring cut in each step; the levels from below 0.5 on" cmp -s "$tmp/p.stages" "$tmp/p.expect"
 cmp -s "$tmp/p.stages" "$tmp/p.expect" || { echo "    got:"; sed 's/^/      /' "$tmp/p.stages"; }
 
-echo "acquire flow: the pelvis spring's pitch part off from the frontal stage on (PELVIS_PITCH_OFF)"
+echo "acquire flow: the pelvis spring's pitch part off after the sagittal stage (PELVIS_PITCH_OFF)"
 start "$tmp/q"
 FAKE_LOG=$tmp/q.log OUT=$tmp/q NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_TRANSVERSE=8 HIPS_STEP=0.5 \
   GEN_FINAL=5 LEVELS="0.5" STALL=60 PELVIS_PITCH_OFF=1 sh "$here/tools/acquire.sh" > "$tmp/q.out" 2>&1
@@ -382,6 +382,7 @@ grep '^optimize --params' "$tmp/q.log" |
   sed 's/.*--assist \([^ ]*\) --stage \([^ ]*\) --assist-off \([^ ]*\).*--out .*\/\([^/ ]*\)$/\4 \1 \3/' > "$tmp/q.stages"
 cat > "$tmp/q.expect" <<'EXP'
 sagittal 1 none
+sagittal-p 1 pelvis_pitch
 frontal 1 pelvis_pitch
 transverse 1 pelvis_pitch
 trunk 1 thorax,pelvis_pitch
@@ -395,6 +396,17 @@ cmp -s "$tmp/q.stages" "$tmp/q.expect" || { echo "    got:"; sed 's/^/      /' "
 [ "$(grep '^simulate' "$tmp/q.log" | grep -c -- '--assist-off [^ ]*pelvis_pitch')" -eq \
   "$(grep '^simulate' "$tmp/q.log" | grep -vc -- '--hold sagittal')" ]
 report $? "the aid's load of every stage after the sagittal one is measured with the pitch part off too"
+grep -q -- "^optimize --params $tmp/q/sagittal/best.par --algorithm cmaes --sigma 0.002 .*--stage sagittal .*--out $tmp/q/sagittal-p\$" "$tmp/q.log" &&
+  grep -q -- "--sigma 0.01 .*--out $tmp/q/frontal\$" "$tmp/q.log"
+report $? "sagittal-p: a step (STEP_SIGMA) from the sagittal walker in the sagittal plane; the frontal stage with SIGMA"
+# a run whose frontal stage began before sagittal-p existed goes on without it
+mkdir "$tmp/q2"
+cp -r "$tmp"/q/*.par "$tmp/q/sagittal" "$tmp/q2/"
+rm -f "$tmp/q2/final_start.par" "$tmp/q2/trunk_3d.par" "$tmp/q2/start_transverse.par" "$tmp/q2/start_trunk.par"
+FAKE_LOG=$tmp/q2.log OUT=$tmp/q2 NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_TRANSVERSE=8 HIPS_STEP=0.5 \
+  GEN_FINAL=5 LEVELS="0.5" STALL=60 PELVIS_PITCH_OFF=1 sh "$here/tools/acquire.sh" > "$tmp/q2.out" 2>&1
+check "it ends with 0" [ $? -eq 0 ]
+check "and runs no sagittal-p" [ ! -d "$tmp/q2/sagittal-p" ]
 
 echo "tools/save_state.sh and tools/fragility.sh"
 mkdir -p "$tmp/a/sagittal/best-run" && touch "$tmp/a/sagittal/lock"

@@ -70,8 +70,8 @@
 # springs, below; 0: in one stage after them, as before session 5), PELVIS_WITH_HIPS (0: the
 # share of the pelvis spring cut along with the hips steps, below), OFFSET_BOUNDS (1: the
 # offsets of A8 bounded to their variables' range, below; it acts where start_sagittal.par
-# is written), PELVIS_PITCH_OFF (0: 1 takes the pelvis spring's pitch part away from the
-# frontal stage on, below), CYCLE_REF (3 deg; empty
+# is written), PELVIS_PITCH_OFF (0: 1 takes the pelvis spring's pitch part away after the
+# sagittal stage, in a sagittal-p stage, below), CYCLE_REF (3 deg; empty
 # for off: the --rank-cycle of the stages begun from here on: walks on a limit cycle rank
 # first; the walkers of session 5 changed 7-23 deg RMS from one right heel strike to the next
 # and fell soon after the 12 s they were evaluated), TRACK_WEIGHT (8),
@@ -252,7 +252,7 @@ if [ ! -f "$OUT/start.par" ]; then
   { grep -v '^omega ' "$OUT/fit.par"; echo "omega 4e-22"; } > "$OUT/start.par"
 fi
 # With PELVIS_PITCH_OFF (1), the pitch part of the aid's pelvis tilt spring (src/assist.h) is
-# off from the frontal stage on: acq53's sagittal walker walks 12 s in the sagittal plane with
+# off after the sagittal stage (from the stage sagittal-p on, below): acq53's sagittal walker walks 12 s in the sagittal plane with
 # no pelvis spring at all, but its frontal walker, searched with the whole spring, fell in 1.9
 # s once the pitch part went, its trunk walker in 0.4 s and its hips-0.2 one in 0.3 s (the
 # thorax toppling; the pitch part carried 0.10 body weights, 67 N m, of its 0.32): every 3-D
@@ -375,6 +375,15 @@ if [ ! -f "$OUT/start_sagittal.par" ]; then
   mv "$OUT/start_sagittal.par.tmp" "$OUT/start_sagittal.par"
 fi
 stage sagittal "$OUT/start_sagittal.par" 1 "$GEN_STAGE" 1 sagittal
+# With PELVIS_PITCH_OFF the pitch part goes first in the sagittal plane, a step from the
+# sagittal walker (STEP_SIGMA), in the stage sagittal-p (acq56's sagittal walker, searched with
+# it, fell in 0.47 s without it; acq53's walked on); a run whose frontal stage began without
+# this stage goes on without it
+if [ "$PELVIS_PITCH_OFF" = 1 ] && { [ -d "$OUT/sagittal-p" ] || [ ! -f "$OUT/start_frontal.par" ]; }; then
+  stage_sigma=$STEP_SIGMA
+  stage sagittal-p "$STAGE_DIR/best.par" 1 "$GEN_STAGE" 1 sagittal "" pelvis_pitch
+  stage_sigma=$SIGMA
+fi
 # then the frontal plane too (the transverse DOF held: pelvis yaw, lumbar and hip rotation),
 # with the full aid; the parameters that act only on the transverse DOF stay fixed
 # With BALANCE_SIGNS (1), the gains of the hips' frontal and heading feedback (A8, feed_23 to
