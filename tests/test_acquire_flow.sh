@@ -85,21 +85,22 @@ grep '^optimize --params' "$tmp/a.log" |
   > "$tmp/a.stages"
 cat > "$tmp/a.expect" <<'EXP'
 sagittal 1 sagittal none
-frontal 1 frontal none
-transverse 1 3d none
-trunk 1 3d thorax
-hips-0.1 1 3d thorax,harness,hips=0.1,heading=0.1
-hips-0.2 1 3d thorax,harness,hips=0.2,heading=0.2
-hips-0.3 1 3d thorax,harness,hips=0.3,heading=0.3
-hips-0.4 1 3d thorax,harness,hips=0.4,heading=0.4
-hips-0.5 1 3d thorax,harness,hips=0.5,heading=0.5
-hips-0.6 1 3d thorax,harness,hips=0.6,heading=0.6,pull=0.2
-hips-0.7 1 3d thorax,harness,hips=0.7,heading=0.7,pull=0.4
-hips-0.8 1 3d thorax,harness,hips=0.8,heading=0.8,pull=0.6
-hips-0.9 1 3d thorax,harness,hips=0.9,heading=0.9,pull=0.8
-hips-1 1 3d thorax,harness,hips=1,heading=1,pull=1
-pelvis1-0.5 0.5 3d thorax,hips,heading,harness,pull
-pelvis2-0.25 0.25 3d thorax,hips,heading,harness,pull
+sagittal-p 1 sagittal pelvis_pitch
+frontal 1 frontal pelvis_pitch
+transverse 1 3d pelvis_pitch
+trunk 1 3d thorax,pelvis_pitch
+hips-0.1 1 3d thorax,harness,hips=0.1,heading=0.1,pelvis_pitch
+hips-0.2 1 3d thorax,harness,hips=0.2,heading=0.2,pelvis_pitch
+hips-0.3 1 3d thorax,harness,hips=0.3,heading=0.3,pelvis_pitch
+hips-0.4 1 3d thorax,harness,hips=0.4,heading=0.4,pelvis_pitch
+hips-0.5 1 3d thorax,harness,hips=0.5,heading=0.5,pelvis_pitch
+hips-0.6 1 3d thorax,harness,hips=0.6,heading=0.6,pull=0.2,pelvis_pitch
+hips-0.7 1 3d thorax,harness,hips=0.7,heading=0.7,pull=0.4,pelvis_pitch
+hips-0.8 1 3d thorax,harness,hips=0.8,heading=0.8,pull=0.6,pelvis_pitch
+hips-0.9 1 3d thorax,harness,hips=0.9,heading=0.9,pull=0.8,pelvis_pitch
+hips-1 1 3d thorax,harness,hips=1,heading=1,pull=1,pelvis_pitch
+pelvis1-0.5 0.5 3d thorax,hips,heading,harness,pull,pelvis_pitch
+pelvis2-0.25 0.25 3d thorax,hips,heading,harness,pull,pelvis_pitch
 final 0 3d none
 EXP
 check "stages, levels, held DOF and parts off as documented" cmp -s "$tmp/a.stages" "$tmp/a.expect"
@@ -169,16 +170,16 @@ check "the 3-D stages after the trunk search all parameters" \
   [ "$(grep -c '^fixed ' "$tmp/a/trunk_3d.par")" -eq 0 ]
 check "omega = S / D = 4.5 / 5e16 before the final stage" \
   [ "$(awk '$1 == "omega" { print $2 }' "$tmp/a/final_start.par")" = 9e-17 ]
-check "each stage ends marked done" [ "$(ls -d "$tmp"/a/*/done | wc -l)" -eq 17 ]
-[ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--track-weight 8 --track-sigma 0.6 --track-limit 0.1 ')" -eq 17 ] &&
+check "each stage ends marked done" [ "$(ls -d "$tmp"/a/*/done | wc -l)" -eq 18 ]
+[ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--track-weight 8 --track-sigma 0.6 --track-limit 0.1 ')" -eq 18 ] &&
   [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--track-limit 0.1 --track-hips 2 ')" -eq 15 ]
 report $? "the default shaping: --track-weight 8 --track-sigma 0.6 --track-limit 0.1, and --track-hips 2 in the 3-D stages"
 check "the default limit-cycle rank: --rank-cycle 3 in every stage" \
-  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--rank-cycle 3 --starts')" -eq 17 ]
+  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--rank-cycle 3 --starts')" -eq 18 ]
 [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--sigma 0.01 ')" -eq 4 ] &&
-  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--sigma 0.002 ')" -eq 13 ]
-report $? "the default steps: 0.01 up to the trunk stage, 0.002 after it"
-[ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--max-time 12 ')" -eq 17 ] &&
+  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--sigma 0.002 ')" -eq 14 ]
+report $? "the default steps: 0.01 up to the trunk stage (but sagittal-p), 0.002 for sagittal-p and after the trunk stage"
+[ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--max-time 12 ')" -eq 18 ] &&
   [ "$(grep '^simulate' "$tmp/a.log" | grep -vc -- '--duration 12 ')" -eq 0 ]
 report $? "every stage evaluates 12 s (MAX_TIME), and the aid's load is measured over 12 s"
 check "HIPS_FIRST 0: the first hips step starts from the trunk stage's best, as a step" \
@@ -195,7 +196,7 @@ FAKE_LOG=$tmp/g.log OUT=$tmp/g NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_TRANSVE
 check "the script ends with 0" [ $? -eq 0 ]
 check "SIGMA up to the trunk stage, STEP_SIGMA after it" \
   [ "$(grep '^optimize --params' "$tmp/g.log" | sed 's/.*--sigma \([^ ]*\) .*\/\([^/]*\)$/\2 \1/' | tr '\n' ' ')" = \
-    "sagittal 0.01 frontal 0.01 transverse 0.01 trunk 0.01 hips-0.1 0.002 hips-0.2 0.002 hips-0.3 0.002 hips-0.4 0.002 hips-0.5 0.002 hips-0.6 0.002 hips-0.7 0.002 hips-0.8 0.002 hips-0.9 0.002 hips-1 0.002 pelvis1-0.5 0.002 final 0.002 " ]
+    "sagittal 0.01 sagittal-p 0.002 frontal 0.01 transverse 0.01 trunk 0.01 hips-0.1 0.002 hips-0.2 0.002 hips-0.3 0.002 hips-0.4 0.002 hips-0.5 0.002 hips-0.6 0.002 hips-0.7 0.002 hips-0.8 0.002 hips-0.9 0.002 hips-1 0.002 pelvis1-0.5 0.002 final 0.002 " ]
 [ "$(grep '^optimize --params' "$tmp/g.log" | grep -c -- '--track-hips 2 ')" -eq \
     "$(grep '^optimize --params' "$tmp/g.log" | grep -c -- '--stage 3d ')" ] &&
   [ "$(grep '^optimize --params' "$tmp/g.log" | grep -- '--track-hips' | head -n 1 | sed 's/.*\///')" = transverse ]
@@ -208,7 +209,7 @@ cp -r "$tmp"/a/*.par "$tmp"/a/sagittal "$tmp"/a/frontal "$tmp"/a/transverse "$tm
 rm -f "$tmp/h/final_start.par" "$tmp"/h/*/track_hips  # as a run from before session 5
 for n in 1 2; do
   FAKE_LOG=$tmp/h.log OUT=$tmp/h NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_TRANSVERSE=8 \
-    GEN_FINAL=5 LEVELS="0.5" STALL=60 TRACK_HIPS=2 PULL_WITH_HIPS=0 sh "$here/tools/acquire.sh" \
+    GEN_FINAL=5 LEVELS="0.5" STALL=60 TRACK_HIPS=2 PULL_WITH_HIPS=0 PELVIS_PITCH_OFF=0 sh "$here/tools/acquire.sh" \
     > "$tmp/h$n.out" 2>&1
   check "run $n ends with 0" [ $? -eq 0 ]
   [ "$n" = 1 ] && m=$(wc -l < "$tmp/h.log")
@@ -357,7 +358,7 @@ check "WALK_FRAC empty: off (all 16 walk, the sagittal stage runs 15)" [ "$(done
 echo "acquire flow: the pelvis spring along with the hips steps (PELVIS_WITH_HIPS)"
 start "$tmp/p"
 FAKE_LOG=$tmp/p.log OUT=$tmp/p NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_TRANSVERSE=8 HIPS_STEP=0.25 \
-  GEN_FINAL=5 LEVELS="0.7 0.5 0.35 0.1" STALL=60 PELVIS_WITH_HIPS=0.5 sh "$here/tools/acquire.sh" \
+  GEN_FINAL=5 LEVELS="0.7 0.5 0.35 0.1" STALL=60 PELVIS_WITH_HIPS=0.5 PELVIS_PITCH_OFF=0 sh "$here/tools/acquire.sh" \
   > "$tmp/p.out" 2>&1
 check "the script ends with 0" [ $? -eq 0 ]
 grep '^optimize --params' "$tmp/p.log" | sed -n 's/.*--assist \([^ ]*\) --stage 3d --assist-off \([^ ]*\).*--out .*\/\(hips[^/ ]*\|pelvis[^/ ]*\)$/\3 \1 \2/p' \
@@ -373,7 +374,7 @@ EXP
 check "a share 0.5 CUT of the pelvis spring cut in each step; the levels from below 0.5 on" cmp -s "$tmp/p.stages" "$tmp/p.expect"
 cmp -s "$tmp/p.stages" "$tmp/p.expect" || { echo "    got:"; sed 's/^/      /' "$tmp/p.stages"; }
 
-echo "acquire flow: the pelvis spring's pitch part off after the sagittal stage (PELVIS_PITCH_OFF)"
+echo "acquire flow: the pelvis spring's pitch part off after the sagittal stage (PELVIS_PITCH_OFF, the default)"
 start "$tmp/q"
 FAKE_LOG=$tmp/q.log OUT=$tmp/q NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_TRANSVERSE=8 HIPS_STEP=0.5 \
   GEN_FINAL=5 LEVELS="0.5" STALL=60 PELVIS_PITCH_OFF=1 sh "$here/tools/acquire.sh" > "$tmp/q.out" 2>&1

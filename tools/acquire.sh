@@ -70,8 +70,9 @@
 # springs, below; 0: in one stage after them, as before session 5), PELVIS_WITH_HIPS (0: the
 # share of the pelvis spring cut along with the hips steps, below), OFFSET_BOUNDS (1: the
 # offsets of A8 bounded to their variables' range, below; it acts where start_sagittal.par
-# is written), PELVIS_PITCH_OFF (0: 1 takes the pelvis spring's pitch part away after the
-# sagittal stage, in a sagittal-p stage, below), CYCLE_REF (3 deg; empty
+# is written), PELVIS_PITCH_OFF (1: the pelvis spring's pitch part goes after the
+# sagittal stage, in a sagittal-p stage, below; 0 for the runs begun before session 7,
+# whose later stages had it), CYCLE_REF (3 deg; empty
 # for off: the --rank-cycle of the stages begun from here on: walks on a limit cycle rank
 # first; the walkers of session 5 changed 7-23 deg RMS from one right heel strike to the next
 # and fell soon after the 12 s they were evaluated), TRACK_WEIGHT (8),
@@ -110,7 +111,7 @@ TRUNK_SIGNS=${TRUNK_SIGNS:-1}
 PULL_WITH_HIPS=${PULL_WITH_HIPS:-1}
 PELVIS_WITH_HIPS=${PELVIS_WITH_HIPS:-0}
 OFFSET_BOUNDS=${OFFSET_BOUNDS:-1}
-PELVIS_PITCH_OFF=${PELVIS_PITCH_OFF:-0}
+PELVIS_PITCH_OFF=${PELVIS_PITCH_OFF:-1}
 HIPS_FIRST=${HIPS_FIRST:-0}
 CYCLE_REF=${CYCLE_REF-3}  # set but empty: off
 SIGMA=${SIGMA:-0.01}
@@ -252,12 +253,14 @@ if [ ! -f "$OUT/start.par" ]; then
   { grep -v '^omega ' "$OUT/fit.par"; echo "omega 4e-22"; } > "$OUT/start.par"
 fi
 # With PELVIS_PITCH_OFF (1), the pitch part of the aid's pelvis tilt spring (src/assist.h) is
-# off after the sagittal stage (from the stage sagittal-p on, below): acq53's sagittal walker walks 12 s in the sagittal plane with
-# no pelvis spring at all, but its frontal walker, searched with the whole spring, fell in 1.9
-# s once the pitch part went, its trunk walker in 0.4 s and its hips-0.2 one in 0.3 s (the
-# thorax toppling; the pitch part carried 0.10 body weights, 67 N m, of its 0.32): every 3-D
-# stage learnt to lean on it, and it was the cliff at the end of every chain.  The roll part
-# stays to the pelvis levels.  pp PARTS: PARTS with the pitch part off when asked.
+# off after the sagittal stage (from the stage sagittal-p on, below): acq53's sagittal walker
+# walks 12 s in the sagittal plane with no pelvis spring at all, but its frontal walker,
+# searched with the whole spring, fell in 1.9 s once the pitch part went, its trunk walker in
+# 0.4 s and its hips-0.2 one in 0.3 s (the thorax toppling; the pitch part carried 0.10 body
+# weights, 67 N m, of its 0.32): every 3-D stage learnt to lean on it, and it was the cliff
+# at the end of every chain.  Without it the frontal stage walked at generation 94 (acq57,
+# from acq53's sagittal walker) and 58 (acq56); acq53's, with it, at 141.  The roll part stays
+# to the pelvis levels.  pp PARTS: PARTS with the pitch part off when asked.
 pp() {
   if [ "$PELVIS_PITCH_OFF" = 1 ]; then
     case "$1" in none | "") echo pelvis_pitch ;; *) echo "$1,pelvis_pitch" ;; esac
