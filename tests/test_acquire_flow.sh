@@ -153,8 +153,8 @@ report $? "ankle and knee signs: alpha_38-40, 42, 43 bounded to the signs of pus
   grep -q '^alpha_11 -0.5 ' "$tmp/a/start_sagittal.par" &&
   [ "$(grep -c '^bounds alpha_11 ' "$tmp/a/start_trunk.par")" -eq 1 ] &&
   [ "$(grep -c '^bounds alpha_38 ' "$tmp/a/start_trunk.par")" -eq 1 ] &&
-  grep -q '^fixed alpha_38$' "$tmp/a/start_trunk.par" && ! grep -q '^fixed alpha_11$' "$tmp/a/start_trunk.par"
-report $? "trunk signs: alpha_1-4, 7, 10 >= 0 and alpha_11-22 <= 0 (taga's orientation), bounded once in the trunk stage, whose fixed lines stay as they were"
+  ! grep -q '^fixed ' "$tmp/a/start_trunk.par"
+report $? "trunk signs: alpha_1-4, 7, 10 >= 0 and alpha_11-22 <= 0 (taga's orientation), bounded once in the trunk stage"
 grep -q '^bounds alpha_24 -0.5 0.5$' "$tmp/a/start_sagittal.par" &&
   grep -q '^bounds alpha_48 -0.15 0.15$' "$tmp/a/start_sagittal.par" &&
   grep -q '^bounds alpha_57 -2.2 0$' "$tmp/a/start_sagittal.par" &&
@@ -162,7 +162,7 @@ grep -q '^bounds alpha_24 -0.5 0.5$' "$tmp/a/start_sagittal.par" &&
   grep -q '^bounds alpha_48 -0.15 0.15$' "$tmp/a/trunk_3d.par"
 report $? "offset bounds: alpha_24, 35 +-0.5 rad, alpha_48 +-0.15 m, alpha_57 [-2.2, 0] rad, from the sagittal stage on"
 check "transverse stage: 106 of 125 fixed" [ "$(grep -c '^fixed ' "$tmp/a/start_transverse.par")" -eq 106 ]
-check "trunk stage: 54 of 125 fixed" [ "$(grep -c '^fixed ' "$tmp/a/start_trunk.par")" -eq 54 ]
+check "trunk stage (TRUNK_ALL, the default): none fixed" [ "$(grep -c '^fixed ' "$tmp/a/start_trunk.par")" -eq 0 ]
 check "the rotation pairs start with the hip pair's time constants" \
   [ "$(awk '$1 == "tau_11" { a = $2 } $1 == "tau_19" { b = $2 } END { print (a == b) }' \
        "$tmp/a/start_transverse.par")" = 1 ]
@@ -271,8 +271,11 @@ echo "acquire flow: a hips step that never walks"
 start "$tmp/c"
 FAKE_NOWALK_DIR="hips-0.7 hips-0.7-r" FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 \
   GEN_STAGE=20 GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 TRACK_WEIGHT=2 TRACK_SIGMA=0.3 \
-  TRACK_LIMIT= TRACK_HIPS= CYCLE_REF= SIGN_BOUNDS=0 BALANCE_SIGNS=0 ANKLE_SIGNS=0 KNEE_SIGNS=0 HIP_SIGNS=0 TRUNK_SIGNS=0 OFFSET_BOUNDS=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
+  TRACK_LIMIT= TRACK_HIPS= CYCLE_REF= SIGN_BOUNDS=0 BALANCE_SIGNS=0 ANKLE_SIGNS=0 KNEE_SIGNS=0 HIP_SIGNS=0 TRUNK_SIGNS=0 OFFSET_BOUNDS=0 TRUNK_ALL=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
 check "the script ends with 0" [ $? -eq 0 ]
+check "TRUNK_ALL=0: the trunk stage fixes the legs' 54 of 125" [ "$(grep -c '^fixed ' "$tmp/c/start_trunk.par")" -eq 54 ]
+grep -q '^fixed alpha_38$' "$tmp/c/start_trunk.par" && ! grep -q '^fixed alpha_11$' "$tmp/c/start_trunk.par"
+report $? "... the legs' (alpha_38), not the trunk's (alpha_11)"
 check "SIGN_BOUNDS=0 (and OFFSET_BOUNDS=0): no bounds" [ "$(grep -c '^bounds ' "$tmp/c/start_sagittal.par")" -eq 0 ]
 [ "$(grep -c '^bounds ' "$tmp/c/start_frontal.par")" -eq 0 ] &&
   [ "$(grep '^alpha_44 ' "$tmp/c/start_frontal.par" | cut -d' ' -f2)" = 0 ]

@@ -72,7 +72,9 @@
 # offsets of A8 bounded to their variables' range, below; it acts where start_sagittal.par
 # is written), PELVIS_PITCH_OFF (1: the pelvis spring's pitch part goes after the
 # sagittal stage, in a sagittal-p stage, below; 0 for the runs begun before session 7,
-# whose later stages had it), CYCLE_REF (3 deg; empty
+# whose later stages had it), TRUNK_ALL (1: the trunk stage searches every parameter; 0: the
+# upper body's and the rotation pairs' only, as before session 7; it acts where
+# start_trunk.par is written), CYCLE_REF (3 deg; empty
 # for off: the --rank-cycle of the stages begun from here on: walks on a limit cycle rank
 # first; the walkers of session 5 changed 7-23 deg RMS from one right heel strike to the next
 # and fell soon after the 12 s they were evaluated), TRACK_WEIGHT (8),
@@ -112,6 +114,7 @@ PULL_WITH_HIPS=${PULL_WITH_HIPS:-1}
 PELVIS_WITH_HIPS=${PELVIS_WITH_HIPS:-0}
 OFFSET_BOUNDS=${OFFSET_BOUNDS:-1}
 PELVIS_PITCH_OFF=${PELVIS_PITCH_OFF:-1}
+TRUNK_ALL=${TRUNK_ALL:-1}
 HIPS_FIRST=${HIPS_FIRST:-0}
 CYCLE_REF=${CYCLE_REF-3}  # set but empty: off
 SIGMA=${SIGMA:-0.01}
@@ -449,14 +452,17 @@ stage transverse "$OUT/start_transverse.par" 1 "$GEN_TRANSVERSE" 2 3d 16 "$(pp n
 # its thorax tilted 45 deg, and with the whole aid at levels 0.35 and 0.2 it fell the same
 # way: the trunk, whose gains no stage had needed, held the body back.  From here on the
 # thorax spring stays off.
+# With TRUNK_ALL (1, since session 7) the trunk stage searches every parameter: without the
+# pelvis spring's pitch part the stance hips must hold the trunk as well (acq57's trunk
+# stage, the legs fixed, had its best at 2.1 s after 37 generations, the thorax toppling).
 # With TRUNK_SIGNS the trunk's gains are bounded here too (for the runs begun before the rule;
 # for the others it is the same bounds again).
 if [ ! -f "$OUT/start_trunk.par" ]; then
   grep -v '^fixed ' "$STAGE_DIR/best.par" > "$OUT/start_trunk.par.nofix"
   trunk_bounds "$OUT/start_trunk.par.nofix" > "$OUT/start_trunk.par.signs"
-  awk '
+  awk -v all="$TRUNK_ALL" '
     { print
-      if ($1 ~ /^(tau|tau2|lambda)_(1[1-8])$|^alpha_(2[3-9]|3[0-9]|4[0-9]|50)$|^beta$|^u0$/)
+      if (all != 1 && $1 ~ /^(tau|tau2|lambda)_(1[1-8])$|^alpha_(2[3-9]|3[0-9]|4[0-9]|50)$|^beta$|^u0$/)
         fixed[++nf] = $1 }
     END { for (k = 1; k <= nf; k++) print "fixed " fixed[k] }' "$OUT/start_trunk.par.signs" \
     > "$OUT/start_trunk.par.tmp"
