@@ -56,7 +56,8 @@ static void optimize_usage(FILE *f) {
         "                 --track-limit L (off: a sample's credit is divided by 1 + J / L, J\n"
         "                 the posture's joint-limit load in body weights m, passive.h),\n"
         "                 --track-hips W (off: the hips' ab/adduction and rotation join the\n"
-        "                 tracked angles, each with weight W against a sagittal angle's 1)\n"
+        "                 tracked angles, each with weight W against a sagittal angle's 1),\n"
+        "                 --track-pelvis W (off: the pelvis tilt joins them, weight W)\n"
         "  --rank-cycle DEG  an assisted walk's rank is divided by 1 + c / DEG, c its\n"
         "                 stride-to-stride change (summary's stride_change_deg; off)\n"
         "  --starts K     evaluate each candidate from K initial speeds (x1, 1.1, 0.9, ...) and\n"
@@ -177,7 +178,7 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
   int given_run_opt = 0;          /* an option that --resume takes from the checkpoint */
   const char *run_opt_name = NULL;
   const char *track_csv = NULL;    /* --track, read again for --track-hips */
-  double track_hips = 0.0;
+  double track_hips = 0.0, track_pelvis = 0.0;
   long generations = 0, threads = 0;
   for (int i = 2; i < argc; i++) {
     const char *a = argv[i];
@@ -192,7 +193,8 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                         "--fall-height", "--fall-tilt", "--fall-yaw",
                                         "--fall-flight", "--track", "--track-cycle",
                                         "--track-weight", "--track-sigma", "--track-limit",
-                                        "--track-hips", "--rank-cycle", "--starts",
+                                        "--track-hips", "--track-pelvis", "--rank-cycle",
+                                        "--starts",
                                         "--assist-off"};
     int ok = 0;
     for (size_t k = 0; k < sizeof known / sizeof *known; k++) ok |= !strcmp(a, known[k]);
@@ -298,6 +300,9 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     } else if (!strcmp(a, "--track-hips")) {
       if (parse_pos(a, v, 100, &d)) return NMS_ERR_INPUT;
       track_hips = d;
+    } else if (!strcmp(a, "--track-pelvis")) {
+      if (parse_pos(a, v, 100, &d)) return NMS_ERR_INPUT;
+      track_pelvis = d;
     } else if (!strcmp(a, "--stage")) {
       if (!strcmp(v, "sagittal")) o.walk.sim.locked = NMS_LOCK_SAGITTAL;
       else if (!strcmp(v, "frontal")) o.walk.sim.locked = NMS_LOCK_TRANSVERSE;
@@ -327,6 +332,18 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     nms_error terr = {0};
     if (nms_track_hips_read(track_csv, track_hips, &o.walk.track_hips, &terr)) {
       fprintf(stderr, "nmsgait optimize: option --track-hips: %s\n", terr.msg);
+      return NMS_ERR_INPUT;
+    }
+  }
+  if (track_pelvis > 0) {
+    if (!o.walk.track.on) {
+      fprintf(stderr, "nmsgait optimize: option --track-pelvis: it adds an angle to the "
+                      "tracking, so it needs --track CSV\n");
+      return NMS_ERR_INPUT;
+    }
+    nms_error terr = {0};
+    if (nms_track_pelvis_read(track_csv, track_pelvis, &o.walk.track_pelvis, &terr)) {
+      fprintf(stderr, "nmsgait optimize: option --track-pelvis: %s\n", terr.msg);
       return NMS_ERR_INPUT;
     }
   }

@@ -271,7 +271,7 @@ echo "acquire flow: a hips step that never walks"
 start "$tmp/c"
 FAKE_NOWALK_DIR="hips-0.7 hips-0.7-r" FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 \
   GEN_STAGE=20 GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 TRACK_WEIGHT=2 TRACK_SIGMA=0.3 \
-  TRACK_LIMIT= TRACK_HIPS= CYCLE_REF= SIGN_BOUNDS=0 BALANCE_SIGNS=0 ANKLE_SIGNS=0 KNEE_SIGNS=0 HIP_SIGNS=0 TRUNK_SIGNS=0 OFFSET_BOUNDS=0 TRUNK_ALL=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
+  TRACK_LIMIT= TRACK_HIPS= TRACK_PELVIS= CYCLE_REF= SIGN_BOUNDS=0 BALANCE_SIGNS=0 ANKLE_SIGNS=0 KNEE_SIGNS=0 HIP_SIGNS=0 TRUNK_SIGNS=0 OFFSET_BOUNDS=0 TRUNK_ALL=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
 check "the script ends with 0" [ $? -eq 0 ]
 check "TRUNK_ALL=0: the trunk stage fixes the legs' 54 of 125" [ "$(grep -c '^fixed ' "$tmp/c/start_trunk.par")" -eq 54 ]
 grep -q '^fixed alpha_38$' "$tmp/c/start_trunk.par" && ! grep -q '^fixed alpha_11$' "$tmp/c/start_trunk.par"
@@ -280,7 +280,7 @@ check "SIGN_BOUNDS=0 (and OFFSET_BOUNDS=0): no bounds" [ "$(grep -c '^bounds ' "
 [ "$(grep -c '^bounds ' "$tmp/c/start_frontal.par")" -eq 0 ] &&
   [ "$(grep '^alpha_44 ' "$tmp/c/start_frontal.par" | cut -d' ' -f2)" = 0 ]
 report $? "BALANCE_SIGNS=0: no balance bounds, the start unchanged"
-check "TRACK_WEIGHT and TRACK_SIGMA reach every stage, and an empty TRACK_LIMIT, TRACK_HIPS and CYCLE_REF turn them off" \
+check "TRACK_WEIGHT and TRACK_SIGMA reach every stage, and an empty TRACK_LIMIT, TRACK_HIPS, TRACK_PELVIS and CYCLE_REF turn them off" \
   [ "$(grep '^optimize --params' "$tmp/c.log" | grep -c -- '--track-weight 2 --track-sigma 0.3 --starts')" -eq "$(grep -c '^optimize --params' "$tmp/c.log")" ]
 grep '^optimize --params' "$tmp/c.log" | sed -n 's/.*--out .*\/\(hips-[^/ ]*\)$/\1/p' | tr '\n' ' ' \
   > "$tmp/c.hips"
@@ -403,6 +403,10 @@ report $? "the aid's load of every stage after the sagittal one is measured with
 grep -q -- "^optimize --params $tmp/q/sagittal/best.par --algorithm cmaes --sigma 0.002 .*--stage sagittal .*--out $tmp/q/sagittal-p\$" "$tmp/q.log" &&
   grep -q -- "--sigma 0.01 .*--out $tmp/q/frontal\$" "$tmp/q.log"
 report $? "sagittal-p: a step (STEP_SIGMA) from the sagittal walker in the sagittal plane; the frontal stage with SIGMA"
+[ "$(grep '^optimize --params' "$tmp/q.log" | grep -c -- '--track-pelvis 10 ')" -eq \
+    "$(grep '^optimize --params' "$tmp/q.log" | grep -c -- '--assist-off [^ ]*pelvis_pitch')" ] &&
+  [ "$(grep '^optimize --params' "$tmp/q.log" | grep -c -- '--track-pelvis 10 ')" -eq 7 ]
+report $? "the pelvis shaping (--track-pelvis 10) in the 7 stages with the pitch part off, not in the others"
 # a run whose frontal stage began before sagittal-p existed goes on without it
 mkdir "$tmp/q2"
 cp -r "$tmp"/q/*.par "$tmp/q/sagittal" "$tmp/q2/"

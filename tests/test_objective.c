@@ -2,6 +2,7 @@
  * time and steps, below every walk; the initial-condition update copies a state exactly. */
 #include <string.h>
 
+#include "assist.h"
 #include "controller.h"
 #include "model.h"
 #include "search/objective.h"
@@ -269,6 +270,104 @@ static void test_track_hips(void **st) {
   nms_model_free(m);
 }
 
+/* Pelvis shaping (track_pelvis): the reader takes pelvis_tilt_deg with its sign turned (the
+ * reference's + is posterior, our q3 + anterior); weight 0 is off (the integral as without
+ * it, bit for bit); with the hips at weight 2 and the pelvis at weight 5 the integral equals a
+ * second computation from the recorded states of the same run (q3 found by its label, the
+ * reference interpolated by hand). */
+typedef struct {
+  const nms_model *m;
+  int n;
+  double t[700];
+  double q[700][11];
+} pelvis_rec;
+
+static void pelvis_record(void *ctx, double t, const double *x, int n) {
+  (void)n;
+  pelvis_rec *r = ctx;
+  static const char *const lab[11] = {"hip_flexion_r", "knee_flexion_r", "ankle_dorsiflexion_r",
+                                      "hip_flexion_l", "knee_flexion_l", "ankle_dorsiflexion_l",
+                                      "hip_adduction_r", "hip_rotation_r", "hip_adduction_l",
+                                      "hip_rotation_l", "pelvis_tilt"};
+  if (r->n >= 700) return;
+  r->t[r->n] = t;
+  for (int k = 0; k < 11; k++) r->q[r->n][k] = x[coord_by_label(r->m, lab[k])];
+  r->n++;
+}
+
+static void test_track_pelvis(void **st) {
+  (void)st;
+  nms_error err;
+  nms_model *m = nms_model_load(TEST_MODEL, &err);
+  nms_params p;
+  assert_int_equal(nms_params_read("params/start_reference.par", &p, &err), 0);
+  nms_walk_options o;
+  nms_walk_options_default(&o);
+  o.max_time_s = 1.0;
+  o.sim.assist = 1.0;
+  o.sim.assist_cut[NMS_ASSIST_pelvis_pitch] = 1.0; /* the pelvis free to pitch */
+  o.sim.fall_flight_s = 0.0;
+  o.sim.fall_height_frac = 0.3;
+  o.sim.fall_tilt_deg = 0.0;
+  o.sim.fall_yaw_deg = 0.0;
+  o.track.cycle_s = 1.1;
+  assert_int_equal(nms_track_read("data/gait-reference/kinematics.csv", &o.track, &err), 0);
+  o.track.sigma_rad = 0.3;
+  assert_int_equal(nms_track_hips_read("data/gait-reference/kinematics.csv", 2.0, &o.track_hips, &err), 0);
+  /* the CSV's row 0: pelvis_tilt_deg 3.9722 (+ posterior) */
+  assert_int_equal(nms_track_pelvis_read("data/gait-reference/kinematics.csv", 5.0, &o.track_pelvis, &err), 0);
+  assert_close(o.track_pelvis.q[0], -3.9722 * M_PI / 180, 1e-12);
+  assert_close(o.track_pelvis.weight, 5.0, 0.0);
+  nms_walk_options o_off = o;
+  o_off.track_pelvis.weight = 0.0;
+  nms_walk_options o_none = o;
+  memset(&o_none.track_pelvis, 0, sizeof o_none.track_pelvis);
+  nms_walk_eval on, off, none;
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &on, &err), 0);
+  assert_int_equal(nms_walk_evaluate(m, &p, &o_off, &off, &err), 0);
+  assert_int_equal(nms_walk_evaluate(m, &p, &o_none, &none, &err), 0);
+  assert_true(off.tracking == none.tracking && off.score == none.score);
+  nms_controller c;
+  assert_int_equal(nms_controller_make(&p, &c, &err), 0);
+  nms_options so = o.sim;
+  so.duration_s = o.max_time_s;
+  so.stop_after_steps = 0;
+  static pelvis_rec rec;
+  rec.m = m;
+  rec.n = 0;
+  so.on_sample = pelvis_record;
+  so.on_sample_ctx = &rec;
+  nms_result r;
+  assert_int_equal(nms_simulate(m, &c, &so, NULL, &r, &err), 0);
+  assert_true(rec.n > 50);
+  double ref[11][NMS_TRACK_N];
+  for (int row = 0; row < NMS_TRACK_N; row++) {
+    for (int k = 0; k < 6; k++) ref[k][row] = o.track.q[row][k];
+    for (int k = 0; k < 4; k++) ref[6 + k][row] = o.track_hips.q[row][k];
+    ref[10][row] = o.track_pelvis.q[row];
+  }
+  double dt = 0.01, sum = 0.0;
+  for (int i = 0; i < rec.n; i++) {
+    double ph = fmod(rec.t[i] / 1.1, 1.0) * 100.0;
+    int r0 = (int)ph;
+    if (r0 > 99) r0 = 99;
+    double e[3] = {0, 0, 0};
+    for (int k = 0; k < 11; k++) {
+      double want = ref[k][r0] + (ph - r0) * (ref[k][r0 + 1] - ref[k][r0]);
+      e[k < 6 ? 0 : k < 10 ? 1 : 2] += (rec.q[i][k] - want) * (rec.q[i][k] - want);
+    }
+    sum += exp(-(e[0] + 2.0 * e[1] + 5.0 * e[2]) / (6.0 + 8.0 + 5.0) / (0.3 * 0.3)) * dt;
+  }
+  printf("  tracking over %.2f s: %.6f s with the pelvis (weight 5; recomputed %.6f), %.6f s "
+         "without\n", r.sim_time_s, on.tracking, sum, off.tracking);
+  assert_close(on.tracking, sum, 1e-9);
+  assert_true(on.tracking != off.tracking);
+  nms_track_pelvis tp;
+  assert_int_equal(nms_track_pelvis_read("data/gait-reference/grf.csv", 1.0, &tp, &err), -1);
+  assert_non_null(strstr(err.msg, "pelvis_tilt_deg"));
+  nms_model_free(m);
+}
+
 /* The limit-cycle rank (cycle_ref_rad): an assisted walk's rank above 1000 is divided by
  * 1 + c / ref, c the run's stride-to-stride change: a reference equal to c halves it, a huge
  * one leaves it, and a fall's score does not change (an assisted walker, full aid, transverse
@@ -350,6 +449,7 @@ int main(void) {
       cmocka_unit_test(test_starts),
       cmocka_unit_test(test_track_limit),
       cmocka_unit_test(test_track_hips),
+      cmocka_unit_test(test_track_pelvis),
       cmocka_unit_test(test_cycle_rank),
       cmocka_unit_test(test_initial_state_update),
   };

@@ -72,7 +72,9 @@
 # offsets of A8 bounded to their variables' range, below; it acts where start_sagittal.par
 # is written), PELVIS_PITCH_OFF (1: the pelvis spring's pitch part goes after the
 # sagittal stage, in a sagittal-p stage, below; 0 for the runs begun before session 7,
-# whose later stages had it), TRUNK_ALL (1: the trunk stage searches every parameter; 0: the
+# whose later stages had it), TRACK_PELVIS (10; empty for off: the --track-pelvis weight of
+# the stages with the pitch part off: without it, acq56's and acq57's frontal walkers tilted
+# their pelvis 42-43 deg back, measured walking 4-7 deg), TRUNK_ALL (1: the trunk stage searches every parameter; 0: the
 # upper body's and the rotation pairs' only, as before session 7; it acts where
 # start_trunk.par is written), CYCLE_REF (3 deg; empty
 # for off: the --rank-cycle of the stages begun from here on: walks on a limit cycle rank
@@ -104,6 +106,7 @@ TRACK_WEIGHT=${TRACK_WEIGHT:-8}
 TRACK_SIGMA=${TRACK_SIGMA:-0.6}
 TRACK_LIMIT=${TRACK_LIMIT-0.1}  # set but empty: off
 TRACK_HIPS=${TRACK_HIPS-2}  # set but empty: off
+TRACK_PELVIS=${TRACK_PELVIS-10}  # set but empty: off
 SIGN_BOUNDS=${SIGN_BOUNDS:-1}
 BALANCE_SIGNS=${BALANCE_SIGNS:-1}
 ANKLE_SIGNS=${ANKLE_SIGNS:-1}
@@ -176,7 +179,7 @@ last_gain() { awk -F, 'NR > 1 { if ($3 != b) { b = $3; g = $1 } } END { print g 
 # population (as IPOP-CMA-ES does), in NAME-r: a larger population copes better with a rugged,
 # noisy landscape.
 stage() {
-  local dir w g l next pop rc hips first
+  local dir w g l next pop rc hips pelv first
   dir=$OUT/$1
   if [ -f "$dir/restarted_to" ]; then
     rc=0
@@ -193,13 +196,17 @@ stage() {
     # track_hips records that a stage has it
     hips=
     [ "${6:-3d}" = 3d ] && hips=$TRACK_HIPS
+    # the pelvis shaping goes with the pelvis spring's pitch part off
+    pelv=
+    case ",${8:-none}," in *,pelvis_pitch,*) pelv=$TRACK_PELVIS ;; esac
     first=$CHUNK
     [ "$first" -gt "$4" ] && first=$4
     $NMS optimize --params "$2" --algorithm cmaes --sigma "$stage_sigma" --assist "$3" --stage "${6:-3d}" \
       --assist-off "${8:-none}" --max-time "$MAX_TIME" \
       --track data/gait-reference/kinematics.csv --track-cycle 1.1 --track-weight "$TRACK_WEIGHT" \
       --track-sigma "$TRACK_SIGMA" ${TRACK_LIMIT:+--track-limit "$TRACK_LIMIT"} \
-      ${hips:+--track-hips "$hips"} ${CYCLE_REF:+--rank-cycle "$CYCLE_REF"} --starts 3 \
+      ${hips:+--track-hips "$hips"} ${pelv:+--track-pelvis "$pelv"} \
+      ${CYCLE_REF:+--rank-cycle "$CYCLE_REF"} --starts 3 \
       ${7:+--population "$7"} --seed "$SEED" --generations "$first" --threads "$THREADS" \
       --out "$dir" || { echo "acquire: stage $1 failed to start"; exit 1; }
     if [ -n "$hips" ]; then echo "$hips" > "$dir/track_hips"; fi

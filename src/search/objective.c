@@ -100,6 +100,15 @@ int nms_track_hips_read(const char *csv_path, double weight, nms_track_hips *h, 
   return 0;
 }
 
+int nms_track_pelvis_read(const char *csv_path, double weight, nms_track_pelvis *t,
+                          nms_error *err) {
+  static const char *const col[1] = {"pelvis_tilt_deg"};
+  if (read_cycle_columns(csv_path, col, 1, t->q, err)) return -1;
+  for (int r = 0; r < NMS_TRACK_N; r++) t->q[r] = -t->q[r]; /* + posterior there, - here */
+  t->weight = weight;
+  return 0;
+}
+
 double nms_assisted_walk_rank(double load, double tracking_s, double max_time_s,
                               const nms_track *t) {
   double lean = 1.0 / (1.0 + 10.0 * load);
@@ -113,6 +122,7 @@ typedef struct {
   const nms_model *m;
   const nms_track *t;
   const nms_track_hips *h; /* weight 0: off */
+  const nms_track_pelvis *pv; /* weight 0: off */
   double limit_ref; /* nms_walk_options.limit_ref_bw_m */
   double dt, sum;
   double limit_sum; /* of passive_limit_load over the samples */
@@ -144,7 +154,13 @@ static void track_sample(void *ctx, double t, const double *x, int n) {
     }
   else
     wh = 0.0;
-  e2 = (e2 + wh * e2h) / (NMS_TRACK_NQ + NMS_TRACK_NHIP * wh);
+  double wp = c->pv->weight > 0 ? c->pv->weight : 0.0, e2p = 0.0;
+  if (wp > 0) {
+    double ref = c->pv->q[r0] + f * (c->pv->q[r0 + 1] - c->pv->q[r0]);
+    double d = x[c->m->coord[2].qpos] - ref; /* q3, the pelvis tilt */
+    e2p = d * d;
+  }
+  e2 = (e2 + wh * e2h + wp * e2p) / (NMS_TRACK_NQ + NMS_TRACK_NHIP * wh + wp);
   double credit = exp(-e2 / (c->t->sigma_rad * c->t->sigma_rad)) * c->dt;
   double L = passive_limit_load(c->m, x);
   c->limit_sum += L;
@@ -165,8 +181,8 @@ static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk
   opt.stop_after_steps = 0;
   opt.capture_right_strike = (o->steps + 1) / 4 + 1; /* about the middle of the walk */
   /* samples come every round(output_dt / h) steps (simulate.c) */
-  track_ctx tc = {m, &o->track, &o->track_hips, o->limit_ref_bw_m, floor(opt.output_dt_s / opt.dt_s + 0.5) * opt.dt_s,
-                  0.0, 0.0, 0};
+  track_ctx tc = {m, &o->track, &o->track_hips, &o->track_pelvis, o->limit_ref_bw_m,
+                  floor(opt.output_dt_s / opt.dt_s + 0.5) * opt.dt_s, 0.0, 0.0, 0};
   if (o->track.on) {
     opt.on_sample = track_sample;
     opt.on_sample_ctx = &tc;

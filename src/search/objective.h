@@ -71,6 +71,22 @@ typedef struct {
 /* Reads the hip angles of the same reference and sets h->weight = weight. */
 int nms_track_hips_read(const char *csv_path, double weight, nms_track_hips *h, nms_error *err);
 
+/* Pelvis shaping (optional, with nms_track): the pelvis tilt of measured walking (rad, our
+ * sign: q3 > 0 pitches the pelvis forward; the reference's pelvis_tilt_deg is + posterior),
+ * sampled as nms_track.q, joins the RMS error e(t) with the weight `weight`:
+ * e^2 = (sum_6 d^2 + w_h sum_4 d_h^2 + weight d_p^2) / (6 + 4 w_h + weight).  Without the aid's
+ * pelvis pitch spring the walkers of session 7 tilted their pelvis 40 deg back (measured
+ * walking: 4-7 deg) with the lumbar spine flexed to keep the thorax up, a posture the leg
+ * angles (relative to the pelvis) do not see. */
+typedef struct {
+  double weight;        /* 0 = off */
+  double q[NMS_TRACK_N];
+} nms_track_pelvis;
+
+/* Reads the pelvis tilt of the same reference and sets t->weight = weight. */
+int nms_track_pelvis_read(const char *csv_path, double weight, nms_track_pelvis *t,
+                          nms_error *err);
+
 /* An assisted walk's score above NMS_WALK_SCORE, in [0, 1]: 1 / (1 + 10 load) without
  * shaping; with it, (1 - f) / (1 + 10 load) + f min(1, tracking_s / max_time_s), f =
  * weight / (weight + 2). */
@@ -96,8 +112,10 @@ typedef struct {
                            of a build without it reads with it off */
   double cycle_ref_rad; /* an assisted walk's rank is divided by 1 + c / cycle_ref_rad, c its
                            stride-to-stride change (nms_result.stride_change_rad): walks on a
-                           limit cycle first; 0 = off.  Last in the struct: a checkpoint of a
-                           build without it reads with it off */
+                           limit cycle first; 0 = off.  A checkpoint of a build without it
+                           reads with it off */
+  nms_track_pelvis track_pelvis; /* pelvis shaping (with track on); weight 0 = off.  Last in
+                           the struct: a checkpoint of a build without it reads with it off */
 } nms_walk_options;
 
 /* 1, 1.1, 0.9, 1.2, 0.8, ... for k = 0, 1, 2, ... */
