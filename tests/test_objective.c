@@ -160,17 +160,14 @@ static void test_track_limit(void **st) {
   nms_model_free(m);
 }
 
-/* Hip shaping (track_hips): the reader takes the four hip columns by name; weight 0 is off
- * (the sagittal integral, bit for bit); and with weight 3 the integral equals a second
- * computation here from the states of the same run (recorded through simulate's sample hook,
- * the coordinates found by their labels, the reference read as text from the CSV's first
- * and second rows and interpolated in time by hand). */
+/* The shaping's second computation: the states of a run recorded through simulate's sample
+ * hook, the coordinates found by their labels. */
 typedef struct {
   const nms_model *m;
   int n;
   double t[700];
-  double q[700][6 + 4];
-} hip_rec;
+  double q[700][11]; /* the six sagittal leg angles, the four hip ones, the pelvis tilt */
+} track_rec;
 
 static int coord_by_label(const nms_model *m, const char *label) {
   for (int i = 0; i < NMS_NQ; i++)
@@ -179,19 +176,83 @@ static int coord_by_label(const nms_model *m, const char *label) {
   return -1;
 }
 
-static void hip_record(void *ctx, double t, const double *x, int n) {
+static void track_record(void *ctx, double t, const double *x, int n) {
   (void)n;
-  hip_rec *r = ctx;
-  static const char *const lab[10] = {"hip_flexion_r", "knee_flexion_r", "ankle_dorsiflexion_r",
+  track_rec *r = ctx;
+  static const char *const lab[11] = {"hip_flexion_r", "knee_flexion_r", "ankle_dorsiflexion_r",
                                       "hip_flexion_l", "knee_flexion_l", "ankle_dorsiflexion_l",
                                       "hip_adduction_r", "hip_rotation_r", "hip_adduction_l",
-                                      "hip_rotation_l"};
+                                      "hip_rotation_l", "pelvis_tilt"};
   if (r->n >= 700) return;
   r->t[r->n] = t;
-  for (int k = 0; k < 10; k++) r->q[r->n][k] = x[coord_by_label(r->m, lab[k])];
+  for (int k = 0; k < 11; k++) r->q[r->n][k] = x[coord_by_label(r->m, lab[k])];
   r->n++;
 }
 
+/* the shaping tests' evaluation: 1 s of params/start_reference.par at full aid, the fall
+ * criteria loose enough to run through the fall, the sagittal tracking on (sigma 0.3 rad) */
+static void tracking_options(nms_walk_options *o) {
+  nms_error err;
+  nms_walk_options_default(o);
+  o->max_time_s = 1.0;
+  o->sim.assist = 1.0;
+  o->sim.fall_flight_s = 0.0;
+  o->sim.fall_height_frac = 0.3;
+  o->sim.fall_tilt_deg = 0.0;
+  o->sim.fall_yaw_deg = 0.0;
+  o->track.cycle_s = 1.1;
+  assert_int_equal(nms_track_read("data/gait-reference/kinematics.csv", &o->track, &err), 0);
+  o->track.sigma_rad = 0.3;
+}
+
+/* the run nms_walk_evaluate makes for o, recorded at every output sample */
+static void record_run(const nms_model *m, const nms_params *p, const nms_walk_options *o,
+                       track_rec *rec, nms_result *r) {
+  nms_error err;
+  nms_controller c;
+  assert_int_equal(nms_controller_make(p, &c, &err), 0);
+  nms_options so = o->sim;
+  so.duration_s = o->max_time_s;
+  so.stop_after_steps = 0;
+  rec->m = m;
+  rec->n = 0;
+  so.on_sample = track_record;
+  so.on_sample_ctx = rec;
+  assert_int_equal(nms_simulate(m, &c, &so, NULL, r, &err), 0);
+  assert_true(rec->n > 50);
+}
+
+/* the reference of the 11 angles at the recorded samples, interpolated by hand, and the
+ * integral of exp(-e^2 / sigma^2) dt, e^2 = (d_sag^2 + wh d_hip^2 + wp d_pelvis^2) /
+ * (6 + 4 wh + wp) */
+static double tracking_by_hand(const track_rec *rec, const nms_walk_options *o, double wh,
+                               double wp) {
+  double ref[11][NMS_TRACK_N];
+  for (int row = 0; row < NMS_TRACK_N; row++) {
+    for (int k = 0; k < 6; k++) ref[k][row] = o->track.q[row][k];
+    for (int k = 0; k < 4; k++) ref[6 + k][row] = o->track_hips.q[row][k];
+    ref[10][row] = o->track_pelvis.q[row];
+  }
+  double sum = 0.0;
+  for (int i = 0; i < rec->n; i++) {
+    double ph = fmod(rec->t[i] / 1.1, 1.0) * 100.0;
+    int r0 = (int)ph;
+    if (r0 > 99) r0 = 99;
+    double e[3] = {0, 0, 0};
+    for (int k = 0; k < 11; k++) {
+      double want = ref[k][r0] + (ph - r0) * (ref[k][r0 + 1] - ref[k][r0]);
+      e[k < 6 ? 0 : k < 10 ? 1 : 2] += (rec->q[i][k] - want) * (rec->q[i][k] - want);
+    }
+    sum += exp(-(e[0] + wh * e[1] + wp * e[2]) / (6.0 + 4.0 * wh + wp) / (0.3 * 0.3)) * 0.01;
+  }
+  return sum;
+}
+
+/* Hip shaping (track_hips): the reader takes the four hip columns by name; weight 0 is off
+ * (the sagittal integral, bit for bit); and with weight 3 the integral equals a second
+ * computation here from the states of the same run (recorded through simulate's sample hook,
+ * the coordinates found by their labels, the reference read as text from the CSV's first
+ * and second rows and interpolated in time by hand). */
 static void test_track_hips(void **st) {
   (void)st;
   nms_error err;
@@ -199,16 +260,7 @@ static void test_track_hips(void **st) {
   nms_params p;
   assert_int_equal(nms_params_read("params/start_reference.par", &p, &err), 0);
   nms_walk_options o;
-  nms_walk_options_default(&o);
-  o.max_time_s = 1.0;
-  o.sim.assist = 1.0;
-  o.sim.fall_flight_s = 0.0;
-  o.sim.fall_height_frac = 0.3; /* a longer run, through the fall */
-  o.sim.fall_tilt_deg = 0.0;
-  o.sim.fall_yaw_deg = 0.0;
-  o.track.cycle_s = 1.1;
-  assert_int_equal(nms_track_read("data/gait-reference/kinematics.csv", &o.track, &err), 0);
-  o.track.sigma_rad = 0.3;
+  tracking_options(&o);
   /* the CSV's row 0 (right heel strike): adduction r -4.9719, rotation r -7.9943, adduction l
    * 3.9192, rotation l -4.8043 deg */
   assert_int_equal(nms_track_hips_read("data/gait-reference/kinematics.csv", 3.0, &o.track_hips, &err), 0);
@@ -226,38 +278,10 @@ static void test_track_hips(void **st) {
   assert_true(off.tracking == sag.tracking && off.score == sag.score);
   assert_int_equal(nms_walk_evaluate(m, &p, &o, &on, &err), 0);
   /* the same run, recorded */
-  nms_controller c;
-  assert_int_equal(nms_controller_make(&p, &c, &err), 0);
-  nms_options so = o.sim;
-  so.duration_s = o.max_time_s;
-  so.stop_after_steps = 0;
-  static hip_rec rec;
-  rec.m = m;
-  rec.n = 0;
-  so.on_sample = hip_record;
-  so.on_sample_ctx = &rec;
+  static track_rec rec;
   nms_result r;
-  assert_int_equal(nms_simulate(m, &c, &so, NULL, &r, &err), 0);
-  assert_true(rec.n > 50);
-  double ref[10][NMS_TRACK_N];
-  for (int row = 0; row < NMS_TRACK_N; row++) {
-    for (int k = 0; k < 6; k++) ref[k][row] = o.track.q[row][k];
-    for (int k = 0; k < 4; k++) ref[6 + k][row] = o.track_hips.q[row][k];
-  }
-  double dt = 0.01, sum = 0.0, sum_sag = 0.0;
-  for (int i = 0; i < rec.n; i++) {
-    double ph = fmod(rec.t[i] / 1.1, 1.0) * 100.0;
-    int r0 = (int)ph;
-    if (r0 > 99) r0 = 99;
-    double e6 = 0.0, e4 = 0.0;
-    for (int k = 0; k < 10; k++) {
-      double want = ref[k][r0] + (ph - r0) * (ref[k][r0 + 1] - ref[k][r0]);
-      double d2 = (rec.q[i][k] - want) * (rec.q[i][k] - want);
-      if (k < 6) e6 += d2; else e4 += d2;
-    }
-    sum += exp(-(e6 + 3.0 * e4) / 18.0 / (0.3 * 0.3)) * dt;
-    sum_sag += exp(-e6 / 6.0 / (0.3 * 0.3)) * dt;
-  }
+  record_run(m, &p, &o, &rec, &r);
+  double sum = tracking_by_hand(&rec, &o, 3.0, 0.0), sum_sag = tracking_by_hand(&rec, &o, 0.0, 0.0);
   printf("  tracking over %.2f s: %.6f s with the hips (weight 3; recomputed %.6f), %.6f s "
          "sagittal only (recomputed %.6f)\n", r.sim_time_s, on.tracking, sum, off.tracking, sum_sag);
   assert_close(on.tracking, sum, 1e-9);
@@ -274,27 +298,7 @@ static void test_track_hips(void **st) {
  * reference's + is posterior, our q3 + anterior); weight 0 is off (the integral as without
  * it, bit for bit); with the hips at weight 2 and the pelvis at weight 5 the integral equals a
  * second computation from the recorded states of the same run (q3 found by its label, the
- * reference interpolated by hand). */
-typedef struct {
-  const nms_model *m;
-  int n;
-  double t[700];
-  double q[700][11];
-} pelvis_rec;
-
-static void pelvis_record(void *ctx, double t, const double *x, int n) {
-  (void)n;
-  pelvis_rec *r = ctx;
-  static const char *const lab[11] = {"hip_flexion_r", "knee_flexion_r", "ankle_dorsiflexion_r",
-                                      "hip_flexion_l", "knee_flexion_l", "ankle_dorsiflexion_l",
-                                      "hip_adduction_r", "hip_rotation_r", "hip_adduction_l",
-                                      "hip_rotation_l", "pelvis_tilt"};
-  if (r->n >= 700) return;
-  r->t[r->n] = t;
-  for (int k = 0; k < 11; k++) r->q[r->n][k] = x[coord_by_label(r->m, lab[k])];
-  r->n++;
-}
-
+ * reference interpolated by hand), the pelvis free to pitch (the aid's pitch part off). */
 static void test_track_pelvis(void **st) {
   (void)st;
   nms_error err;
@@ -302,17 +306,8 @@ static void test_track_pelvis(void **st) {
   nms_params p;
   assert_int_equal(nms_params_read("params/start_reference.par", &p, &err), 0);
   nms_walk_options o;
-  nms_walk_options_default(&o);
-  o.max_time_s = 1.0;
-  o.sim.assist = 1.0;
-  o.sim.assist_cut[NMS_ASSIST_pelvis_pitch] = 1.0; /* the pelvis free to pitch */
-  o.sim.fall_flight_s = 0.0;
-  o.sim.fall_height_frac = 0.3;
-  o.sim.fall_tilt_deg = 0.0;
-  o.sim.fall_yaw_deg = 0.0;
-  o.track.cycle_s = 1.1;
-  assert_int_equal(nms_track_read("data/gait-reference/kinematics.csv", &o.track, &err), 0);
-  o.track.sigma_rad = 0.3;
+  tracking_options(&o);
+  o.sim.assist_cut[NMS_ASSIST_pelvis_pitch] = 1.0;
   assert_int_equal(nms_track_hips_read("data/gait-reference/kinematics.csv", 2.0, &o.track_hips, &err), 0);
   /* the CSV's row 0: pelvis_tilt_deg 3.9722 (+ posterior) */
   assert_int_equal(nms_track_pelvis_read("data/gait-reference/kinematics.csv", 5.0, &o.track_pelvis, &err), 0);
@@ -327,40 +322,14 @@ static void test_track_pelvis(void **st) {
   assert_int_equal(nms_walk_evaluate(m, &p, &o_off, &off, &err), 0);
   assert_int_equal(nms_walk_evaluate(m, &p, &o_none, &none, &err), 0);
   assert_true(off.tracking == none.tracking && off.score == none.score);
-  nms_controller c;
-  assert_int_equal(nms_controller_make(&p, &c, &err), 0);
-  nms_options so = o.sim;
-  so.duration_s = o.max_time_s;
-  so.stop_after_steps = 0;
-  static pelvis_rec rec;
-  rec.m = m;
-  rec.n = 0;
-  so.on_sample = pelvis_record;
-  so.on_sample_ctx = &rec;
+  static track_rec rec;
   nms_result r;
-  assert_int_equal(nms_simulate(m, &c, &so, NULL, &r, &err), 0);
-  assert_true(rec.n > 50);
-  double ref[11][NMS_TRACK_N];
-  for (int row = 0; row < NMS_TRACK_N; row++) {
-    for (int k = 0; k < 6; k++) ref[k][row] = o.track.q[row][k];
-    for (int k = 0; k < 4; k++) ref[6 + k][row] = o.track_hips.q[row][k];
-    ref[10][row] = o.track_pelvis.q[row];
-  }
-  double dt = 0.01, sum = 0.0;
-  for (int i = 0; i < rec.n; i++) {
-    double ph = fmod(rec.t[i] / 1.1, 1.0) * 100.0;
-    int r0 = (int)ph;
-    if (r0 > 99) r0 = 99;
-    double e[3] = {0, 0, 0};
-    for (int k = 0; k < 11; k++) {
-      double want = ref[k][r0] + (ph - r0) * (ref[k][r0 + 1] - ref[k][r0]);
-      e[k < 6 ? 0 : k < 10 ? 1 : 2] += (rec.q[i][k] - want) * (rec.q[i][k] - want);
-    }
-    sum += exp(-(e[0] + 2.0 * e[1] + 5.0 * e[2]) / (6.0 + 8.0 + 5.0) / (0.3 * 0.3)) * dt;
-  }
+  record_run(m, &p, &o, &rec, &r);
+  double sum = tracking_by_hand(&rec, &o, 2.0, 5.0);
   printf("  tracking over %.2f s: %.6f s with the pelvis (weight 5; recomputed %.6f), %.6f s "
          "without\n", r.sim_time_s, on.tracking, sum, off.tracking);
   assert_close(on.tracking, sum, 1e-9);
+  assert_close(off.tracking, tracking_by_hand(&rec, &o, 2.0, 0.0), 1e-9);
   assert_true(on.tracking != off.tracking);
   nms_track_pelvis tp;
   assert_int_equal(nms_track_pelvis_read("data/gait-reference/grf.csv", 1.0, &tp, &err), -1);
