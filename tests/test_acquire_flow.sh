@@ -161,7 +161,7 @@ grep -q '^bounds alpha_24 -0.5 0.5$' "$tmp/a/start_sagittal.par" &&
   grep -q '^bounds alpha_35 -0.5 0.5$' "$tmp/a/trunk_3d.par" &&
   grep -q '^bounds alpha_48 -0.15 0.15$' "$tmp/a/trunk_3d.par"
 report $? "offset bounds: alpha_24, 35 +-0.5 rad, alpha_48 +-0.15 m, alpha_57 [-2.2, 0] rad, from the sagittal stage on"
-check "transverse stage: 106 of 125 fixed" [ "$(grep -c '^fixed ' "$tmp/a/start_transverse.par")" -eq 106 ]
+check "transverse stage (TRANSVERSE_ALL, the default): none fixed" [ "$(grep -c '^fixed ' "$tmp/a/start_transverse.par")" -eq 0 ]
 check "trunk stage (TRUNK_ALL, the default): none fixed" [ "$(grep -c '^fixed ' "$tmp/a/start_trunk.par")" -eq 0 ]
 check "the rotation pairs start with the hip pair's time constants" \
   [ "$(awk '$1 == "tau_11" { a = $2 } $1 == "tau_19" { b = $2 } END { print (a == b) }' \
@@ -271,8 +271,11 @@ echo "acquire flow: a hips step that never walks"
 start "$tmp/c"
 FAKE_NOWALK_DIR="hips-0.7 hips-0.7-r" FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 \
   GEN_STAGE=20 GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 TRACK_WEIGHT=2 TRACK_SIGMA=0.3 \
-  TRACK_LIMIT= TRACK_HIPS= TRACK_PELVIS= CYCLE_REF= SIGN_BOUNDS=0 BALANCE_SIGNS=0 ANKLE_SIGNS=0 KNEE_SIGNS=0 HIP_SIGNS=0 TRUNK_SIGNS=0 OFFSET_BOUNDS=0 TRUNK_ALL=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
+  TRACK_LIMIT= TRACK_HIPS= TRACK_PELVIS= CYCLE_REF= SIGN_BOUNDS=0 BALANCE_SIGNS=0 ANKLE_SIGNS=0 KNEE_SIGNS=0 HIP_SIGNS=0 TRUNK_SIGNS=0 OFFSET_BOUNDS=0 TRUNK_ALL=0 TRANSVERSE_ALL=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
 check "the script ends with 0" [ $? -eq 0 ]
+check "TRANSVERSE_ALL=0: the transverse stage fixes 106 of 125" [ "$(grep -c '^fixed ' "$tmp/c/start_transverse.par")" -eq 106 ]
+grep -q -- "--population 16 .*--out $tmp/c/transverse\$" "$tmp/c.log" && [ "$(tail -n 1 "$tmp/c/transverse/history.csv" | cut -d, -f1)" = 8 ]
+report $? "... for GEN_TRANSVERSE (8) generations with a population of 16"
 check "TRUNK_ALL=0: the trunk stage fixes the legs' 54 of 125" [ "$(grep -c '^fixed ' "$tmp/c/start_trunk.par")" -eq 54 ]
 grep -q '^fixed alpha_38$' "$tmp/c/start_trunk.par" && ! grep -q '^fixed alpha_11$' "$tmp/c/start_trunk.par"
 report $? "... the legs' (alpha_38), not the trunk's (alpha_11)"

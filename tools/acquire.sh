@@ -72,7 +72,9 @@
 # offsets of A8 bounded to their variables' range, below; it acts where start_sagittal.par
 # is written), PELVIS_PITCH_OFF (1: the pelvis spring's pitch part goes after the
 # sagittal stage, in a sagittal-p stage, below; 0 for the runs begun before session 7,
-# whose later stages had it), TRACK_PELVIS (10; empty for off: the --track-pelvis weight of
+# whose later stages had it), TRANSVERSE_ALL (1: the transverse stage searches every
+# parameter and must walk; 0: the 19 of the transverse DOF for GEN_TRANSVERSE generations,
+# as before session 7; 0 for the runs begun before it), TRACK_PELVIS (10; empty for off: the --track-pelvis weight of
 # the stages with the pitch part off: without it, acq56's and acq57's frontal walkers tilted
 # their pelvis 42-43 deg back, measured walking 4-7 deg), TRUNK_ALL (1: the trunk stage searches every parameter; 0: the
 # upper body's and the rotation pairs' only, as before session 7; it acts where
@@ -118,6 +120,7 @@ PELVIS_WITH_HIPS=${PELVIS_WITH_HIPS:-0}
 OFFSET_BOUNDS=${OFFSET_BOUNDS:-1}
 PELVIS_PITCH_OFF=${PELVIS_PITCH_OFF:-1}
 TRUNK_ALL=${TRUNK_ALL:-1}
+TRANSVERSE_ALL=${TRANSVERSE_ALL:-1}
 HIPS_FIRST=${HIPS_FIRST:-0}
 CYCLE_REF=${CYCLE_REF-3}  # set but empty: off
 SIGMA=${SIGMA:-0.01}
@@ -435,7 +438,7 @@ stage frontal "$OUT/start_frontal.par" 1 "$GEN_STAGE" 1 frontal "" "$(pp none)"
 # rotation pair left at the old ones would beat at its own rhythm): pelvis and hip rotation
 # follow the stride.  Every other parameter is fixed at the frontal stage's best.
 if [ ! -f "$OUT/start_transverse.par" ]; then
-  awk 'FNR == NR { if ($1 ~ /^tau2?_1[12]$/) v[$1] = $2; next }
+  awk -v all="$TRANSVERSE_ALL" 'FNR == NR { if ($1 ~ /^tau2?_1[12]$/) v[$1] = $2; next }
     $1 == "fixed" { next }
     { src = ""
       if ($1 == "tau_3" || $1 == "tau_19") src = "tau_11"
@@ -444,14 +447,22 @@ if [ ! -f "$OUT/start_transverse.par" ]; then
       if ($1 == "tau2_4" || $1 == "tau2_20") src = "tau2_12"
       if (src != "") $2 = v[src]
       print
-      if ($1 ~ /^(tau|tau2|lambda|alpha)_[0-9]+$|^beta$|^u0$/ &&
+      if (all != 1 && $1 ~ /^(tau|tau2|lambda|alpha)_[0-9]+$|^beta$|^u0$/ &&
           $1 !~ /^(tau|tau2|lambda)_(3|4|19|20)$/ && $1 !~ /^alpha_(7|8|9|10|51|52|55)$/)
         fixed[++nf] = $1 }
     END { for (k = 1; k <= nf; k++) print "fixed " fixed[k] }' \
     "$STAGE_DIR/best.par" "$STAGE_DIR/best.par" > "$OUT/start_transverse.par.tmp"
   mv "$OUT/start_transverse.par.tmp" "$OUT/start_transverse.par"
 fi
-stage transverse "$OUT/start_transverse.par" 1 "$GEN_TRANSVERSE" 2 3d 16 "$(pp none)"
+# With TRANSVERSE_ALL (1, since session 7) the transverse stage searches every parameter
+# and must walk (as the stages before it): with the pitch part off, acq57's transverse stage
+# over the 19 alone found no walk in 80 generations (best 7.2 s), and its trunk stage, begun
+# from that, none in 100.
+if [ "$TRANSVERSE_ALL" = 1 ]; then
+  stage transverse "$OUT/start_transverse.par" 1 "$GEN_STAGE" 1 3d "" "$(pp none)"
+else
+  stage transverse "$OUT/start_transverse.par" 1 "$GEN_TRANSVERSE" 2 3d 16 "$(pp none)"
+fi
 # then the trunk holds itself up: the aid's thorax spring goes (the pelvis stays held), and
 # only the upper body's parameters are searched (the spine's and the arms' oscillator pairs
 # and feedback, alpha_1..22 and 53..57, and the rotation pairs, whose hips turn the trunk);
