@@ -8,8 +8,9 @@
 #      the first walker of session 1, docs/acquisition.md).
 #   2. Assisted stages, as in body-weight-supported gait training: CMA-ES over all 125
 #      parameters, first in the sagittal plane (the frontal and transverse DOF held exactly)
-#      with the full aid, then with the frontal DOF free too (the transverse ones held), then
-#      in full 3-D.  The search aid of src/assist.h is a harness that catches the pelvis,
+#      with the full aid, then (since session 7) there without the pelvis spring's pitch part,
+#      which stays off from then on, then with the frontal DOF free too (the transverse ones
+#      held), then in full 3-D.  The search aid of src/assist.h is a harness that catches the pelvis,
 #      world-frame springs holding the pelvis and thorax upright and the heading, a pull
 #      toward 1.3 m/s and springs on the hips' ab/adduction and rotation.  In 3-D its parts
 #      go one after another, each stage searching the parameters of what must now hold
