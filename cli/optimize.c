@@ -74,6 +74,20 @@ static int opt_fail(const char *opt, const char *v, const char *what) {
   return NMS_ERR_INPUT;
 }
 
+/* a shaping option that works on the tracking: without --track, the message and
+ * NMS_ERR_INPUT, else 0 */
+static int needs_track(const nms_optimize_options *o, const char *opt, const char *why) {
+  if (o->walk.track.on) return 0;
+  fprintf(stderr, "nmsgait optimize: option %s: %s, so it needs --track CSV\n", opt, why);
+  return NMS_ERR_INPUT;
+}
+
+/* a reference that did not read: the message, naming the option, and NMS_ERR_INPUT */
+static int read_fail(const char *opt, const nms_error *e) {
+  fprintf(stderr, "nmsgait optimize: option %s: %s\n", opt, e->msg);
+  return NMS_ERR_INPUT;
+}
+
 static int parse_long(const char *opt, const char *v, long lo, long hi, long *out) {
   char *end;
   errno = 0;
@@ -323,35 +337,21 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     o.walk.min_distance_m = def.min_distance_m / def.steps * o.walk.steps;
     o.walk.min_time_s = def.min_time_s / def.steps * o.walk.steps;
   }
+  nms_error terr = {0};
   if (track_hips > 0) {
-    if (!o.walk.track.on) {
-      fprintf(stderr, "nmsgait optimize: option --track-hips: it adds angles to the tracking, "
-                      "so it needs --track CSV\n");
-      return NMS_ERR_INPUT;
-    }
-    nms_error terr = {0};
-    if (nms_track_hips_read(track_csv, track_hips, &o.walk.track_hips, &terr)) {
-      fprintf(stderr, "nmsgait optimize: option --track-hips: %s\n", terr.msg);
-      return NMS_ERR_INPUT;
-    }
+    if (needs_track(&o, "--track-hips", "it adds angles to the tracking")) return NMS_ERR_INPUT;
+    if (nms_track_hips_read(track_csv, track_hips, &o.walk.track_hips, &terr))
+      return read_fail("--track-hips", &terr);
   }
   if (track_pelvis > 0) {
-    if (!o.walk.track.on) {
-      fprintf(stderr, "nmsgait optimize: option --track-pelvis: it adds an angle to the "
-                      "tracking, so it needs --track CSV\n");
+    if (needs_track(&o, "--track-pelvis", "it adds an angle to the tracking"))
       return NMS_ERR_INPUT;
-    }
-    nms_error terr = {0};
-    if (nms_track_pelvis_read(track_csv, track_pelvis, &o.walk.track_pelvis, &terr)) {
-      fprintf(stderr, "nmsgait optimize: option --track-pelvis: %s\n", terr.msg);
-      return NMS_ERR_INPUT;
-    }
+    if (nms_track_pelvis_read(track_csv, track_pelvis, &o.walk.track_pelvis, &terr))
+      return read_fail("--track-pelvis", &terr);
   }
-  if (o.walk.limit_ref_bw_m > 0 && !o.walk.track.on) {
-    fprintf(stderr, "nmsgait optimize: option --track-limit: it divides the tracking credit, so "
-                    "it needs --track CSV\n");
+  if (o.walk.limit_ref_bw_m > 0 &&
+      needs_track(&o, "--track-limit", "it divides the tracking credit"))
     return NMS_ERR_INPUT;
-  }
   nms_error err = {0};
   nms_optimize_result res;
 
