@@ -88,7 +88,10 @@ sagittal 1 sagittal none
 sagittal-p 1 sagittal pelvis_pitch
 frontal 1 frontal pelvis_pitch
 transverse 1 3d pelvis_pitch
-trunk 1 3d thorax,pelvis_pitch
+trunk-0.25 1 3d thorax=0.25,pelvis_pitch
+trunk-0.5 1 3d thorax=0.5,pelvis_pitch
+trunk-0.75 1 3d thorax=0.75,pelvis_pitch
+trunk-1 1 3d thorax=1,pelvis_pitch
 hips-0.1 1 3d thorax,harness,hips=0.1,heading=0.1,pelvis_pitch
 hips-0.2 1 3d thorax,harness,hips=0.2,heading=0.2,pelvis_pitch
 hips-0.3 1 3d thorax,harness,hips=0.3,heading=0.3,pelvis_pitch
@@ -170,20 +173,24 @@ check "the 3-D stages after the trunk search all parameters" \
   [ "$(grep -c '^fixed ' "$tmp/a/trunk_3d.par")" -eq 0 ]
 check "omega = S / D = 4.5 / 5e16 before the final stage" \
   [ "$(awk '$1 == "omega" { print $2 }' "$tmp/a/final_start.par")" = 9e-17 ]
-check "each stage ends marked done" [ "$(ls -d "$tmp"/a/*/done | wc -l)" -eq 18 ]
-[ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--track-weight 8 --track-sigma 0.6 --track-limit 0.1 ')" -eq 18 ] &&
-  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--track-limit 0.1 --track-hips 2 ')" -eq 15 ]
+check "each stage ends marked done" [ "$(ls -d "$tmp"/a/*/done | wc -l)" -eq 21 ]
+[ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--track-weight 8 --track-sigma 0.6 --track-limit 0.1 ')" -eq 21 ] &&
+  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--track-limit 0.1 --track-hips 2 ')" -eq 18 ]
 report $? "the default shaping: --track-weight 8 --track-sigma 0.6 --track-limit 0.1, and --track-hips 2 in the 3-D stages"
 check "the default limit-cycle rank: --rank-cycle 3 in every stage" \
-  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--rank-cycle 3 --starts')" -eq 18 ]
-[ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--sigma 0.01 ')" -eq 4 ] &&
-  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--sigma 0.002 ')" -eq 14 ]
-report $? "the default steps: 0.01 up to the trunk stage (but sagittal-p), 0.002 for sagittal-p and after the trunk stage"
-[ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--max-time 12 ')" -eq 18 ] &&
+  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--rank-cycle 3 --starts')" -eq 21 ]
+[ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--sigma 0.01 ')" -eq 3 ] &&
+  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--sigma 0.002 ')" -eq 18 ]
+report $? "the default steps: 0.01 up to the transverse stage (but sagittal-p), 0.002 for sagittal-p and from the thorax steps on"
+[ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--max-time 12 ')" -eq 21 ] &&
   [ "$(grep '^simulate' "$tmp/a.log" | grep -vc -- '--duration 12 ')" -eq 0 ]
 report $? "every stage evaluates 12 s (MAX_TIME), and the aid's load is measured over 12 s"
 check "HIPS_FIRST 0: the first hips step starts from the trunk stage's best, as a step" \
   grep -q "^optimize --params $tmp/a/trunk_3d.par .*--out $tmp/a/hips-0.1\$" "$tmp/a.log"
+grep -q "^optimize --params $tmp/a/start_trunk.par .*--out $tmp/a/trunk-0.25\$" "$tmp/a.log" &&
+  grep -q "^optimize --params $tmp/a/trunk-0.5/best.par .*--out $tmp/a/trunk-0.75\$" "$tmp/a.log" &&
+  cmp -s "$tmp/a/trunk_3d.par" "$tmp/a/trunk-1/best.par"
+report $? "the thorax steps: the first from start_trunk.par, each from the one before; trunk_3d.par is the last's best"
 # each hips stage starts from the one before it
 check "hips-0.7 starts from hips-0.6's best" \
   grep -q "^optimize --params $tmp/a/hips-0.6/best.par .*--out $tmp/a/hips-0.7\$" "$tmp/a.log"
@@ -194,9 +201,9 @@ FAKE_LOG=$tmp/g.log OUT=$tmp/g NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_TRANSVE
   GEN_FINAL=5 LEVELS="0.5" STALL=60 TRACK_HIPS=2 STEP_SIGMA=0.002 sh "$here/tools/acquire.sh" \
   > "$tmp/g.out" 2>&1
 check "the script ends with 0" [ $? -eq 0 ]
-check "SIGMA up to the trunk stage, STEP_SIGMA after it" \
+check "SIGMA up to the transverse stage, STEP_SIGMA after it" \
   [ "$(grep '^optimize --params' "$tmp/g.log" | sed 's/.*--sigma \([^ ]*\) .*\/\([^/]*\)$/\2 \1/' | tr '\n' ' ')" = \
-    "sagittal 0.01 sagittal-p 0.002 frontal 0.01 transverse 0.01 trunk 0.01 hips-0.1 0.002 hips-0.2 0.002 hips-0.3 0.002 hips-0.4 0.002 hips-0.5 0.002 hips-0.6 0.002 hips-0.7 0.002 hips-0.8 0.002 hips-0.9 0.002 hips-1 0.002 pelvis1-0.5 0.002 final 0.002 " ]
+    "sagittal 0.01 sagittal-p 0.002 frontal 0.01 transverse 0.01 trunk-0.25 0.002 trunk-0.5 0.002 trunk-0.75 0.002 trunk-1 0.002 hips-0.1 0.002 hips-0.2 0.002 hips-0.3 0.002 hips-0.4 0.002 hips-0.5 0.002 hips-0.6 0.002 hips-0.7 0.002 hips-0.8 0.002 hips-0.9 0.002 hips-1 0.002 pelvis1-0.5 0.002 final 0.002 " ]
 [ "$(grep '^optimize --params' "$tmp/g.log" | grep -c -- '--track-hips 2 ')" -eq \
     "$(grep '^optimize --params' "$tmp/g.log" | grep -c -- '--stage 3d ')" ] &&
   [ "$(grep '^optimize --params' "$tmp/g.log" | grep -- '--track-hips' | head -n 1 | sed 's/.*\///')" = transverse ]
@@ -204,7 +211,7 @@ report $? "from the start: --track-hips 2 in the 3-D stages, from the transverse
 check "and no stage of a level again" [ -z "$(ls -d "$tmp"/g/hips-*-h 2>/dev/null)" ]
 # run a without the shaping, cut back to its last walked level 0.6, goes on with it
 mkdir "$tmp/h"
-cp -r "$tmp"/a/*.par "$tmp"/a/sagittal "$tmp"/a/frontal "$tmp"/a/transverse "$tmp"/a/trunk \
+cp -r "$tmp"/a/*.par "$tmp"/a/sagittal "$tmp"/a/frontal "$tmp"/a/transverse "$tmp"/a/trunk-* \
   "$tmp"/a/hips-0.[1-6] "$tmp/h/"
 rm -f "$tmp/h/final_start.par" "$tmp"/h/*/track_hips  # as a run from before session 5
 for n in 1 2; do
@@ -392,7 +399,10 @@ sagittal 1 none
 sagittal-p 1 pelvis_pitch
 frontal 1 pelvis_pitch
 transverse 1 pelvis_pitch
-trunk 1 thorax,pelvis_pitch
+trunk-0.25 1 thorax=0.25,pelvis_pitch
+trunk-0.5 1 thorax=0.5,pelvis_pitch
+trunk-0.75 1 thorax=0.75,pelvis_pitch
+trunk-1 1 thorax=1,pelvis_pitch
 hips-0.5 1 thorax,harness,hips=0.5,heading=0.5,pelvis_pitch
 hips-1 1 thorax,harness,hips=1,heading=1,pull=1,pelvis_pitch
 pelvis1-0.5 0.5 thorax,hips,heading,harness,pull,pelvis_pitch
@@ -408,8 +418,8 @@ grep -q -- "^optimize --params $tmp/q/sagittal/best.par --algorithm cmaes --sigm
 report $? "sagittal-p: a step (STEP_SIGMA) from the sagittal walker in the sagittal plane; the frontal stage with SIGMA"
 [ "$(grep '^optimize --params' "$tmp/q.log" | grep -c -- '--track-pelvis 10 ')" -eq \
     "$(grep '^optimize --params' "$tmp/q.log" | grep -c -- '--assist-off [^ ]*pelvis_pitch')" ] &&
-  [ "$(grep '^optimize --params' "$tmp/q.log" | grep -c -- '--track-pelvis 10 ')" -eq 7 ]
-report $? "the pelvis shaping (--track-pelvis 10) in the 7 stages with the pitch part off, not in the others"
+  [ "$(grep '^optimize --params' "$tmp/q.log" | grep -c -- '--track-pelvis 10 ')" -eq 10 ]
+report $? "the pelvis shaping (--track-pelvis 10) in the 10 stages with the pitch part off, not in the others"
 # a run whose frontal stage began before sagittal-p existed goes on without it
 mkdir "$tmp/q2"
 cp -r "$tmp"/q/*.par "$tmp/q/sagittal" "$tmp/q2/"
@@ -418,6 +428,47 @@ FAKE_LOG=$tmp/q2.log OUT=$tmp/q2 NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_TRANS
   GEN_FINAL=5 LEVELS="0.5" STALL=60 PELVIS_PITCH_OFF=1 sh "$here/tools/acquire.sh" > "$tmp/q2.out" 2>&1
 check "it ends with 0" [ $? -eq 0 ]
 check "and runs no sagittal-p" [ ! -d "$tmp/q2/sagittal-p" ]
+
+echo "acquire flow: the thorax steps (THORAX_STEP)"
+# a step that never walks: it restarts once, gives up, and the step halves; after a step that
+# walked it doubles back
+start "$tmp/t"
+FAKE_NOWALK_DIR="trunk-0.5 trunk-0.5-r" FAKE_LOG=$tmp/t.log OUT=$tmp/t NMS=$tmp/nmsgait EXTRA=2 \
+  GEN_STAGE=20 GEN_FINAL=5 LEVELS="0.5" STALL=3 HIPS_STEP=0.5 sh "$here/tools/acquire.sh" > "$tmp/t.out" 2>&1
+check "the script ends with 0" [ $? -eq 0 ]
+grep '^optimize --params' "$tmp/t.log" | sed -n 's/.*--out .*\/\(trunk[^/ ]*\)$/\1/p' | tr '\n' ' ' > "$tmp/t.trunk"
+check "trunk-0.5 gives up after its restart; then 0.375, and steps of 0.25 again" \
+  [ "$(cat "$tmp/t.trunk")" = "trunk-0.25 trunk-0.5 trunk-0.5-r trunk-0.375 trunk-0.625 trunk-0.875 trunk-1 " ]
+cat "$tmp/t.trunk"; echo
+check "trunk-0.375 starts from trunk-0.25's best" \
+  grep -q "^optimize --params $tmp/t/trunk-0.25/best.par .*thorax=0.375,.*--out $tmp/t/trunk-0.375\$" "$tmp/t.log"
+# below THORAX_MIN_STEP the script stops, naming the spring
+start "$tmp/t2"
+FAKE_NOWALK_DIR="trunk-0.25 trunk-0.25-r trunk-0.125 trunk-0.125-r" FAKE_LOG=$tmp/t2.log OUT=$tmp/t2 \
+  NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_FINAL=5 LEVELS="0.5" STALL=3 THORAX_MIN_STEP=0.1 \
+  sh "$here/tools/acquire.sh" > "$tmp/t2.out" 2>&1
+check "it stops with 1" [ $? -eq 1 ]
+check "and says where the thorax spring stands" grep -q "the thorax spring could not go below a share of 0 cut" "$tmp/t2.out"
+check "and starts no hips step" [ ! -d "$tmp/t2/hips-0.1" ]
+# THORAX_STEP empty: one trunk stage, the spring gone at once, with SIGMA
+start "$tmp/t3"
+FAKE_LOG=$tmp/t3.log OUT=$tmp/t3 NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_FINAL=5 LEVELS="0.5" \
+  HIPS_STEP=0.5 THORAX_STEP= sh "$here/tools/acquire.sh" > "$tmp/t3.out" 2>&1
+check "the script ends with 0" [ $? -eq 0 ]
+grep -q -- "--sigma 0.01 .*--assist-off thorax,pelvis_pitch .*--out $tmp/t3/trunk\$" "$tmp/t3.log" &&
+  [ -z "$(ls -d "$tmp"/t3/trunk-* 2>/dev/null)" ]
+report $? "THORAX_STEP empty: one trunk stage (thorax off, SIGMA), no steps"
+# a run whose trunk stage began before the steps goes on with it: t3's, cut back to it
+mkdir "$tmp/t4"
+cp -r "$tmp"/t3/*.par "$tmp/t3/sagittal" "$tmp/t3/sagittal-p" "$tmp/t3/frontal" "$tmp/t3/transverse" \
+  "$tmp/t3/trunk" "$tmp/t4/"
+rm -f "$tmp/t4/trunk/done" "$tmp/t4/final_start.par" "$tmp/t4/trunk_3d.par"
+head -n 2 "$tmp/t3/trunk/history.csv" > "$tmp/t4/trunk/history.csv"  # stopped at generation 1
+FAKE_LOG=$tmp/t4.log OUT=$tmp/t4 NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_FINAL=5 LEVELS="0.5" \
+  HIPS_STEP=0.5 sh "$here/tools/acquire.sh" > "$tmp/t4.out" 2>&1
+check "it ends with 0" [ $? -eq 0 ]
+grep -q -- "--resume $tmp/t4/trunk " "$tmp/t4.log" && [ -z "$(ls -d "$tmp"/t4/trunk-* 2>/dev/null)" ]
+report $? "a run with a trunk stage resumes it, without thorax steps"
 
 echo "tools/save_state.sh and tools/fragility.sh"
 mkdir -p "$tmp/a/sagittal/best-run" && touch "$tmp/a/sagittal/lock"

@@ -128,6 +128,8 @@ SIGMA=${SIGMA:-0.01}
 STEP_SIGMA=${STEP_SIGMA:-0.002}
 stage_sigma=$SIGMA  # the initial step of the stages started from here on
 MAX_TIME=${MAX_TIME:-12}
+THORAX_STEP=${THORAX_STEP-0.25}  # set but empty: off
+THORAX_MIN_STEP=${THORAX_MIN_STEP:-0.0625}
 NMS=${NMS:-./build/nmsgait}  # a frozen copy keeps a long run on one binary
 # the sign rules of the feedback gains follow each pair's orientation, which only the sign
 # bounds on the lambdas keep for the rest of the run
@@ -259,6 +261,30 @@ stage() {
   done
   echo "acquire: stage $1 (assist $3): $(done_gens "$dir") generations, first walk at generation ${w:-none}, best's aid load ${l:-?}"
   touch "$dir/done"
+}
+
+# cut_steps NAME MAX_STEP MIN_STEP PARTS_FN WHAT [BEFORE_FN]: takes a share of the aid away in
+# steps, from the share `reached` to 1, each step a stage NAME-CUT (mode 3) from `prev` with
+# the parts `PARTS_FN CUT` off (BEFORE_FN runs before each, with `cut` set); after a step that
+# walked, `prev` is its best, `reached` its cut and the step doubles (up to MAX_STEP); after
+# one that gave up, the step halves, and below MIN_STEP the script stops, naming WHAT.
+cut_steps() {
+  step=$2
+  while awk -v r="$reached" 'BEGIN { exit !(r < 1) }'; do
+    cut=$(awk -v r="$reached" -v s="$step" 'BEGIN { c = r + s; if (c > 0.999) c = 1; printf "%g", c }')
+    [ -n "${6:-}" ] && "$6"
+    if stage "$1-$cut" "$prev" 1 "$GEN_STAGE" 3 3d "" "$("$4" "$cut")"; then
+      prev=$STAGE_DIR/best.par
+      reached=$cut
+      step=$(awk -v s="$step" -v m="$2" 'BEGIN { s *= 2; if (s > m) s = m; printf "%g", s }')
+    else
+      step=$(awk -v s="$step" 'BEGIN { printf "%g", s / 2 }')
+      if awk -v s="$step" -v m="$3" 'BEGIN { exit !(s < m) }'; then
+        echo "acquire: $5 could not go below a share of $reached cut (the step fell below $3); stopping"
+        exit 1
+      fi
+    fi
+  done
 }
 
 if [ ! -f "$OUT/start.par" ]; then
@@ -488,7 +514,24 @@ if [ ! -f "$OUT/start_trunk.par" ]; then
   rm -f "$OUT/start_trunk.par.nofix" "$OUT/start_trunk.par.signs"
   mv "$OUT/start_trunk.par.tmp" "$OUT/start_trunk.par"
 fi
-stage trunk "$OUT/start_trunk.par" 1 "$GEN_STAGE" 1 3d "" "$(pp thorax)"
+# With THORAX_STEP (0.25, since session 8) the thorax spring goes in steps, as the hip springs
+# below (stages trunk-CUT, each from the step before's best, with STEP_SIGMA; a stage that
+# stalls restarts once and then gives up, the step halves, down to THORAX_MIN_STEP, 0.0625,
+# and after a step that walked it doubles again, up to THORAX_STEP): acq56's transverse walker
+# walked 12 s with the spring, 9.9 s with a quarter of it cut, 6.3 s with half, 0.8 s with
+# three quarters and 0.37 s without it, and its trunk stage, the spring gone at once, found no
+# walk in 110 generations (nor did acq57's in three tries).  Empty for off (one trunk stage),
+# and a run whose trunk stage began before the steps goes on without them.
+thorax_parts() { pp "thorax=$1"; }
+if [ -n "$THORAX_STEP" ] && [ ! -d "$OUT/trunk" ]; then
+  prev=$OUT/start_trunk.par
+  reached=0
+  stage_sigma=$STEP_SIGMA
+  cut_steps trunk "$THORAX_STEP" "$THORAX_MIN_STEP" thorax_parts "the thorax spring"
+  stage_sigma=$SIGMA
+else
+  stage trunk "$OUT/start_trunk.par" 1 "$GEN_STAGE" 1 3d "" "$(pp thorax)"
+fi
 # then the hips and the heading hold themselves too: the hip springs and the heading spring
 # go step by step (first half of each, then in steps of at most HIPS_STEP; the harness goes
 # at once), with every parameter searched.  Measured on acq24's trunk stage's best (full aid
@@ -539,31 +582,18 @@ else
   prev=$STAGE_DIR/best.par
   reached=$HIPS_FIRST
 fi
-step=$HIPS_STEP
-stage_sigma=$STEP_SIGMA
-while awk -v r="$reached" 'BEGIN { exit !(r < 1) }'; do
-  cut=$(awk -v r="$reached" -v s="$step" 'BEGIN { c = r + s; if (c > 0.999) c = 1; printf "%g", c }')
-  # hip shaping switched on in a run whose last walked level had none: that level again with
-  # it, before the next step (and on a rerun, again the same way)
+# before each step: hip shaping switched on in a run whose last walked level had none: that
+# level again with it, before the next step (and on a rerun, again the same way)
+hips_again() {
   cons=hips-$reached-h
   if [ -n "$TRACK_HIPS" ] && [ "$reached" != 0 ] && [ ! -f "$(dirname "$prev")/track_hips" ] &&
      { [ -d "$OUT/$cons" ] || [ ! -d "$OUT/hips-$cut" ]; }; then
     stage "$cons" "$prev" 1 "$GEN_STAGE" 1 3d "" "$(hips_parts "$reached")"
     prev=$STAGE_DIR/best.par
   fi
-  if stage "hips-$cut" "$prev" 1 "$GEN_STAGE" 3 3d "" "$(hips_parts "$cut")"; then
-    prev=$STAGE_DIR/best.par
-    reached=$cut
-    step=$(awk -v s="$step" -v m="$HIPS_STEP" 'BEGIN { s *= 2; if (s > m) s = m; printf "%g", s }')
-  else
-    step=$(awk -v s="$step" 'BEGIN { printf "%g", s / 2 }')
-    if awk -v s="$step" -v m="$HIPS_MIN_STEP" 'BEGIN { exit !(s < m) }'; then
-      echo "acquire: the hip and heading springs could not go below a share of $reached cut" \
-        "(the step fell below $HIPS_MIN_STEP); stopping"
-      exit 1
-    fi
-  fi
-done
+}
+stage_sigma=$STEP_SIGMA
+cut_steps hips "$HIPS_STEP" "$HIPS_MIN_STEP" hips_parts "the hip and heading springs" hips_again
 # then the pull toward 1.3 m/s goes (the walk must propel itself), with every parameter
 # searched again; with PULL_WITH_HIPS it went with the hip springs
 if [ "$PULL_WITH_HIPS" != 1 ]; then
