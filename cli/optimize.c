@@ -57,7 +57,9 @@ static void optimize_usage(FILE *f) {
         "                 the posture's joint-limit load in body weights m, passive.h),\n"
         "                 --track-hips W (off: the hips' ab/adduction and rotation join the\n"
         "                 tracked angles, each with weight W against a sagittal angle's 1),\n"
-        "                 --track-pelvis W (off: the pelvis tilt joins them, weight W)\n"
+        "                 --track-pelvis W (off: the pelvis tilt joins them, weight W),\n"
+        "                 --track-trunk W (off: the lumbar bending and rotation join them,\n"
+        "                 each with weight W)\n"
         "  --rank-cycle DEG  an assisted walk's rank is divided by 1 + c / DEG, c its\n"
         "                 stride-to-stride change (summary's stride_change_deg; off)\n"
         "  --starts K     evaluate each candidate from K initial speeds (x1, 1.1, 0.9, ...) and\n"
@@ -192,7 +194,7 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
   int given_run_opt = 0;          /* an option that --resume takes from the checkpoint */
   const char *run_opt_name = NULL;
   const char *track_csv = NULL;    /* --track, read again for --track-hips */
-  double track_hips = 0.0, track_pelvis = 0.0;
+  double track_hips = 0.0, track_pelvis = 0.0, track_trunk = 0.0;
   long generations = 0, threads = 0;
   for (int i = 2; i < argc; i++) {
     const char *a = argv[i];
@@ -207,8 +209,8 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                         "--fall-height", "--fall-tilt", "--fall-yaw",
                                         "--fall-flight", "--track", "--track-cycle",
                                         "--track-weight", "--track-sigma", "--track-limit",
-                                        "--track-hips", "--track-pelvis", "--rank-cycle",
-                                        "--starts",
+                                        "--track-hips", "--track-pelvis", "--track-trunk",
+                                        "--rank-cycle", "--starts",
                                         "--assist-off"};
     int ok = 0;
     for (size_t k = 0; k < sizeof known / sizeof *known; k++) ok |= !strcmp(a, known[k]);
@@ -317,6 +319,9 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     } else if (!strcmp(a, "--track-pelvis")) {
       if (parse_pos(a, v, 100, &d)) return NMS_ERR_INPUT;
       track_pelvis = d;
+    } else if (!strcmp(a, "--track-trunk")) {
+      if (parse_pos(a, v, 100, &d)) return NMS_ERR_INPUT;
+      track_trunk = d;
     } else if (!strcmp(a, "--stage")) {
       if (!strcmp(v, "sagittal")) o.walk.sim.locked = NMS_LOCK_SAGITTAL;
       else if (!strcmp(v, "frontal")) o.walk.sim.locked = NMS_LOCK_TRANSVERSE;
@@ -348,6 +353,11 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
       return NMS_ERR_INPUT;
     if (nms_track_pelvis_read(track_csv, track_pelvis, &o.walk.track_pelvis, &terr))
       return read_fail("--track-pelvis", &terr);
+  }
+  if (track_trunk > 0) {
+    if (needs_track(&o, "--track-trunk", "it adds angles to the tracking")) return NMS_ERR_INPUT;
+    if (nms_track_trunk_read(track_csv, track_trunk, &o.walk.track_trunk, &terr))
+      return read_fail("--track-trunk", &terr);
   }
   if (o.walk.limit_ref_bw_m > 0 &&
       needs_track(&o, "--track-limit", "it divides the tracking credit"))

@@ -78,6 +78,10 @@ static void test_bad_inputs(void **st) {
   expect_input_error("optimize --track-limit 0.1 --out x", "needs --track");
   expect_input_error("optimize --track-hips -1 --out x", "--track-hips");
   expect_input_error("optimize --track-hips 2 --out x", "needs --track");
+  expect_input_error("optimize --track-pelvis 0 --out x", "--track-pelvis");
+  expect_input_error("optimize --track-pelvis 5 --out x", "needs --track");
+  expect_input_error("optimize --track-trunk -1 --out x", "--track-trunk");
+  expect_input_error("optimize --track-trunk 4 --out x", "needs --track");
   expect_input_error("optimize --rank-cycle 0 --out x", "--rank-cycle");
   expect_input_error("optimize --track data/gait-reference/grf.csv --out x", "grf.csv:1: field 'hip_flexion_r_deg'");
   expect_input_error("bogus", "bogus");

@@ -166,7 +166,8 @@ typedef struct {
   const nms_model *m;
   int n;
   double t[700];
-  double q[700][11]; /* the six sagittal leg angles, the four hip ones, the pelvis tilt */
+  double q[700][13]; /* the six sagittal leg angles, the four hip ones, the pelvis tilt, the
+                        lumbar bending and rotation */
 } track_rec;
 
 static int coord_by_label(const nms_model *m, const char *label) {
@@ -179,13 +180,14 @@ static int coord_by_label(const nms_model *m, const char *label) {
 static void track_record(void *ctx, double t, const double *x, int n) {
   (void)n;
   track_rec *r = ctx;
-  static const char *const lab[11] = {"hip_flexion_r", "knee_flexion_r", "ankle_dorsiflexion_r",
+  static const char *const lab[13] = {"hip_flexion_r", "knee_flexion_r", "ankle_dorsiflexion_r",
                                       "hip_flexion_l", "knee_flexion_l", "ankle_dorsiflexion_l",
                                       "hip_adduction_r", "hip_rotation_r", "hip_adduction_l",
-                                      "hip_rotation_l", "pelvis_tilt"};
+                                      "hip_rotation_l", "pelvis_tilt", "lumbar_bending",
+                                      "lumbar_rotation"};
   if (r->n >= 700) return;
   r->t[r->n] = t;
-  for (int k = 0; k < 11; k++) r->q[r->n][k] = x[coord_by_label(r->m, lab[k])];
+  for (int k = 0; k < 13; k++) r->q[r->n][k] = x[coord_by_label(r->m, lab[k])];
   r->n++;
 }
 
@@ -222,30 +224,36 @@ static void record_run(const nms_model *m, const nms_params *p, const nms_walk_o
   assert_true(rec->n > 50);
 }
 
-/* the reference of the 11 angles at the recorded samples, interpolated by hand, and the
- * integral of exp(-e^2 / sigma^2) dt, e^2 = (d_sag^2 + wh d_hip^2 + wp d_pelvis^2) /
- * (6 + 4 wh + wp) */
-static double tracking_by_hand(const track_rec *rec, const nms_walk_options *o, double wh,
-                               double wp) {
-  double ref[11][NMS_TRACK_N];
+/* the reference of the 13 angles at the recorded samples, interpolated by hand, and the
+ * integral of exp(-e^2 / sigma^2) dt, e^2 = (d_sag^2 + wh d_hip^2 + wp d_pelvis^2 +
+ * wt d_trunk^2) / (6 + 4 wh + wp + 2 wt) */
+static double tracking_by_hand3(const track_rec *rec, const nms_walk_options *o, double wh,
+                                double wp, double wt) {
+  double ref[13][NMS_TRACK_N];
   for (int row = 0; row < NMS_TRACK_N; row++) {
     for (int k = 0; k < 6; k++) ref[k][row] = o->track.q[row][k];
     for (int k = 0; k < 4; k++) ref[6 + k][row] = o->track_hips.q[row][k];
     ref[10][row] = o->track_pelvis.q[row];
+    for (int k = 0; k < 2; k++) ref[11 + k][row] = o->track_trunk.q[row][k];
   }
   double sum = 0.0;
   for (int i = 0; i < rec->n; i++) {
     double ph = fmod(rec->t[i] / 1.1, 1.0) * 100.0;
     int r0 = (int)ph;
     if (r0 > 99) r0 = 99;
-    double e[3] = {0, 0, 0};
-    for (int k = 0; k < 11; k++) {
+    double e[4] = {0, 0, 0, 0};
+    for (int k = 0; k < 13; k++) {
       double want = ref[k][r0] + (ph - r0) * (ref[k][r0 + 1] - ref[k][r0]);
-      e[k < 6 ? 0 : k < 10 ? 1 : 2] += (rec->q[i][k] - want) * (rec->q[i][k] - want);
+      e[k < 6 ? 0 : k < 10 ? 1 : k < 11 ? 2 : 3] += (rec->q[i][k] - want) * (rec->q[i][k] - want);
     }
-    sum += exp(-(e[0] + wh * e[1] + wp * e[2]) / (6.0 + 4.0 * wh + wp) / (0.3 * 0.3)) * 0.01;
+    sum += exp(-(e[0] + wh * e[1] + wp * e[2] + wt * e[3]) / (6.0 + 4.0 * wh + wp + 2.0 * wt) /
+               (0.3 * 0.3)) * 0.01;
   }
   return sum;
+}
+static double tracking_by_hand(const track_rec *rec, const nms_walk_options *o, double wh,
+                               double wp) {
+  return tracking_by_hand3(rec, o, wh, wp, 0.0);
 }
 
 /* Hip shaping (track_hips): the reader takes the four hip columns by name; weight 0 is off
@@ -337,6 +345,51 @@ static void test_track_pelvis(void **st) {
   nms_model_free(m);
 }
 
+/* Trunk shaping (track_trunk): the reader takes lumbar_bending_deg and lumbar_rotation_deg
+ * with their signs; weight 0 is off (bit for bit); with the hips at 2, the pelvis at 5 and the
+ * trunk at 4 the integral equals a second computation from the recorded states of the same run
+ * (q4 and q5 found by their labels), the thorax free (the aid's thorax spring off). */
+static void test_track_trunk(void **st) {
+  (void)st;
+  nms_error err;
+  nms_model *m = nms_model_load(TEST_MODEL, &err);
+  nms_params p;
+  assert_int_equal(nms_params_read("params/start_reference.par", &p, &err), 0);
+  nms_walk_options o;
+  tracking_options(&o);
+  o.sim.assist_cut[NMS_ASSIST_pelvis_pitch] = 1.0;
+  o.sim.assist_cut[NMS_ASSIST_thorax] = 1.0;
+  assert_int_equal(nms_track_hips_read("data/gait-reference/kinematics.csv", 2.0, &o.track_hips, &err), 0);
+  assert_int_equal(nms_track_pelvis_read("data/gait-reference/kinematics.csv", 5.0, &o.track_pelvis, &err), 0);
+  /* the CSV's row 0: lumbar_bending_deg -2.9399, lumbar_rotation_deg -6.1511 */
+  assert_int_equal(nms_track_trunk_read("data/gait-reference/kinematics.csv", 4.0, &o.track_trunk, &err), 0);
+  assert_close(o.track_trunk.q[0][0], -2.9399 * M_PI / 180, 1e-12);
+  assert_close(o.track_trunk.q[0][1], -6.1511 * M_PI / 180, 1e-12);
+  assert_close(o.track_trunk.weight, 4.0, 0.0);
+  nms_walk_options o_off = o;
+  o_off.track_trunk.weight = 0.0;
+  nms_walk_options o_none = o;
+  memset(&o_none.track_trunk, 0, sizeof o_none.track_trunk);
+  nms_walk_eval on, off, none;
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &on, &err), 0);
+  assert_int_equal(nms_walk_evaluate(m, &p, &o_off, &off, &err), 0);
+  assert_int_equal(nms_walk_evaluate(m, &p, &o_none, &none, &err), 0);
+  assert_true(off.tracking == none.tracking && off.score == none.score);
+  static track_rec rec;
+  nms_result r;
+  record_run(m, &p, &o, &rec, &r);
+  double sum = tracking_by_hand3(&rec, &o, 2.0, 5.0, 4.0);
+  printf("  tracking over %.2f s: %.6f s with the trunk (weight 4; recomputed %.6f), %.6f s "
+         "without\n", r.sim_time_s, on.tracking, sum, off.tracking);
+  assert_close(on.tracking, sum, 1e-9);
+  assert_close(off.tracking, tracking_by_hand3(&rec, &o, 2.0, 5.0, 0.0), 1e-9);
+  assert_true(on.tracking != off.tracking);
+  nms_track_trunk tt;
+  assert_int_equal(nms_track_trunk_read("data/gait-reference/grf.csv", 1.0, &tt, &err), -1);
+  assert_non_null(strstr(err.msg, "lumbar_bending_deg"));
+  nms_model_free(m);
+}
+
 /* The limit-cycle rank (cycle_ref_rad): an assisted walk's rank above 1000 is divided by
  * 1 + c / ref, c the run's stride-to-stride change: a reference equal to c halves it, a huge
  * one leaves it, and a fall's score does not change (an assisted walker, full aid, transverse
@@ -419,6 +472,7 @@ int main(void) {
       cmocka_unit_test(test_track_limit),
       cmocka_unit_test(test_track_hips),
       cmocka_unit_test(test_track_pelvis),
+      cmocka_unit_test(test_track_trunk),
       cmocka_unit_test(test_cycle_rank),
       cmocka_unit_test(test_initial_state_update),
   };

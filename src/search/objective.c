@@ -109,6 +109,15 @@ int nms_track_pelvis_read(const char *csv_path, double weight, nms_track_pelvis 
   return 0;
 }
 
+int nms_track_trunk_read(const char *csv_path, double weight, nms_track_trunk *t,
+                         nms_error *err) {
+  /* the reference's signs are ours (tools/reference_init.c): bending right, front turning left + */
+  static const char *const col[NMS_TRACK_NTRUNK] = {"lumbar_bending_deg", "lumbar_rotation_deg"};
+  if (read_cycle_columns(csv_path, col, NMS_TRACK_NTRUNK, &t->q[0][0], err)) return -1;
+  t->weight = weight;
+  return 0;
+}
+
 double nms_assisted_walk_rank(double load, double tracking_s, double max_time_s,
                               const nms_track *t) {
   double lean = 1.0 / (1.0 + 10.0 * load);
@@ -123,6 +132,7 @@ typedef struct {
   const nms_track *t;
   const nms_track_hips *h; /* weight 0: off */
   const nms_track_pelvis *pv; /* weight 0: off */
+  const nms_track_trunk *tr;  /* weight 0: off */
   double limit_ref; /* nms_walk_options.limit_ref_bw_m */
   double dt, sum;
   double limit_sum; /* of passive_limit_load over the samples */
@@ -160,7 +170,17 @@ static void track_sample(void *ctx, double t, const double *x, int n) {
     double d = x[c->m->coord[2].qpos] - ref; /* q3, the pelvis tilt */
     e2p = d * d;
   }
-  e2 = (e2 + wh * e2h + wp * e2p) / (NMS_TRACK_NQ + NMS_TRACK_NHIP * wh + wp);
+  double wt = c->tr->weight > 0 ? c->tr->weight : 0.0, e2t = 0.0;
+  if (wt > 0) {
+    static const int paper_trunk_q[NMS_TRACK_NTRUNK] = {4, 5};
+    for (int k = 0; k < NMS_TRACK_NTRUNK; k++) {
+      double ref = c->tr->q[r0][k] + f * (c->tr->q[r0 + 1][k] - c->tr->q[r0][k]);
+      double d = x[c->m->coord[paper_trunk_q[k] - 1].qpos] - ref;
+      e2t += d * d;
+    }
+  }
+  e2 = (e2 + wh * e2h + wp * e2p + wt * e2t) /
+       (NMS_TRACK_NQ + NMS_TRACK_NHIP * wh + wp + NMS_TRACK_NTRUNK * wt);
   double credit = exp(-e2 / (c->t->sigma_rad * c->t->sigma_rad)) * c->dt;
   double L = passive_limit_load(c->m, x);
   c->limit_sum += L;
@@ -181,7 +201,7 @@ static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk
   opt.stop_after_steps = 0;
   opt.capture_right_strike = (o->steps + 1) / 4 + 1; /* about the middle of the walk */
   /* samples come every round(output_dt / h) steps (simulate.c) */
-  track_ctx tc = {m, &o->track, &o->track_hips, &o->track_pelvis, o->limit_ref_bw_m,
+  track_ctx tc = {m, &o->track, &o->track_hips, &o->track_pelvis, &o->track_trunk, o->limit_ref_bw_m,
                   floor(opt.output_dt_s / opt.dt_s + 0.5) * opt.dt_s, 0.0, 0.0, 0};
   if (o->track.on) {
     opt.on_sample = track_sample;

@@ -87,6 +87,26 @@ typedef struct {
 int nms_track_pelvis_read(const char *csv_path, double weight, nms_track_pelvis *t,
                           nms_error *err);
 
+/* Trunk shaping (optional, with nms_track): the lumbar bending and rotation of measured
+ * walking (rad, q4 and q5; the reference's signs are ours), sampled as nms_track.q, join the
+ * RMS error e(t), each with the weight `weight`: e^2 = (sum_6 d^2 + w_h sum_4 d_h^2 +
+ * w_p d_p^2 + weight sum_2 d_t^2) / (6 + 4 w_h + w_p + 2 weight).  The trunk muscles lose
+ * their reach as the lumbar spine twists: at 20 deg of lumbar rotation the trunk group
+ * (stimulus <= 1) can produce no pure moment in bending or lumbar flexion, and at 10 deg only
+ * 23 N m of the 135 N m of bending it has upright; acq56's trunk walker swung the rotation
+ * +-20-24 deg (measured walking: -8.5 to +4.6) and its thorax toppled (docs/acquisition.md,
+ * "Session 8"). */
+#define NMS_TRACK_NTRUNK 2
+typedef struct {
+  double weight;        /* 0 = off */
+  double q[NMS_TRACK_N][NMS_TRACK_NTRUNK];
+} nms_track_trunk;
+
+/* Reads lumbar_bending_deg and lumbar_rotation_deg of the same reference and sets
+ * t->weight = weight. */
+int nms_track_trunk_read(const char *csv_path, double weight, nms_track_trunk *t,
+                         nms_error *err);
+
 /* An assisted walk's score above NMS_WALK_SCORE, in [0, 1]: 1 / (1 + 10 load) without
  * shaping; with it, (1 - f) / (1 + 10 load) + f min(1, tracking_s / max_time_s), f =
  * weight / (weight + 2). */
@@ -114,8 +134,10 @@ typedef struct {
                            stride-to-stride change (nms_result.stride_change_rad): walks on a
                            limit cycle first; 0 = off.  A checkpoint of a build without it
                            reads with it off */
-  nms_track_pelvis track_pelvis; /* pelvis shaping (with track on); weight 0 = off.  Last in
-                           the struct: a checkpoint of a build without it reads with it off */
+  nms_track_pelvis track_pelvis; /* pelvis shaping (with track on); weight 0 = off.  A
+                           checkpoint of a build without it reads with it off */
+  nms_track_trunk track_trunk; /* trunk shaping (with track on); weight 0 = off.  Last in the
+                           struct: a checkpoint of a build without it reads with it off */
 } nms_walk_options;
 
 /* 1, 1.1, 0.9, 1.2, 0.8, ... for k = 0, 1, 2, ... */

@@ -189,12 +189,13 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
   }
   /* the layouts of earlier builds end before a field appended since (each off at 0): the
    * joint-limit shaping (session 4), the hip shaping and the limit-cycle rank (session 5),
-   * the pelvis shaping (session 7);
+   * the pelvis shaping (session 7), the trunk shaping (session 8);
    * and in version 1 (before session 7) the aid had one part fewer (pelvis_pitch, the last
    * of nms_options.assist_cut): those layouts are one double shorter from there on (the size
    * alone cannot tell: a version-1 layout with every field is as long as a version-2 one
    * without the last) */
-  const size_t known[] = {sizeof *w, offsetof(nms_walk_options, track_pelvis),
+  const size_t known[] = {sizeof *w, offsetof(nms_walk_options, track_trunk),
+                          offsetof(nms_walk_options, track_pelvis),
                           offsetof(nms_walk_options, cycle_ref_rad),
                           offsetof(nms_walk_options, track_hips),
                           offsetof(nms_walk_options, limit_ref_bw_m)};
