@@ -88,6 +88,11 @@ typedef struct {
    * another, e.g. the thorax spring first, so that the trunk holds itself up on the held
    * pelvis */
   double assist_cut[NMS_ASSIST_NPART];
+  /* a fall is also the pelvis tilted more than fall_pelvis_deg from upright (its standing
+   * orientation; 0 = not checked): without the aid's pitch spring the search's walkers let the
+   * pelvis tip 40 deg back, onto the hip ligaments (docs/acquisition.md, "Session 8").  Right
+   * after assist_cut: checkpoints of version 2 are one double shorter here (search/optimize.c) */
+  double fall_pelvis_deg;
   /* fall criteria: the pelvis below fall_height_frac of its standing height (0 = the model's
    * default, one half), or the thorax tilted more than fall_tilt_deg from the vertical (0 =
    * not checked); the search uses stricter ones than a plain simulation, so that a crouch or

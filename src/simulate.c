@@ -341,6 +341,7 @@ static int write_summary(const nms_model *m, const nms_controller *ctrl, const n
   json_num(o, "fall_height_frac", opt->fall_height_frac > 0 ? opt->fall_height_frac : 0.5);
   json_num(o, "fall_tilt_deg", opt->fall_tilt_deg > 0 ? opt->fall_tilt_deg : NAN);
   json_num(o, "fall_yaw_deg", opt->fall_yaw_deg > 0 ? opt->fall_yaw_deg : NAN);
+  json_num(o, "fall_pelvis_deg", opt->fall_pelvis_deg > 0 ? opt->fall_pelvis_deg : NAN);
   json_num(o, "fall_flight_s", opt->fall_flight_s > 0 ? opt->fall_flight_s : NAN);
   if (opt->friction_mu > 0) cJSON_AddNumberToObject(o, "friction_mu", opt->friction_mu);
   else cJSON_AddStringToObject(o, "friction_mu", "off (paper model: no friction limit)");
@@ -387,6 +388,15 @@ static int check_fall(const nms_model *m, const nms_options *opt, const nms_data
     if (tilt > opt->fall_tilt_deg) {
       snprintf(cause, cap, "thorax tilted %.1f deg from the vertical (limit %.1f)", tilt,
                opt->fall_tilt_deg);
+      return 1;
+    }
+  }
+  if (opt->fall_pelvis_deg > 0) {
+    const double *R = body_xmat(d, m->pelvis_body);
+    double tilt = acos(fmax(-1.0, fmin(1.0, R[8]))) * 180.0 / M_PI; /* body z from vertical */
+    if (tilt > opt->fall_pelvis_deg) {
+      snprintf(cause, cap, "pelvis tilted %.1f deg from upright (limit %.1f)", tilt,
+               opt->fall_pelvis_deg);
       return 1;
     }
   }
@@ -447,6 +457,11 @@ static int validate_options(const nms_model *m, const nms_options *opt, nms_erro
   }
   if (!(opt->fall_yaw_deg >= 0 && opt->fall_yaw_deg <= 180)) {
     nms_error_set(err, NMS_ERR_INPUT, "option --fall-yaw: %g is not in [0, 180] deg", opt->fall_yaw_deg);
+    return -1;
+  }
+  if (!(opt->fall_pelvis_deg >= 0 && opt->fall_pelvis_deg <= 180)) {
+    nms_error_set(err, NMS_ERR_INPUT, "option --fall-pelvis: %g is not in [0, 180] deg",
+                  opt->fall_pelvis_deg);
     return -1;
   }
   if (!(opt->fall_tilt_deg >= 0 && opt->fall_tilt_deg <= 180)) {

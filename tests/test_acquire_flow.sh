@@ -278,7 +278,7 @@ echo "acquire flow: a hips step that never walks"
 start "$tmp/c"
 FAKE_NOWALK_DIR="hips-0.7 hips-0.7-r" FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 \
   GEN_STAGE=20 GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 TRACK_WEIGHT=2 TRACK_SIGMA=0.3 \
-  TRACK_LIMIT= TRACK_HIPS= TRACK_PELVIS= CYCLE_REF= SIGN_BOUNDS=0 BALANCE_SIGNS=0 ANKLE_SIGNS=0 KNEE_SIGNS=0 HIP_SIGNS=0 TRUNK_SIGNS=0 OFFSET_BOUNDS=0 TRUNK_ALL=0 TRANSVERSE_ALL=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
+  TRACK_LIMIT= TRACK_HIPS= TRACK_PELVIS= TRACK_TRUNK= FALL_PELVIS= CYCLE_REF= SIGN_BOUNDS=0 BALANCE_SIGNS=0 ANKLE_SIGNS=0 KNEE_SIGNS=0 HIP_SIGNS=0 TRUNK_SIGNS=0 OFFSET_BOUNDS=0 TRUNK_ALL=0 TRANSVERSE_ALL=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
 check "the script ends with 0" [ $? -eq 0 ]
 check "TRANSVERSE_ALL=0: the transverse stage fixes 106 of 125" [ "$(grep -c '^fixed ' "$tmp/c/start_transverse.par")" -eq 106 ]
 grep -q -- "--population 16 .*--out $tmp/c/transverse\$" "$tmp/c.log" && [ "$(tail -n 1 "$tmp/c/transverse/history.csv" | cut -d, -f1)" = 8 ]
@@ -290,7 +290,7 @@ check "SIGN_BOUNDS=0 (and OFFSET_BOUNDS=0): no bounds" [ "$(grep -c '^bounds ' "
 [ "$(grep -c '^bounds ' "$tmp/c/start_frontal.par")" -eq 0 ] &&
   [ "$(grep '^alpha_44 ' "$tmp/c/start_frontal.par" | cut -d' ' -f2)" = 0 ]
 report $? "BALANCE_SIGNS=0: no balance bounds, the start unchanged"
-check "TRACK_WEIGHT and TRACK_SIGMA reach every stage, and an empty TRACK_LIMIT, TRACK_HIPS, TRACK_PELVIS and CYCLE_REF turn them off" \
+check "TRACK_WEIGHT and TRACK_SIGMA reach every stage, and an empty TRACK_LIMIT, TRACK_HIPS, TRACK_PELVIS, TRACK_TRUNK, FALL_PELVIS and CYCLE_REF turn them off" \
   [ "$(grep '^optimize --params' "$tmp/c.log" | grep -c -- '--track-weight 2 --track-sigma 0.3 --starts')" -eq "$(grep -c '^optimize --params' "$tmp/c.log")" ]
 grep '^optimize --params' "$tmp/c.log" | sed -n 's/.*--out .*\/\(hips-[^/ ]*\)$/\1/p' | tr '\n' ' ' \
   > "$tmp/c.hips"
@@ -428,6 +428,28 @@ FAKE_LOG=$tmp/q2.log OUT=$tmp/q2 NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_TRANS
   GEN_FINAL=5 LEVELS="0.5" STALL=60 PELVIS_PITCH_OFF=1 sh "$here/tools/acquire.sh" > "$tmp/q2.out" 2>&1
 check "it ends with 0" [ $? -eq 0 ]
 check "and runs no sagittal-p" [ ! -d "$tmp/q2/sagittal-p" ]
+
+echo "acquire flow: the pelvis criterion (FALL_PELVIS) and the trunk shaping (TRACK_TRUNK)"
+# run a, with the defaults: --fall-pelvis 30 in every stage from the frontal one on, in their
+# optimize and in the re-runs that measure the aid's load, and marked; --track-trunk 5 in the
+# 3-D stages
+[ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--fall-pelvis 30 ')" -eq 19 ] &&
+  ! grep '^optimize --params' "$tmp/a.log" | grep -- '--fall-pelvis' | grep -q -- '--stage sagittal' &&
+  [ "$(cat "$tmp/a/fall_pelvis")" = 30 ] && [ "$(cat "$tmp/a/frontal/fall_pelvis")" = 30 ] &&
+  [ ! -f "$tmp/a/sagittal-p/fall_pelvis" ] &&
+  grep '^simulate' "$tmp/a.log" | grep -q -- '--fall-pelvis 30 .*--out [^ ]*/pelvis2-0.25/best-run'
+report $? "--fall-pelvis 30 from the frontal stage on (19 stages, not the 2 sagittal ones; the stages marked), in the re-run of the walk handed to the final stage too"
+[ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--track-trunk 5 ')" -eq \
+  "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--stage 3d ')" ] &&
+  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--track-trunk 5 ')" -eq 18 ]
+report $? "--track-trunk 5 in the 18 3-D stages"
+# a run whose frontal stage began before the criterion (no fall_pelvis) goes on without it:
+# run q2 of above (start_frontal.par copied, the mark not)
+! grep -q -- '--fall-pelvis' "$tmp/q2.log"
+report $? "a run begun before it goes on without the criterion"
+sh "$here/tools/save_state.sh" "$tmp/a" "$tmp/saved-fp" > /dev/null
+[ "$(cat "$tmp/saved-fp/fall_pelvis")" = 30 ] && [ "$(cat "$tmp/saved-fp/frontal/fall_pelvis")" = 30 ]
+report $? "save_state keeps the criterion's marks"
 
 echo "acquire flow: the thorax steps (THORAX_STEP)"
 # a step that never walks: it restarts once, gives up, and the step halves; after a step that

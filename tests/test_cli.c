@@ -66,6 +66,8 @@ static void test_bad_inputs(void **st) {
   expect_input_error("simulate --assist 20 --out x", "--assist");
   expect_input_error("simulate --fall-height 1.5 --out x", "--fall-height");
   expect_input_error("simulate --fall-tilt 200 --out x", "--fall-tilt");
+  expect_input_error("simulate --fall-pelvis 200 --out x", "--fall-pelvis");
+  expect_input_error("optimize --fall-pelvis -1 --out x", "--fall-pelvis");
   expect_input_error("simulate --fall-yaw -3 --out x", "--fall-yaw");
   expect_input_error("simulate --fall-flight -1 --out x", "--fall-flight");
   expect_input_error("simulate --hold frontal --out x", "--hold");
@@ -159,6 +161,67 @@ static void test_push_direction(void **st) {
   assert_true(y1 - y0 > 1e-4);
 }
 
+/* The pelvis criterion (--fall-pelvis 8): the run ends when the pelvis's vertical axis first
+ * leans 8 deg from the world's, computed here from the recorded angles: for the rotations q1
+ * (Z), q2 (X), q3 (Y) in that order, cos(tilt) = cos(q2) cos(q3).  Every sample before the
+ * end is within the limit, the tilt extrapolated from the last two samples to the end time is
+ * 8 deg, and without the criterion the same start runs on (it falls later, the pelvis low). */
+static void test_fall_pelvis(void **st) {
+  (void)st;
+  char args[1024], err[4096], path[512];
+  snprintf(args, sizeof args, "simulate --params params/start_reference.par --duration 2 "
+           "--fall-pelvis 8 --out %s/fp", tmpdir);
+  assert_int_equal(run(args, err, sizeof err), 0);
+  snprintf(path, sizeof path, "%s/fp/coordinates.sto", tmpdir);
+  nms_error e;
+  int ncol;
+  char **names;
+  double *data;
+  long n = sto_read(path, &ncol, &names, &data, &e);
+  assert_true(n > 2);
+  int ct = -1, c2 = -1, c3 = -1;
+  for (int c = 0; c < ncol; c++) {
+    if (!strcmp(names[c], "time")) ct = c;
+    if (!strcmp(names[c], "pelvis_list")) c2 = c;
+    if (!strcmp(names[c], "pelvis_tilt")) c3 = c;
+  }
+  assert_true(ct >= 0 && c2 >= 0 && c3 >= 0);
+  double tilt[2] = {0, 0}, t[2] = {0, 0};
+  for (long r = 0; r < n; r++) {
+    double q2 = data[r * ncol + c2] * M_PI / 180, q3 = data[r * ncol + c3] * M_PI / 180;
+    tilt[0] = tilt[1];
+    t[0] = t[1];
+    tilt[1] = acos(cos(q2) * cos(q3)) * 180 / M_PI;
+    t[1] = data[r * ncol + ct];
+    assert_true(tilt[1] <= 8.0 + 1e-9);
+  }
+  sto_free_names(names, ncol);
+  free(data);
+  snprintf(path, sizeof path, "%s/fp/summary.json", tmpdir);
+  size_t len;
+  char *sum = slurp(path, &len);
+  assert_non_null(strstr(sum, "pelvis tilted 8.0 deg from upright (limit 8.0)"));
+  char *ts = strstr(sum, "\"sim_time_s\":");
+  assert_non_null(ts);
+  double tend = strtod(ts + strlen("\"sim_time_s\":"), NULL);
+  free(sum);
+  double at_end = tilt[1] + (tilt[1] - tilt[0]) / (t[1] - t[0]) * (tend - t[1]);
+  printf("  pelvis criterion 8 deg: the run ends at %.4f s; the recorded tilt %.3f deg at %.2f s, "
+         "extrapolated %.3f deg at the end\n", tend, tilt[1], t[1], at_end);
+  assert_true(tend >= t[1] && tend - t[1] < 0.01);
+  assert_close(at_end, 8.0, 0.2);
+  snprintf(args, sizeof args, "simulate --params params/start_reference.par --duration 2 "
+           "--out %s/fp0", tmpdir);
+  assert_int_equal(run(args, err, sizeof err), 0);
+  snprintf(path, sizeof path, "%s/fp0/summary.json", tmpdir);
+  sum = slurp(path, &len);
+  ts = strstr(sum, "\"sim_time_s\":");
+  assert_non_null(ts);
+  assert_true(strtod(ts + strlen("\"sim_time_s\":"), NULL) > tend + 0.05);
+  assert_null(strstr(sum, "pelvis tilted"));
+  free(sum);
+}
+
 /* the push protocol on a set that does not walk: it says so and writes perturb.json */
 static void test_perturb_needs_a_walker(void **st) {
   char args[1024], err[4096], path[512];
@@ -182,6 +245,7 @@ int main(void) {
       cmocka_unit_test(test_bad_inputs),
       cmocka_unit_test(test_run_outputs),
       cmocka_unit_test(test_push_direction),
+      cmocka_unit_test(test_fall_pelvis),
       cmocka_unit_test(test_perturb_needs_a_walker),
   };
   int rc = cmocka_run_group_tests_name("cli", tests, NULL, NULL);

@@ -100,20 +100,6 @@ static void dir(char *buf, size_t cap, const char *name) {
   snprintf(buf, cap, "%s/%s", tmpdir, name);
 }
 
-static char *slurp(const char *path, size_t *len) {
-  FILE *f = fopen(path, "rb");
-  if (!f) fail_msg("cannot open %s", path);
-  fseek(f, 0, SEEK_END);
-  long n = ftell(f);
-  fseek(f, 0, SEEK_SET);
-  char *s = malloc((size_t)n + 1);
-  assert_int_equal(fread(s, 1, (size_t)n, f), (size_t)n);
-  s[n] = '\0';
-  fclose(f);
-  if (len) *len = (size_t)n;
-  return s;
-}
-
 /* history.csv without its last column (wall_s) */
 static char *history_sans_wall(const char *d) {
   char path[256];
@@ -603,35 +589,18 @@ static int teardown(void **st) {
   return system(cmd) ? -1 : 0;
 }
 
-/* A version-1 checkpoint (tests/data/checkpoint-v1: written by the build of session 6, whose
- * aid had one part fewer; 2 generations of u0 alone, population 4, 0.3 s evaluations, the aid
- * at 1 with "thorax,hips=0.5" off, fall tilt and heading 45 deg, the hip shaping 2, the
- * limit-cycle rank 3 deg, two starts): its options read as they were given on that command
- * line, the new part not cut, and the walking simulation resumed from it gives generation 3 as
- * the session-6 build gave it (its history row, all but the wall time, and its best.par). */
-static void test_checkpoint_v1(void **st) {
+/* Resumes the checkpoint of tests/data/checkpoint-NAME (2 generations) to generation 3 and
+ * checks its history row (all but the wall time) against want and its best.par against the
+ * fixture's best3.par (both from the build that wrote it); o: the options it read. */
+static void resume_old_checkpoint(const char *name, nms_optimize_options *o, const char *want) {
   char d[128], cmd[512];
-  dir(d, sizeof d, "v1");
-  snprintf(cmd, sizeof cmd, "mkdir -p %s && cp tests/data/checkpoint-v1/* %s/", d, d);
+  dir(d, sizeof d, name);
+  snprintf(cmd, sizeof cmd, "mkdir -p %s && cp tests/data/checkpoint-%s/* %s/", d, name, d);
   assert_int_equal(system(cmd), 0);
-  nms_optimize_options o;
   int done = 0;
   nms_error err;
-  if (nms_optimize_peek(d, &o, &done, &err)) fail_msg("peek: %s", err.msg);
+  if (nms_optimize_peek(d, o, &done, &err)) fail_msg("peek: %s", err.msg);
   assert_int_equal(done, 2);
-  assert_int_equal(o.population, 4);
-  assert_int_equal(o.walk.starts, 2);
-  assert_close(o.walk.max_time_s, 0.3, 1e-15);
-  assert_close(o.walk.sim.assist, 1.0, 0);
-  assert_close(o.walk.sim.assist_cut[NMS_ASSIST_thorax], 1.0, 0);
-  assert_close(o.walk.sim.assist_cut[NMS_ASSIST_hips], 0.5, 0);
-  assert_close(o.walk.sim.assist_cut[NMS_ASSIST_pelvis], 0.0, 0);
-  assert_close(o.walk.sim.assist_cut[NMS_ASSIST_pelvis_pitch], 0.0, 0);
-  assert_close(o.walk.sim.fall_tilt_deg, 45.0, 0);
-  assert_close(o.walk.sim.fall_yaw_deg, 45.0, 0);
-  assert_true(o.walk.track.on);
-  assert_close(o.walk.track_hips.weight, 2.0, 0);
-  assert_close(o.walk.cycle_ref_rad, 3.0 * M_PI / 180.0, 1e-15);
   nms_optimize_options ses;
   memset(&ses, 0, sizeof ses);
   ses.threads = 1;
@@ -645,19 +614,72 @@ static void test_checkpoint_v1(void **st) {
   char *h = slurp(path, &n);
   char *last = strstr(h, "\n3,");
   assert_non_null(last);
-  /* the session-6 build's generation 3, up to the wall time */
-  const char *want = "3,12,0.959454414692,0.954402118601,0.959454414692,0,0.0337483783789,"
-                     "0.1808,9.30087477053,1.0533789664e+14,9.48488487625e-05,0.0360415803277,";
   if (strncmp(last + 1, want, strlen(want)))
-    fail_msg("generation 3 differs from the session-6 build's:\n  got  %.*s\n  want %s",
+    fail_msg("generation 3 differs from the %s build's:\n  got  %.*s\n  want %s", name,
              (int)strlen(want), last + 1, want);
   free(h);
   snprintf(path, sizeof path, "%s/best.par", d);
   char *b = slurp(path, &n);
-  char *b6 = slurp("tests/data/checkpoint-v1/best3.par", &n);
+  snprintf(path, sizeof path, "tests/data/checkpoint-%s/best3.par", name);
+  char *b6 = slurp(path, &n);
   assert_string_equal(b, b6);
   free(b);
   free(b6);
+}
+
+/* A version-1 checkpoint (tests/data/checkpoint-v1: written by the build of session 6, whose
+ * aid had one part fewer; 2 generations of u0 alone, population 4, 0.3 s evaluations, the aid
+ * at 1 with "thorax,hips=0.5" off, fall tilt and heading 45 deg, the hip shaping 2, the
+ * limit-cycle rank 3 deg, two starts): its options read as they were given on that command
+ * line, the new part not cut, the pelvis criterion off, and the walking simulation resumed
+ * from it gives generation 3 as the session-6 build gave it (its history row, all but the
+ * wall time, and its best.par). */
+static void test_checkpoint_v1(void **st) {
+  (void)st;
+  nms_optimize_options o;
+  resume_old_checkpoint("v1", &o,
+                        "3,12,0.959454414692,0.954402118601,0.959454414692,0,0.0337483783789,"
+                        "0.1808,9.30087477053,1.0533789664e+14,9.48488487625e-05,0.0360415803277,");
+  assert_int_equal(o.population, 4);
+  assert_int_equal(o.walk.starts, 2);
+  assert_close(o.walk.max_time_s, 0.3, 1e-15);
+  assert_close(o.walk.sim.assist, 1.0, 0);
+  assert_close(o.walk.sim.assist_cut[NMS_ASSIST_thorax], 1.0, 0);
+  assert_close(o.walk.sim.assist_cut[NMS_ASSIST_hips], 0.5, 0);
+  assert_close(o.walk.sim.assist_cut[NMS_ASSIST_pelvis], 0.0, 0);
+  assert_close(o.walk.sim.assist_cut[NMS_ASSIST_pelvis_pitch], 0.0, 0);
+  assert_close(o.walk.sim.fall_pelvis_deg, 0.0, 0);
+  assert_close(o.walk.sim.fall_tilt_deg, 45.0, 0);
+  assert_close(o.walk.sim.fall_yaw_deg, 45.0, 0);
+  assert_true(o.walk.track.on);
+  assert_close(o.walk.track_hips.weight, 2.0, 0);
+  assert_close(o.walk.cycle_ref_rad, 3.0 * M_PI / 180.0, 1e-15);
+}
+
+/* A version-2 checkpoint (tests/data/checkpoint-v2: written by the build of session 7, before
+ * the pelvis criterion and the trunk shaping; params/start_reference.par, population 4, seed
+ * 3, two starts, 0.3 s evaluations, the aid at 1 with "thorax,hips=0.5,pelvis_pitch" off, the
+ * hip shaping 2, the pelvis shaping 10, the limit-cycle rank 3 deg): its options read as
+ * given, the pelvis criterion and the trunk shaping off, and generation 3 is the session-7
+ * build's. */
+static void test_checkpoint_v2(void **st) {
+  (void)st;
+  nms_optimize_options o;
+  resume_old_checkpoint("v2", &o,
+                        "3,12,0.646416499617,0.454295366348,0.646416499617,0,0.485770984326,0.3,"
+                        "4.04463162014,8.07912396694e+16,1.23775734036e-07,0.0094811760603,");
+  assert_int_equal(o.population, 4);
+  assert_int_equal(o.walk.starts, 2);
+  assert_close(o.walk.max_time_s, 0.3, 1e-15);
+  assert_close(o.walk.sim.assist_cut[NMS_ASSIST_thorax], 1.0, 0);
+  assert_close(o.walk.sim.assist_cut[NMS_ASSIST_hips], 0.5, 0);
+  assert_close(o.walk.sim.assist_cut[NMS_ASSIST_pelvis_pitch], 1.0, 0);
+  assert_close(o.walk.sim.fall_pelvis_deg, 0.0, 0);
+  assert_close(o.walk.sim.fall_tilt_deg, 45.0, 0);
+  assert_close(o.walk.track_hips.weight, 2.0, 0);
+  assert_close(o.walk.track_pelvis.weight, 10.0, 0);
+  assert_close(o.walk.track_trunk.weight, 0.0, 0);
+  assert_close(o.walk.cycle_ref_rad, 3.0 * M_PI / 180.0, 1e-15);
 }
 
 int main(void) {
@@ -668,6 +690,7 @@ int main(void) {
       cmocka_unit_test(test_initial_condition_update),
       cmocka_unit_test(test_bad_checkpoint),
       cmocka_unit_test(test_checkpoint_v1),
+      cmocka_unit_test(test_checkpoint_v2),
       cmocka_unit_test(test_cli_run),
       cmocka_unit_test(test_mpi),
   };

@@ -250,19 +250,6 @@ static void random_params(nms_params *p, uint64_t *s) {
   p->init_u_set = p->init_z_set = ((((uint64_t)1 << 32) - 1) << 1);
 }
 
-static char *slurp(const char *path) {
-  FILE *f = fopen(path, "r");
-  if (!f) return NULL;
-  char *buf = NULL;
-  size_t len = 0;
-  FILE *m = open_memstream(&buf, &len);
-  int ch;
-  while ((ch = fgetc(f)) != EOF) fputc(ch, m);
-  fclose(f);
-  fclose(m);
-  return buf;
-}
-
 static void test_roundtrip(void **state) {
   fixture *fx = *state;
   uint64_t s = 0x9e3779b97f4a7c15ULL;
@@ -278,7 +265,7 @@ static void test_roundtrip(void **state) {
     assert_params_equal(&a, &b);
     /* writing what was read gives the same bytes */
     if (nms_params_write(path2, &b, &err)) fail_msg("write: %s", err.msg);
-    char *t1 = slurp(path), *t2 = slurp(path2);
+    char *t1 = slurp_or_null(path), *t2 = slurp_or_null(path2);
     assert_non_null(t1);
     assert_non_null(t2);
     assert_string_equal(t1, t2);
@@ -297,7 +284,7 @@ static void test_roundtrip(void **state) {
     if (nms_params_write(path, &a, &err)) fail_msg("write: %s", err.msg);
     if (nms_params_read(path, &c, &err)) fail_msg("read: %s", err.msg);
     assert_params_equal(&a, &c);
-    t1 = slurp(path);
+    t1 = slurp_or_null(path);
     assert_null(strstr(t1, "\ndelta_"));
     assert_null(strstr(t1, "\nbounds"));
     assert_null(strstr(t1, "\nfixed"));
@@ -632,7 +619,7 @@ static void test_default_par(void **state) {
   nms_params_default(&d);
   assert_params_equal(&p, &d);
   /* it lists every search parameter and the default delta entries */
-  char *t = slurp("params/taga.par");
+  char *t = slurp_or_null("params/taga.par");
   char line[64];
   for (int k = 0; k < NMS_NSEARCH; k++) {
     char nm[32];
@@ -661,7 +648,7 @@ static void test_markdown_doc(void **state) {
   fclose(m);
   assert_non_null(strstr(gen, "| 66 | `beta` | 2.5 | [0.5, 5] |"));
   assert_non_null(strstr(gen, "| 124 | `alpha_57` |"));
-  char *doc = slurp(DOC);
+  char *doc = slurp_or_null(DOC);
   if (!doc) {
     free(gen);
     skip();

@@ -35,19 +35,6 @@ static void rm_tree(const char *dir) {
   if (!getenv("NMS_KEEP_TEST_OUTPUT")) nftw(dir, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
 }
 
-static char *slurp(const char *path) {
-  FILE *f = fopen(path, "rb");
-  if (!f) return NULL;
-  fseek(f, 0, SEEK_END);
-  long n = ftell(f);
-  fseek(f, 0, SEEK_SET);
-  char *b = malloc((size_t)n + 1);
-  size_t got = fread(b, 1, (size_t)n, f);
-  b[got] = '\0';
-  fclose(f);
-  return b;
-}
-
 /* one stance of the synthetic walk: A sin(pi s / D) for 0 <= s <= D */
 static double bump(double s, double D, double A) { return s >= 0 && s <= D ? A * sin(M_PI * s / D) : 0.0; }
 /* where that bump crosses thr after its start (and, mirrored, before its end) */
@@ -445,7 +432,7 @@ static void check_png(const char *dir, const char *base, int w, int h) {
   if (dark < 500) fail_msg("%s: %ld dark pixels: blank?", p, dark);
   cairo_surface_destroy(s);
   snprintf(p, sizeof p, "%s/%s.svg", dir, base);
-  char *svg = slurp(p);
+  char *svg = slurp_or_null(p);
   if (!svg) fail_msg("%s: missing", p);
   assert_true(strlen(svg) > 1000);
   assert_true(!strncmp(svg, "<?xml", 5) || !strncmp(svg, "<svg", 4));
@@ -454,7 +441,7 @@ static void check_png(const char *dir, const char *base, int w, int h) {
 }
 
 static void assert_no_nan_text(const char *path) {
-  char *s = slurp(path);
+  char *s = slurp_or_null(path);
   if (!s) fail_msg("%s: missing", path);
   for (char *p = s; *p; p++) *p = (char)(*p >= 'A' && *p <= 'Z' ? *p + 32 : *p);
   if (strstr(s, "nan") && strstr(s, ": nan")) fail_msg("%s contains NaN", path);
@@ -523,7 +510,7 @@ static void test_fake_walk_report(void **st) {
   /* gait_cycle.csv: 101 rows, reference names and signs */
   char p[600];
   snprintf(p, sizeof p, "%s/gait_cycle.csv", dir);
-  char *csv = slurp(p);
+  char *csv = slurp_or_null(p);
   assert_non_null(csv);
   char *lines[200];
   int nl = 0;
@@ -564,7 +551,7 @@ static void test_fake_walk_report(void **st) {
   /* gait.json: numbers, nulls, no NaN */
   snprintf(p, sizeof p, "%s/gait.json", dir);
   assert_no_nan_text(p);
-  char *js = slurp(p);
+  char *js = slurp_or_null(p);
   cJSON *j = cJSON_Parse(js);
   free(js);
   assert_non_null(j);
@@ -599,7 +586,7 @@ static void test_fake_walk_report(void **st) {
 
   /* report.html and playback.json */
   snprintf(p, sizeof p, "%s/report.html", dir);
-  char *html = slurp(p);
+  char *html = slurp_or_null(p);
   assert_non_null(html);
   assert_non_null(strstr(html, "1.39"));
   assert_non_null(strstr(html, "fig7c_angles.png"));
@@ -607,7 +594,7 @@ static void test_fake_walk_report(void **st) {
   free(html);
   snprintf(p, sizeof p, "%s/playback.json", dir);
   assert_no_nan_text(p);
-  js = slurp(p);
+  js = slurp_or_null(p);
   j = cJSON_Parse(js);
   free(js);
   assert_non_null(j);
@@ -663,7 +650,7 @@ static void test_no_cycle_run(void **st) {
   char p[600];
   snprintf(p, sizeof p, "%s/gait.json", dir);
   assert_no_nan_text(p);
-  char *js = slurp(p);
+  char *js = slurp_or_null(p);
   cJSON *j = cJSON_Parse(js);
   free(js);
   assert_non_null(j);
@@ -675,7 +662,7 @@ static void test_no_cycle_run(void **st) {
   assert_true(cJSON_IsNull(cJSON_GetObjectItem(cv, "pearson_r")));
   cJSON_Delete(j);
   snprintf(p, sizeof p, "%s/gait_cycle.csv", dir);
-  char *csv = slurp(p);
+  char *csv = slurp_or_null(p);
   int nl = 0;
   for (char *c = csv; *c; c++) nl += *c == '\n';
   assert_int_equal(nl, 102);
@@ -685,7 +672,7 @@ static void test_no_cycle_run(void **st) {
   check_png(dir, "fig5_phase", 1400, 520);
   check_png(dir, "fig7c_angles", 1400, 810);
   snprintf(p, sizeof p, "%s/report.html", dir);
-  char *html = slurp(p);
+  char *html = slurp_or_null(p);
   assert_non_null(strstr(html, "no complete gait cycle"));
   free(html);
   rm_tree(dir);
@@ -759,7 +746,7 @@ static int page_title(const char *chromium, const char *url, int budget_ms, cons
            "--virtual-time-budget=%d --dump-dom '%s' > %s 2>/dev/null",
            chromium, prof, budget_ms, url, out);
   if (system(cmd) != 0) return -1;
-  char *dom = slurp(out);
+  char *dom = slurp_or_null(out);
   if (!dom) return -1;
   char *t = strstr(dom, "<title>");
   int ok = t && sscanf(t, "<title>nmsgait playback: frame %ld of %ld, advanced %ld (%15[^,], %15[^)])", &ps->frame,

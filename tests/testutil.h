@@ -8,6 +8,7 @@
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <cmocka.h>
 
 /* |a - b| <= tol, with both values in the message when it fails */
@@ -18,6 +19,29 @@
       fail_msg("%s = %.12g, expected %s = %.12g (tol %.3g, diff %.3g)", #a, a_, #b, b_, t_, \
                fabs(a_ - b_));                                                             \
   } while (0)
+
+/* the whole of a file, 0-terminated, or NULL if it cannot be opened; len: its size, or NULL */
+static inline char *slurp_len(const char *path, size_t *len) {
+  if (len) *len = 0;
+  FILE *f = fopen(path, "rb");
+  if (!f) return NULL;
+  fseek(f, 0, SEEK_END);
+  long n = ftell(f);
+  fseek(f, 0, SEEK_SET);
+  char *s = malloc((size_t)n + 1);
+  size_t got = fread(s, 1, (size_t)n, f);
+  s[got] = '\0';
+  fclose(f);
+  if (len) *len = got;
+  return s;
+}
+static inline char *slurp_or_null(const char *path) { return slurp_len(path, NULL); }
+/* the same, and a test fails if it cannot be read */
+static inline char *slurp(const char *path, size_t *len) {
+  char *s = slurp_len(path, len);
+  if (!s) fail_msg("cannot open %s", path);
+  return s;
+}
 
 /* The model used by the tests; make test runs from the repository root. */
 #define TEST_MODEL "models/hase2002.xml"

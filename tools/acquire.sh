@@ -129,6 +129,8 @@ STEP_SIGMA=${STEP_SIGMA:-0.002}
 stage_sigma=$SIGMA  # the initial step of the stages started from here on
 MAX_TIME=${MAX_TIME:-12}
 THORAX_STEP=${THORAX_STEP-0.25}  # set but empty: off
+FALL_PELVIS=${FALL_PELVIS-30}  # set but empty: off
+TRACK_TRUNK=${TRACK_TRUNK-5}  # set but empty: off
 THORAX_MIN_STEP=${THORAX_MIN_STEP:-0.0625}
 NMS=${NMS:-./build/nmsgait}  # a frozen copy keeps a long run on one binary
 # the sign rules of the feedback gains follow each pair's orientation, which only the sign
@@ -152,10 +154,13 @@ best_load() { # DIR LEVEL sagittal|frontal|3d [PARTS_OFF]
   [ "$3" = sagittal ] && hold=sagittal
   [ "$3" = frontal ] && hold=transverse
   $NMS simulate --params "$1/best.par" --assist "$2" --assist-off "${4:-none}" --hold "$hold" \
-    --duration "$MAX_TIME" --fall-height 0.8 \
+    --duration "$MAX_TIME" --fall-height 0.8 $(fall_pelvis_opt "$1") \
     --fall-tilt 45 --fall-yaw 45 --fall-flight 0.05 --out "$1/best-run" > /dev/null 2>&1 || return 0
   json_field "$1/best-run/summary.json" assist_mean_load
 }
+
+# the pelvis criterion of a stage (the file fall_pelvis records that it has one), as options
+fall_pelvis_opt() { [ -f "$1/fall_pelvis" ] && echo "--fall-pelvis $(cat "$1/fall_pelvis")"; return 0; }
 
 # a run's best score so far, and: STAGE_DIR becomes DIR if DIR's best beats STAGE_DIR's (a
 # restart samples around the old best and may never score as well as it did)
@@ -185,7 +190,7 @@ last_gain() { awk -F, 'NR > 1 { if ($3 != b) { b = $3; g = $1 } } END { print g 
 # population (as IPOP-CMA-ES does), in NAME-r: a larger population copes better with a rugged,
 # noisy landscape.
 stage() {
-  local dir w g l next pop rc hips pelv first
+  local dir w g l next pop rc hips pelv trk first
   dir=$OUT/$1
   if [ -f "$dir/restarted_to" ]; then
     rc=0
@@ -205,13 +210,19 @@ stage() {
     # the pelvis shaping goes with the pelvis spring's pitch part off
     pelv=
     case ",${8:-none}," in *,pelvis_pitch,*) pelv=$TRACK_PELVIS ;; esac
+    # the trunk shaping for the 3-D stages (the lumbar rotation is held before them)
+    trk=
+    [ "${6:-3d}" = 3d ] && trk=$TRACK_TRUNK
+    # the pelvis criterion from the frontal stage on, in a run whose frontal stage began with it
+    if [ -n "$fall_pelvis" ]; then mkdir -p "$dir"; echo "$fall_pelvis" > "$dir/fall_pelvis"; fi
     first=$CHUNK
     [ "$first" -gt "$4" ] && first=$4
     $NMS optimize --params "$2" --algorithm cmaes --sigma "$stage_sigma" --assist "$3" --stage "${6:-3d}" \
       --assist-off "${8:-none}" --max-time "$MAX_TIME" \
       --track data/gait-reference/kinematics.csv --track-cycle 1.1 --track-weight "$TRACK_WEIGHT" \
       --track-sigma "$TRACK_SIGMA" ${TRACK_LIMIT:+--track-limit "$TRACK_LIMIT"} \
-      ${hips:+--track-hips "$hips"} ${pelv:+--track-pelvis "$pelv"} \
+      ${hips:+--track-hips "$hips"} ${pelv:+--track-pelvis "$pelv"} ${trk:+--track-trunk "$trk"} \
+      ${fall_pelvis:+--fall-pelvis "$fall_pelvis"} \
       ${CYCLE_REF:+--rank-cycle "$CYCLE_REF"} --starts 3 \
       ${7:+--population "$7"} --seed "$SEED" --generations "$first" --threads "$THREADS" \
       --out "$dir" || { echo "acquire: stage $1 failed to start"; exit 1; }
@@ -455,8 +466,18 @@ if [ ! -f "$OUT/start_frontal.par" ]; then
     for n in 3 4 19 20; do echo "fixed tau_$n"; echo "fixed tau2_$n"; echo "fixed lambda_$n"; done
     for n in 7 8 9 10 51 52 55; do echo "fixed alpha_$n"; done
   } > "$OUT/start_frontal.par.tmp"
+  if [ -n "$FALL_PELVIS" ]; then echo "$FALL_PELVIS" > "$OUT/fall_pelvis"; fi
   mv "$OUT/start_frontal.par.tmp" "$OUT/start_frontal.par"
 fi
+# With FALL_PELVIS (30 deg, since session 8) a candidate whose pelvis tilts more than that from
+# upright falls (--fall-pelvis), from the frontal stage on: without the aid's pitch spring,
+# acq56's and acq57's frontal stages let the pelvis tip 40-43 deg back (acq56's sagittal-p
+# walker held it 15 deg forward), onto the hip ligaments (the hips at -50 deg, past the -40 deg
+# of their passive limit, where the hip muscles can give no extension moment at all), and the
+# pelvis shaping did not bring it back.  Only in a run whose frontal stage begins with it (the
+# file fall_pelvis): the walkers of the runs begun before would all fall at once.
+fall_pelvis=
+[ -f "$OUT/fall_pelvis" ] && fall_pelvis=$(cat "$OUT/fall_pelvis")
 stage frontal "$OUT/start_frontal.par" 1 "$GEN_STAGE" 1 frontal "" "$(pp none)"
 # then full 3-D with the full aid, searching first only the 19 parameters that act on the
 # transverse DOF alone (held until now, so never searched): the lumbar and hip rotation pairs

@@ -23,7 +23,7 @@
 
 #define CKPT_MAGIC "NMSOPTCK"
 /* 2 since session 7 (the aid's part pelvis_pitch); 1: one part fewer, read still */
-#define CKPT_VERSION 2u
+#define CKPT_VERSION 3u
 #define MSG_CAP 256
 
 void nms_optimize_options_default(nms_optimize_options *o) {
@@ -155,7 +155,7 @@ static void put_walk(nms_wbuf *b, const nms_walk_options *w) {
   nms_wbuf_bytes(b, w, sizeof *w);
 }
 
-/* ver: the checkpoint's version (1: the aid's cut array one part shorter) */
+/* ver: the checkpoint's version (1 and 2: older layouts of nms_walk_options, below) */
 static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
   nms_walk_options_default(w);
   w->steps = (int)nms_rbuf_u32(b);
@@ -190,31 +190,30 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
   /* the layouts of earlier builds end before a field appended since (each off at 0): the
    * joint-limit shaping (session 4), the hip shaping and the limit-cycle rank (session 5),
    * the pelvis shaping (session 7), the trunk shaping (session 8);
-   * and in version 1 (before session 7) the aid had one part fewer (pelvis_pitch, the last
-   * of nms_options.assist_cut): those layouts are one double shorter from there on (the size
-   * alone cannot tell: a version-1 layout with every field is as long as a version-2 one
-   * without the last) */
+   * and they lack fields inserted inside nms_options since: in version 2 (sessions 7 and 8)
+   * fall_pelvis_deg, right after assist_cut (one double), and in version 1 (before session 7)
+   * also the aid's last part (pelvis_pitch, the last double of assist_cut): a gap of that
+   * size there, read as 0 (the new part not cut, the new criterion off).  The size alone
+   * cannot tell the versions apart (a version-1 layout with every field is as long as a
+   * version-2 one without the last) */
   const size_t known[] = {sizeof *w, offsetof(nms_walk_options, track_trunk),
                           offsetof(nms_walk_options, track_pelvis),
                           offsetof(nms_walk_options, cycle_ref_rad),
                           offsetof(nms_walk_options, track_hips),
                           offsetof(nms_walk_options, limit_ref_bw_m)};
   const size_t cut_end = offsetof(nms_walk_options, sim) + offsetof(nms_options, assist_cut) +
-                         sizeof w->sim.assist_cut, short_by = sizeof w->sim.assist_cut[0];
-  int ok = 0, old_parts = 0;
-  for (size_t k = 0; k < sizeof known / sizeof *known; k++) {
-    if (ver >= 2) ok |= size == known[k];
-    else old_parts |= size + short_by == known[k];
-  }
-  if (ok) {
-    nms_rbuf_bytes(b, w, size);
-    memset((char *)w + size, 0, sizeof *w - size);
-  } else if (old_parts) {
+                         sizeof w->sim.assist_cut;
+  size_t gap = 0, gap_at = cut_end;
+  if (ver <= 2) gap += sizeof w->sim.fall_pelvis_deg;
+  if (ver <= 1) gap += sizeof w->sim.assist_cut[0], gap_at -= sizeof w->sim.assist_cut[0];
+  int ok = 0;
+  for (size_t k = 0; k < sizeof known / sizeof *known; k++) ok |= size + gap == known[k];
+  if (ok && size >= gap_at) {
     char *dst = (char *)w;
-    nms_rbuf_bytes(b, dst, cut_end - short_by);
-    memset(dst + cut_end - short_by, 0, short_by); /* the new part: not cut */
-    nms_rbuf_bytes(b, dst + cut_end, size - (cut_end - short_by));
-    memset(dst + size + short_by, 0, sizeof *w - size - short_by);
+    nms_rbuf_bytes(b, dst, gap_at);
+    memset(dst + gap_at, 0, gap);
+    nms_rbuf_bytes(b, dst + gap_at + gap, size - gap_at);
+    memset(dst + size + gap, 0, sizeof *w - size - gap);
   } else {
     /* another build's layout: the aid, the fall criteria, the shaping and the starts would
      * silently take this build's defaults and change the run's objective; refuse instead */
@@ -549,8 +548,8 @@ static run_t *read_checkpoint(const char *dir, nms_error *err) {
     nms_rbuf h = {data, len, 8, 0, 0};
     uint32_t ver = nms_rbuf_u32(&h);
     uint64_t plen = nms_rbuf_u64(&h);
-    if (ver != CKPT_VERSION && ver != 1u)
-      snprintf(why, sizeof why, "checkpoint version %u, this build reads versions 1 and %u", ver,
+    if (ver < 1u || ver > CKPT_VERSION)
+      snprintf(why, sizeof why, "checkpoint version %u, this build reads versions 1 to %u", ver,
                CKPT_VERSION);
     else if (plen != len - 28)
       snprintf(why, sizeof why, "truncated or padded: %zu bytes, the header says %llu",
