@@ -37,7 +37,7 @@ $(BUILD)/nmsgait: $(CLI_OBJ) $(BUILD)/libnmsgait.a
 	$(CC) $(CFLAGS) $^ -o $@ $(LDLIBS)
 	@ln -sf $(BUILD)/nmsgait nmsgait
 
-$(BUILD)/tests/%: tests/%.c tests/testutil.h $(BUILD)/libnmsgait.a
+$(BUILD)/tests/%: tests/%.c $(wildcard tests/*.h) $(BUILD)/libnmsgait.a
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) -Itests $< $(BUILD)/libnmsgait.a -o $@ $(LDLIBS) -lcmocka
 

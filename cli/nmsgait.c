@@ -15,6 +15,7 @@
 
 int cmd_optimize(int argc, char **argv); /* cli/optimize.c */
 int cmd_report(int argc, char **argv);   /* cli/report.c */
+int cmd_reach(int argc, char **argv);    /* cli/reach.c */
 #define DEFAULT_MODEL "models/hase2002.xml"
 #define DEFAULT_PARAMS "params/default.par"
 
@@ -30,6 +31,7 @@ static void usage(FILE *f) {
         "       nmsgait optimize [--params START.par] [--algorithm cmaes|ga] ... --out DIR  (optimize --help)\n"
         "       nmsgait report RUN_DIR   (figures, gait table, 3-D playback of a run)\n"
         "       nmsgait perturb [--params FILE] --out DIR   (push protocol and slopes)\n"
+        "       nmsgait reach RUN_DIR   (the muscle groups' reach over a run's postures)\n"
         "       nmsgait --help\n"
         "\n"
         "  --push SPEC   comma-separated key=value: t (start, s), dur (s), fx, fy, fz (N, global\n"
@@ -408,6 +410,7 @@ int main(int argc, char **argv) {
   if (!strcmp(argv[1], "bench")) return cmd_bench(argc, argv);
   if (!strcmp(argv[1], "perturb")) return cmd_perturb(argc, argv);
   if (!strcmp(argv[1], "report")) return cmd_report(argc, argv);
+  if (!strcmp(argv[1], "reach")) return cmd_reach(argc, argv);
   if (!strcmp(argv[1], "optimize")) return cmd_optimize(argc, argv);
   fprintf(stderr, "nmsgait: unknown command '%s' (see nmsgait --help)\n", argv[1]);
   return NMS_ERR_INPUT;

@@ -84,12 +84,7 @@ void nms_controller_eval(const nms_model *m, const nms_controller *c, nms_data *
     /* s_m is the normalized stimulus of A5: at most 1 */
     int rc = peripheral_solve_hint(nrow, G->nmuscle, A, cg, NMS_STIM_MAX, sg, d->lambda[g],
                                    d->infeasible_now[g], &pr);
-    /* The solver flags a solve it could not bring to 1e-10 of the scale; in degenerate
-     * directions (one or two active muscles) it may stop at 1e-7 N m.  A command counts as
-     * out of reach when the moments miss it by more than 1e-6 relative (and 1e-6 N m). */
-    double cmax = 0;
-    for (int i = 0; i < nrow; i++) cmax = fmax(cmax, fabs(cg[i]));
-    int infeasible = rc < 0 || (rc > 0 && pr.residual > 1e-6 * (1.0 + cmax));
+    int infeasible = peripheral_out_of_reach(rc, &pr, nrow, cg);
     d->infeasible_now[g] = infeasible != 0;
     if (infeasible) d->infeasible[g]++;
     for (int k = 0; k < G->nmuscle; k++) d->stim[G->muscle[k]] = sg[k];

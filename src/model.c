@@ -311,6 +311,9 @@ int nms_model_body_id(const nms_model *m, const char *name) {
   return id > 0 ? id : -1;
 }
 int nms_model_nmuscle(const nms_model *m) { return m->nmuscle; }
+
+const char *const nms_group_name[NMS_NGROUP] = {"right_leg", "left_leg", "trunk", "right_arm",
+                                                "left_arm"};
 double nms_model_mass(const nms_model *m) { return m->mass_kg; }
 
 nms_data *nms_data_make(const nms_model *m, nms_error *err) {

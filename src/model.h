@@ -111,6 +111,9 @@ struct nms_data {
   long n_eval;
 };
 
+/* the groups' names (right_leg, left_leg, trunk, right_arm, left_arm), in group order */
+extern const char *const nms_group_name[NMS_NGROUP];
+
 nms_data *nms_data_make(const nms_model *m, nms_error *err);
 void nms_data_free(nms_data *d);
 

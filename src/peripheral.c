@@ -658,3 +658,62 @@ int peripheral_solve_hint(int ndof, int nmus, const double *A, const double *c, 
   res->feasible = it.resid <= it.tol_ok;
   return res->feasible ? 0 : 1;
 }
+
+int peripheral_out_of_reach(int rc, const peripheral_result *r, int ndof, const double *c) {
+  double cmax = 0.0;
+  for (int i = 0; i < ndof; i++) cmax = fmax(cmax, fabs(c[i]));
+  return rc < 0 || (rc > 0 && r->residual > 1e-6 * (1.0 + cmax));
+}
+
+int peripheral_reachable(int ndof, int nmus, const double *A, const double *c, double smax,
+                         double *lambda) {
+  double s[NMS_MAX_GROUP_MUSCLE], lam[NMS_MAX_GROUP_DOF];
+  peripheral_result r;
+  /* warm from the caller's multipliers first, then cold */
+  for (int attempt = lambda ? 0 : 1; attempt < 2; attempt++) {
+    if (attempt == 0) memcpy(lam, lambda, sizeof(double) * (size_t)ndof);
+    else memset(lam, 0, sizeof lam);
+    int rc = peripheral_solve_hint(ndof, nmus, A, c, smax, s, lam, 0, &r);
+    if (!peripheral_out_of_reach(rc, &r, ndof, c)) {
+      if (lambda) memcpy(lambda, lam, sizeof(double) * (size_t)ndof);
+      return 1;
+    }
+  }
+  return 0;
+}
+
+double peripheral_capacity(int ndof, int nmus, const double *A, double smax, int dof,
+                           int sign) {
+  if (ndof < 1 || ndof > NMS_MAX_GROUP_DOF || nmus < 0 || nmus > NMS_MAX_GROUP_MUSCLE ||
+      dof < 0 || dof >= ndof || !A || !(smax > 0 && isfinite(smax)))
+    return -1.0;
+  /* no stimulus gives more than every muscle pulling its way on this DOF at the bound */
+  double hi = 0.0, c[NMS_MAX_GROUP_DOF] = {0};
+  for (int k = 0; k < nmus; k++) {
+    if (!isfinite(A[dof * nmus + k])) return -1.0;
+    hi += fmax(0.0, sign * A[dof * nmus + k]) * smax;
+  }
+  double lo = 0.0, lambda[NMS_MAX_GROUP_DOF] = {0};
+  for (int it = 0; it < 60 && hi - lo > 1e-9 * (1.0 + hi); it++) {
+    double mid = 0.5 * (lo + hi);
+    c[dof] = sign * mid;
+    /* warm from the last command within reach; if that fails, by continuation from it in
+     * eight steps, each warm from the one before (a flagged solve near the edge of the reach
+     * need not mean the command is out of it) */
+    int ok = peripheral_reachable(ndof, nmus, A, c, smax, lambda);
+    if (!ok) {
+      double lam[NMS_MAX_GROUP_DOF];
+      memcpy(lam, lambda, sizeof lam);
+      ok = 1;
+      for (int k = 1; k <= 8 && ok; k++) {
+        c[dof] = sign * (lo + (mid - lo) * k / 8.0);
+        ok = peripheral_reachable(ndof, nmus, A, c, smax, lam);
+      }
+      if (ok) memcpy(lambda, lam, sizeof lam);
+    }
+    if (ok) lo = mid;
+    else hi = mid;
+  }
+  /* the test's floor: a miss of 1e-6 N m is no miss, so below 1e-5 N m nothing is resolved */
+  return lo > 1e-5 ? lo : 0.0;
+}

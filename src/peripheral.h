@@ -49,6 +49,33 @@ int peripheral_solve(int ndof, int nmus, const double *A, const double *c, doubl
 int peripheral_solve_hint(int ndof, int nmus, const double *A, const double *c, double smax,
                           double *s, double *lambda, int was_infeasible, peripheral_result *res);
 
+/* The controller's test of a solve (rc and r from peripheral_solve_hint for the command c):
+ * out of reach when the moments miss c by more than 1e-6 relative (and 1e-6 N m).  The solver
+ * flags a solve it could not bring to 1e-10 of the scale; in degenerate directions (one or
+ * two active muscles) it may stop at 1e-7 N m, which is not a miss. */
+int peripheral_out_of_reach(int rc, const peripheral_result *r, int ndof, const double *c);
+
+/* 1 when the command c is within the group's reach (0 <= s_m <= smax) by that test.  A cold
+ * solve can stop short of a command near the edge of the reach: of a random 3-DOF group's
+ * pure commands up to its capacity of 20.6 N m, those of 15.5, 16.5 and 18.5 N m ended
+ * flagged with misses of 0.011-0.016 N m from a cold start, and were met from the multipliers
+ * of a command within reach nearby.  So lambda (NULL: none) is a warm start, tried first, and
+ * then a cold one; when c is within reach lambda gets its multipliers. */
+int peripheral_reachable(int ndof, int nmus, const double *A, const double *c, double smax,
+                         double *lambda);
+
+/* The largest pure moment the group gives about its DOF `dof` in the direction `sign` (+1 or
+ * -1), the other DOF's moments 0: max t s.t. A s = sign t e_dof, 0 <= s_m <= smax (N m).  By
+ * bisection on peripheral_reachable (the reachable commands are a convex set that holds 0, so
+ * along a ray an interval), each step warm from the last command within reach and, if that
+ * solve is flagged, by continuation from it in eight steps; 0 below 1e-5 N m (the test's
+ * floor is 1e-6 N m).  tests/test_peripheral.c: within 1e-3 (2e-4 at worst) of the exact LP
+ * on 1018 random cases.  Where the muscles' moment arms all turn one way (the trunk at 20 deg
+ * of lumbar rotation) it is 0 in the other.  -1 for bad sizes, a NULL A, a non-finite row or
+ * smax <= 0.  No allocation. */
+double peripheral_capacity(int ndof, int nmus, const double *A, double smax, int dof,
+                           int sign);
+
 /* Details of the contract:
  *  - Units: A_im = r_im dF_m/ds_m in N m per unit stimulus, c in N m, s dimensionless,
  *    lambda in 1/(N m).  The returned s is s_m = min(smax, sqrt(max(0, a_m . lambda) / 3)) for the

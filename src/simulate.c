@@ -36,8 +36,6 @@ static double now_s(void) {
 }
 
 /* ---------------------------------------------------------------------------- outputs */
-static const char *const group_name[NMS_NGROUP] = {"right_leg", "left_leg", "trunk", "right_arm",
-                                                   "left_arm"};
 enum { OUT_COORD, OUT_SPEED, OUT_GRF, OUT_MOMENT, OUT_MUSCLE, OUT_NEURAL, OUT_N };
 
 typedef struct {
@@ -114,7 +112,7 @@ static int outputs_open(const nms_model *m, int neural, const char *dir, outputs
       units[n++] = "Nm";
     }
     for (int g = 0; g < NMS_NGROUP; g++) {
-      snprintf(names[n], 80, "infeasible_%s", group_name[g]);
+      snprintf(names[n], 80, "infeasible_%s", nms_group_name[g]);
       units[n++] = "flag";
     }
     if (sto_open(&o->w[OUT_NEURAL], dir, "neural", n, cols, units, 0, err)) goto fail;
@@ -293,7 +291,7 @@ static int write_summary(const nms_model *m, const nms_controller *ctrl, const n
     cJSON_AddStringToObject(o, "params", "none: no neural system, muscles silent");
   }
   cJSON *inf = cJSON_AddObjectToObject(o, "static_optimization_infeasible_evaluations");
-  for (int g = 0; g < NMS_NGROUP; g++) cJSON_AddNumberToObject(inf, group_name[g], (double)r->infeasible[g]);
+  for (int g = 0; g < NMS_NGROUP; g++) cJSON_AddNumberToObject(inf, nms_group_name[g], (double)r->infeasible[g]);
   cJSON_AddStringToObject(o, "integrator", opt->integrator == NMS_RK4 ? "rk4" : "heun");
   cJSON_AddNumberToObject(o, "dt_s", opt->dt_s);
   cJSON_AddStringToObject(o, "static_optimization", opt->so_per_step ? "once per step (paper 2.4)" : "every derivative evaluation");

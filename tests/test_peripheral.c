@@ -8,6 +8,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "lp_vertex.h"
 #include "peripheral.h"
 #include "testutil.h"
 
@@ -902,6 +903,59 @@ static void test_timing(void **st) {
          1e6 * t_cold[STEPS * 99 / 100]);
 }
 
+/* Pure-moment capacity (peripheral_capacity) against the LP solved by enumerating its
+ * vertices (lp_vertex.h): a hand case, then random groups of 1-4 DOF and 2-10 muscles, both
+ * ways on every DOF, with the bound 1 and 0.7, to 1e-3 relative (the reach test lets a
+ * command miss by 1e-6 of its size, which past a slanted edge of the reach is a few times
+ * more along the ray, and a solve flagged near the edge that the continuation does not rescue
+ * stops the bisection a little short); bad input gives -1. */
+static void test_capacity(void **st) {
+  (void)st;
+  /* 2 DOF, 3 muscles: columns (1, 1), (1, -1), (-1, 0) N m per unit stimulus.  DOF 0 +:
+   * s1 = s2 = t/2 -> 2; DOF 0 -: s3 alone -> 1; DOF 1 +: s1 - s2 = t with s1 + s2 = s3 <= 1
+   * -> 1 (s1 = s3 = 1); DOF 1 -: likewise 1 */
+  const double H[6] = {1, 1, -1, 1, -1, 0};
+  assert_close(peripheral_capacity(2, 3, H, 1.0, 0, 1), 2.0, 1e-8);
+  assert_close(peripheral_capacity(2, 3, H, 1.0, 0, -1), 1.0, 1e-8);
+  assert_close(peripheral_capacity(2, 3, H, 1.0, 1, 1), 1.0, 1e-8);
+  assert_close(peripheral_capacity(2, 3, H, 1.0, 1, -1), 1.0, 1e-8);
+  assert_close(lp_vertex_capacity(2, 3, H, 1.0, 0, 1), 2.0, 1e-12);
+  /* a DOF no muscle drives one way: 0 */
+  const double P[2] = {3, 5};
+  assert_close(peripheral_capacity(1, 2, P, 1.0, 0, -1), 0.0, 0.0);
+  assert_close(peripheral_capacity(1, 2, P, 0.5, 0, 1), 4.0, 1e-8);
+  uint64_t seed = 12345;
+  double worst = 0.0;
+  int n_zero = 0, n_cases = 0;
+  for (int trial = 0; trial < 200; trial++) {
+    /* at least one muscle more than DOF, as in the model's groups (the enumeration needs the
+     * rows of the DOF some muscle crosses to be independent) */
+    int n = 1 + (int)test_rand(&seed, 0, 4), nm = n + 1 + (int)test_rand(&seed, 0, 6);
+    double A[ND * NM], smax = trial % 2 ? 0.7 : 1.0;
+    do random_group(&seed, n, nm, A);
+    while (!lp_vertex_full_rank(n, nm, A));
+    for (int i = 0; i < n; i++)
+      for (int sg = -1; sg <= 1; sg += 2) {
+        double want = lp_vertex_capacity(n, nm, A, smax, i, sg);
+        double got = peripheral_capacity(n, nm, A, smax, i, sg);
+        double err = fabs(got - want) / (1.0 + want);
+        if (err > 1e-3)
+          fail_msg("trial %d (%d DOF, %d muscles), DOF %d sign %d: %.9g, the LP %.9g", trial, n,
+                   nm, i, sg, got, want);
+        worst = fmax(worst, err);
+        n_zero += want == 0.0;
+        n_cases++;
+      }
+  }
+  printf("  %d capacities of random groups: worst relative difference from the LP %.2e (%d of "
+         "them 0)\n", n_cases, worst, n_zero);
+  assert_true(n_zero > 0 && n_zero < n_cases);
+  assert_true(peripheral_capacity(0, 3, H, 1.0, 0, 1) < 0);
+  assert_true(peripheral_capacity(2, 3, H, 1.0, 2, 1) < 0);
+  assert_true(peripheral_capacity(2, 3, NULL, 1.0, 0, 1) < 0);
+  assert_true(peripheral_capacity(2, 3, H, 0.0, 0, 1) < 0);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_hand_two_muscles),
@@ -920,6 +974,7 @@ int main(void) {
       cmocka_unit_test(test_bound_hand),
       cmocka_unit_test(test_bound_random),
       cmocka_unit_test(test_bound_beyond_capacity),
+      cmocka_unit_test(test_capacity),
       cmocka_unit_test(test_timing),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
