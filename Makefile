@@ -68,6 +68,10 @@ test: deps-test
 model:
 	python3 tools/gen_model.py $(ANATOMY) models/hase2002.xml
 
+check-model:
+	python3 tools/gen_model.py $(ANATOMY) $(BUILD)/hase2002.check.xml
+	cmp $(BUILD)/hase2002.check.xml models/hase2002.xml && echo "models/hase2002.xml is up to date"
+
 clean:
 	rm -rf $(BUILD) out nmsgait
 

@@ -81,34 +81,24 @@
         <joint name="q6_lumbar_lower_flexion" type="hinge" axis="0 1 0" user="6 0.35 92.16 -0.0567 0.25 61.08 0.1745 0.1"/>
         <inertial pos="0.0373 0 -0.01242" mass="1.943" diaginertia="0.01338 0.01027 0.01436"/>
         <geom type="capsule" fromto="0 0 0 0.0126 0 0.0597" size="0.05"/>
-        <site name="T01R_p2" pos="0.08171 -0.02151 0.02985" size="0.004" group="3"/>
-        <site name="T02R_p2" pos="0.07455 -0.07054 0.02985" size="0.004" group="3"/>
-        <site name="T03R_p2" pos="0.06913 -0.10346 0.02985" size="0.004" group="3"/>
-        <site name="T04R_p2" pos="-0.041 -0.03102 0.02985" size="0.004" group="3"/>
-        <site name="T05R_p2" pos="-0.03389 -0.02535 0.02985" size="0.004" group="3"/>
         <site name="T06R_p2" pos="-0.0173841 -0.0157747 0.0394995" size="0.004" group="3"/>
-        <site name="T01L_p2" pos="0.08171 0.02151 0.02985" size="0.004" group="3"/>
-        <site name="T02L_p2" pos="0.07455 0.07054 0.02985" size="0.004" group="3"/>
-        <site name="T03L_p2" pos="0.06913 0.10346 0.02985" size="0.004" group="3"/>
-        <site name="T04L_p2" pos="-0.041 0.03102 0.02985" size="0.004" group="3"/>
-        <site name="T05L_p2" pos="-0.03389 0.02535 0.02985" size="0.004" group="3"/>
         <site name="T06L_p2" pos="-0.0173841 0.0157747 0.0394995" size="0.004" group="3"/>
         <body name="lumbar_upper" pos="0.0126 0 0.0597">
           <joint name="q7_lumbar_upper_flexion" type="hinge" axis="0 1 0" user="7 0.35 92.16 -0.0567 0.25 61.08 0.1745 0.1"/>
           <inertial pos="0.0247 0 0.02058" mass="4.723" diaginertia="0.03813 0.01916 0.04854"/>
           <geom type="capsule" fromto="0 0 0 -0.0236 0 0.0883" size="0.06"/>
-          <site name="T01R_p3" pos="0.07515 -0.02579 0.04415" size="0.004" group="3"/>
-          <site name="T02R_p3" pos="0.0603 -0.09955 0.04415" size="0.004" group="3"/>
-          <site name="T03R_p3" pos="0.06054 -0.06001 0.04415" size="0.004" group="3"/>
-          <site name="T04R_p3" pos="-0.05608 -0.05467 0.03032" size="0.004" group="3"/>
-          <site name="T05R_p3" pos="-0.04088 -0.01653 0.02514" size="0.004" group="3"/>
+          <site name="T01R_p2" pos="0.07515 -0.02579 0.04415" size="0.004" group="3"/>
+          <site name="T02R_p2" pos="0.0603 -0.09955 0.04415" size="0.004" group="3"/>
+          <site name="T03R_p2" pos="0.06054 -0.06001 0.04415" size="0.004" group="3"/>
+          <site name="T04R_p2" pos="-0.05608 -0.05467 0.03032" size="0.004" group="3"/>
+          <site name="T05R_p2" pos="-0.04088 -0.01653 0.02514" size="0.004" group="3"/>
           <site name="T07R_p1" pos="-0.0495213 -0.00383686 0.00805435" size="0.004" group="3"/>
           <site name="T07R_p2" pos="-0.0736 -0.0150382 0.0733" size="0.004" group="3"/>
-          <site name="T01L_p3" pos="0.07515 0.02579 0.04415" size="0.004" group="3"/>
-          <site name="T02L_p3" pos="0.0603 0.09955 0.04415" size="0.004" group="3"/>
-          <site name="T03L_p3" pos="0.06054 0.06001 0.04415" size="0.004" group="3"/>
-          <site name="T04L_p3" pos="-0.05608 0.05467 0.03032" size="0.004" group="3"/>
-          <site name="T05L_p3" pos="-0.04088 0.01653 0.02514" size="0.004" group="3"/>
+          <site name="T01L_p2" pos="0.07515 0.02579 0.04415" size="0.004" group="3"/>
+          <site name="T02L_p2" pos="0.0603 0.09955 0.04415" size="0.004" group="3"/>
+          <site name="T03L_p2" pos="0.06054 0.06001 0.04415" size="0.004" group="3"/>
+          <site name="T04L_p2" pos="-0.05608 0.05467 0.03032" size="0.004" group="3"/>
+          <site name="T05L_p2" pos="-0.04088 0.01653 0.02514" size="0.004" group="3"/>
           <site name="T07L_p1" pos="-0.0495213 0.00383686 0.00805435" size="0.004" group="3"/>
           <site name="T07L_p2" pos="-0.0736 0.0150382 0.0733" size="0.004" group="3"/>
           <body name="thorax" pos="-0.0236 0 0.0883">
@@ -125,10 +115,10 @@
             <site name="A03R_p1" pos="0.01781 -0.14253 0.24799" size="0.004" group="3"/>
             <site name="A03R_p2" pos="0.01006 -0.15639 0.26491" size="0.004" group="3"/>
             <site name="A04R_p1" pos="-0.01465 -0.14723 0.23727" size="0.004" group="3"/>
-            <site name="T01R_p4" pos="0.11099 -0.03445 0.10573" size="0.004" group="3"/>
-            <site name="T02R_p4" pos="0.0833 -0.11 -0.0175" size="0.004" group="3"/>
-            <site name="T03R_p4" pos="0.0883 -0.015 0.0325" size="0.004" group="3"/>
-            <site name="T04R_p4" pos="-0.04563 -0.04262 0.06737" size="0.004" group="3"/>
+            <site name="T01R_p3" pos="0.11099 -0.03445 0.10573" size="0.004" group="3"/>
+            <site name="T02R_p3" pos="0.0833 -0.11 -0.0175" size="0.004" group="3"/>
+            <site name="T03R_p3" pos="0.0883 -0.015 0.0325" size="0.004" group="3"/>
+            <site name="T04R_p3" pos="-0.04563 -0.04262 0.06737" size="0.004" group="3"/>
             <site name="T07R_p3" pos="-0.0318521 -0.0262396 0.26153" size="0.004" group="3"/>
             <site name="A01L_p1" pos="0.03133 0.10567 0.26899" size="0.004" group="3"/>
             <site name="A01L_p2" pos="0.07447 0.16595 0.24598" size="0.004" group="3"/>
@@ -137,10 +127,10 @@
             <site name="A03L_p1" pos="0.01781 0.14253 0.24799" size="0.004" group="3"/>
             <site name="A03L_p2" pos="0.01006 0.15639 0.26491" size="0.004" group="3"/>
             <site name="A04L_p1" pos="-0.01465 0.14723 0.23727" size="0.004" group="3"/>
-            <site name="T01L_p4" pos="0.11099 0.03445 0.10573" size="0.004" group="3"/>
-            <site name="T02L_p4" pos="0.0833 0.11 -0.0175" size="0.004" group="3"/>
-            <site name="T03L_p4" pos="0.0883 0.015 0.0325" size="0.004" group="3"/>
-            <site name="T04L_p4" pos="-0.04563 0.04262 0.06737" size="0.004" group="3"/>
+            <site name="T01L_p3" pos="0.11099 0.03445 0.10573" size="0.004" group="3"/>
+            <site name="T02L_p3" pos="0.0833 0.11 -0.0175" size="0.004" group="3"/>
+            <site name="T03L_p3" pos="0.0883 0.015 0.0325" size="0.004" group="3"/>
+            <site name="T04L_p3" pos="-0.04563 0.04262 0.06737" size="0.004" group="3"/>
             <site name="T07L_p3" pos="-0.0318521 0.0262396 0.26153" size="0.004" group="3"/>
             <body name="upper_arm_r" pos="0.0215 -0.17 0.244">
               <joint name="q19_shoulder_flexion_r" type="hinge" axis="0 -1 0" user="19 5 19.34 -0.8727 5 19.34 1.508 0.1"/>
@@ -454,30 +444,25 @@
       <site site="T01R_p1"/>
       <site site="T01R_p2"/>
       <site site="T01R_p3"/>
-      <site site="T01R_p4"/>
     </spatial>
     <spatial name="T02R_external_oblique" user="0.0018 2">
       <site site="T02R_p1"/>
       <site site="T02R_p2"/>
       <site site="T02R_p3"/>
-      <site site="T02R_p4"/>
     </spatial>
     <spatial name="T03R_internal_oblique" user="0.0018 2">
       <site site="T03R_p1"/>
       <site site="T03R_p2"/>
       <site site="T03R_p3"/>
-      <site site="T03R_p4"/>
     </spatial>
     <spatial name="T04R_erector_spinae_thoracic" user="0.001337 2">
       <site site="T04R_p1"/>
       <site site="T04R_p2"/>
       <site site="T04R_p3"/>
-      <site site="T04R_p4"/>
     </spatial>
     <spatial name="T05R_erector_spinae_lumbar_multifidus" user="0.001262 2">
       <site site="T05R_p1"/>
       <site site="T05R_p2"/>
-      <site site="T05R_p3"/>
     </spatial>
     <spatial name="T06R_lumbosacral_extensors" user="0.00145912 2">
       <site site="T06R_p1"/>
@@ -616,30 +601,25 @@
       <site site="T01L_p1"/>
       <site site="T01L_p2"/>
       <site site="T01L_p3"/>
-      <site site="T01L_p4"/>
     </spatial>
     <spatial name="T02L_external_oblique" user="0.0018 2">
       <site site="T02L_p1"/>
       <site site="T02L_p2"/>
       <site site="T02L_p3"/>
-      <site site="T02L_p4"/>
     </spatial>
     <spatial name="T03L_internal_oblique" user="0.0018 2">
       <site site="T03L_p1"/>
       <site site="T03L_p2"/>
       <site site="T03L_p3"/>
-      <site site="T03L_p4"/>
     </spatial>
     <spatial name="T04L_erector_spinae_thoracic" user="0.001337 2">
       <site site="T04L_p1"/>
       <site site="T04L_p2"/>
       <site site="T04L_p3"/>
-      <site site="T04L_p4"/>
     </spatial>
     <spatial name="T05L_erector_spinae_lumbar_multifidus" user="0.001262 2">
       <site site="T05L_p1"/>
       <site site="T05L_p2"/>
-      <site site="T05L_p3"/>
     </spatial>
     <spatial name="T06L_lumbosacral_extensors" user="0.00145912 2">
       <site site="T06L_p1"/>

@@ -591,7 +591,10 @@ static int teardown(void **st) {
 
 /* Resumes the checkpoint of tests/data/checkpoint-NAME (2 generations) to generation 3 and
  * checks its history row (all but the wall time) against want and its best.par against the
- * fixture's best3.par (both from the build that wrote it); o: the options it read. */
+ * fixture's best3.par (both from the build that wrote the checkpoint, resuming it on the
+ * current model: when the model changed in session 8, the fixtures' rows were regenerated
+ * so, by frozen binaries of sessions 6 and 7 kept outside the repository); o: the options it
+ * read. */
 static void resume_old_checkpoint(const char *name, nms_optimize_options *o, const char *want) {
   char d[128], cmd[512];
   dir(d, sizeof d, name);
@@ -639,7 +642,7 @@ static void test_checkpoint_v1(void **st) {
   nms_optimize_options o;
   resume_old_checkpoint("v1", &o,
                         "3,12,0.959454414692,0.954402118601,0.959454414692,0,0.0337483783789,"
-                        "0.1808,9.30087477053,1.0533789664e+14,9.48488487625e-05,0.0360415803277,");
+                        "0.1808,9.20520031941,6.8353852189e+13,0.000146100780142,0.0360415803277,");
   assert_int_equal(o.population, 4);
   assert_int_equal(o.walk.starts, 2);
   assert_close(o.walk.max_time_s, 0.3, 1e-15);
@@ -666,8 +669,8 @@ static void test_checkpoint_v2(void **st) {
   (void)st;
   nms_optimize_options o;
   resume_old_checkpoint("v2", &o,
-                        "3,12,0.646416499617,0.454295366348,0.646416499617,0,0.485770984326,0.3,"
-                        "4.04463162014,8.07912396694e+16,1.23775734036e-07,0.0094811760603,");
+                        "3,12,0.646410504814,0.458738919658,0.646410504814,0,0.485756580164,0.3,"
+                        "4.11975283783,7.89337578705e+16,1.26688441682e-07,0.0094811760603,");
   assert_int_equal(o.population, 4);
   assert_int_equal(o.walk.starts, 2);
   assert_close(o.walk.max_time_s, 0.3, 1e-15);

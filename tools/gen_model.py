@@ -108,6 +108,14 @@ def load_muscles(anat):
             props[r["id"]] = r
     with open(os.path.join(anat, "muscles60_paths.csv")) as f:
         for r in csv.DictReader(f):
+            # Ours: the proposal's derived via points on the lower lumbar segment (T01-T05) are
+            # dropped.  They sit 2-15 cm above the pelvis attachments, just above L5/S1, the one
+            # joint that carries all of the trunk's axial rotation (q5), so those short first
+            # segments swing as the spine twists and every trunk muscle's arm turns restoring:
+            # at 20 deg of lumbar rotation the group had no pure moment in 8 of its 10
+            # directions, at 15 deg 1 N m of further rotation (docs/model.md, change 5).
+            if r["source_model"] == "derived" and r["our_segment"] == "lower_lumbar":
+                continue
             paths.setdefault(r["id"], []).append(
                 (int(r["point_index"]), r["our_segment"],
                  (float(r["x_seg_m"]), float(r["y_seg_m"]), float(r["z_seg_m"]))))
