@@ -371,6 +371,12 @@ static int check_state(const nms_model *m, const double *x, const double *dx, in
   return 0;
 }
 
+/* the angle of a body's z axis from the vertical (every body is upright when standing) */
+static double tilt_deg(const nms_data *d, int body) {
+  const double *R = body_xmat(d, body);
+  return acos(fmax(-1.0, fmin(1.0, R[8]))) * 180.0 / M_PI;
+}
+
 static int check_fall(const nms_model *m, const nms_options *opt, const nms_data *d,
                       double flight_s, char *cause, size_t cap) {
   double hp = body_xpos(d, m->pelvis_body)[2];
@@ -380,23 +386,17 @@ static int check_fall(const nms_model *m, const nms_options *opt, const nms_data
     snprintf(cause, cap, "pelvis below %.3f m (%.2f of its standing height)", hmin, frac);
     return 1;
   }
-  if (opt->fall_tilt_deg > 0 && m->thorax_body > 0) {
-    const double *R = body_xmat(d, m->thorax_body);
-    double tilt = acos(fmax(-1.0, fmin(1.0, R[8]))) * 180.0 / M_PI; /* body z from vertical */
-    if (tilt > opt->fall_tilt_deg) {
-      snprintf(cause, cap, "thorax tilted %.1f deg from the vertical (limit %.1f)", tilt,
-               opt->fall_tilt_deg);
-      return 1;
-    }
+  double tilt;
+  if (opt->fall_tilt_deg > 0 && m->thorax_body > 0 &&
+      (tilt = tilt_deg(d, m->thorax_body)) > opt->fall_tilt_deg) {
+    snprintf(cause, cap, "thorax tilted %.1f deg from the vertical (limit %.1f)", tilt,
+             opt->fall_tilt_deg);
+    return 1;
   }
-  if (opt->fall_pelvis_deg > 0) {
-    const double *R = body_xmat(d, m->pelvis_body);
-    double tilt = acos(fmax(-1.0, fmin(1.0, R[8]))) * 180.0 / M_PI; /* body z from vertical */
-    if (tilt > opt->fall_pelvis_deg) {
-      snprintf(cause, cap, "pelvis tilted %.1f deg from upright (limit %.1f)", tilt,
-               opt->fall_pelvis_deg);
-      return 1;
-    }
+  if (opt->fall_pelvis_deg > 0 && (tilt = tilt_deg(d, m->pelvis_body)) > opt->fall_pelvis_deg) {
+    snprintf(cause, cap, "pelvis tilted %.1f deg from upright (limit %.1f)", tilt,
+             opt->fall_pelvis_deg);
+    return 1;
   }
   if (opt->fall_flight_s > 0 && flight_s > opt->fall_flight_s) {
     snprintf(cause, cap, "both feet off the ground for over %.3f s (a flight phase: not walking)",

@@ -1,5 +1,6 @@
 /* The search's staged score (src/search/objective.h): a run that falls scores by distance,
  * time and steps, below every walk; the initial-condition update copies a state exactly. */
+#include <stddef.h>
 #include <string.h>
 
 #include "assist.h"
@@ -302,6 +303,34 @@ static void test_track_hips(void **st) {
   nms_model_free(m);
 }
 
+/* The shaping of one more term (its weight field *weight in o, the struct at term, size
+ * term_size): weight 0 is off (the integral and score as with the term zeroed, bit for bit),
+ * and with the term on the integral equals tracking_by_hand3 with the hips at wh, the pelvis
+ * at wp and the trunk at wt; off, with the term's own weight (*_off) 0. */
+static void check_shaping_term(const nms_model *m, const nms_params *p, const nms_walk_options *o,
+                               size_t term_off, size_t term_size, size_t weight_off,
+                               const char *what, double wh, double wp, double wt, double wp_off,
+                               double wt_off) {
+  nms_error err;
+  nms_walk_options o_off = *o, o_none = *o;
+  *(double *)((char *)&o_off + weight_off) = 0.0;
+  memset((char *)&o_none + term_off, 0, term_size);
+  nms_walk_eval on, off, none;
+  assert_int_equal(nms_walk_evaluate(m, p, o, &on, &err), 0);
+  assert_int_equal(nms_walk_evaluate(m, p, &o_off, &off, &err), 0);
+  assert_int_equal(nms_walk_evaluate(m, p, &o_none, &none, &err), 0);
+  assert_true(off.tracking == none.tracking && off.score == none.score);
+  static track_rec rec;
+  nms_result r;
+  record_run(m, p, o, &rec, &r);
+  double sum = tracking_by_hand3(&rec, o, wh, wp, wt);
+  printf("  tracking over %.2f s: %.6f s with the %s (recomputed %.6f), %.6f s without\n",
+         r.sim_time_s, on.tracking, what, sum, off.tracking);
+  assert_close(on.tracking, sum, 1e-9);
+  assert_close(off.tracking, tracking_by_hand3(&rec, o, wh, wp_off, wt_off), 1e-9);
+  assert_true(on.tracking != off.tracking);
+}
+
 /* Pelvis shaping (track_pelvis): the reader takes pelvis_tilt_deg with its sign turned (the
  * reference's + is posterior, our q3 + anterior); weight 0 is off (the integral as without
  * it, bit for bit); with the hips at weight 2 and the pelvis at weight 5 the integral equals a
@@ -321,24 +350,9 @@ static void test_track_pelvis(void **st) {
   assert_int_equal(nms_track_pelvis_read("data/gait-reference/kinematics.csv", 5.0, &o.track_pelvis, &err), 0);
   assert_close(o.track_pelvis.q[0], -3.9722 * M_PI / 180, 1e-12);
   assert_close(o.track_pelvis.weight, 5.0, 0.0);
-  nms_walk_options o_off = o;
-  o_off.track_pelvis.weight = 0.0;
-  nms_walk_options o_none = o;
-  memset(&o_none.track_pelvis, 0, sizeof o_none.track_pelvis);
-  nms_walk_eval on, off, none;
-  assert_int_equal(nms_walk_evaluate(m, &p, &o, &on, &err), 0);
-  assert_int_equal(nms_walk_evaluate(m, &p, &o_off, &off, &err), 0);
-  assert_int_equal(nms_walk_evaluate(m, &p, &o_none, &none, &err), 0);
-  assert_true(off.tracking == none.tracking && off.score == none.score);
-  static track_rec rec;
-  nms_result r;
-  record_run(m, &p, &o, &rec, &r);
-  double sum = tracking_by_hand(&rec, &o, 2.0, 5.0);
-  printf("  tracking over %.2f s: %.6f s with the pelvis (weight 5; recomputed %.6f), %.6f s "
-         "without\n", r.sim_time_s, on.tracking, sum, off.tracking);
-  assert_close(on.tracking, sum, 1e-9);
-  assert_close(off.tracking, tracking_by_hand(&rec, &o, 2.0, 0.0), 1e-9);
-  assert_true(on.tracking != off.tracking);
+  check_shaping_term(m, &p, &o, offsetof(nms_walk_options, track_pelvis), sizeof o.track_pelvis,
+                     offsetof(nms_walk_options, track_pelvis.weight), "pelvis (weight 5)", 2.0,
+                     5.0, 0.0, 0.0, 0.0);
   nms_track_pelvis tp;
   assert_int_equal(nms_track_pelvis_read("data/gait-reference/grf.csv", 1.0, &tp, &err), -1);
   assert_non_null(strstr(err.msg, "pelvis_tilt_deg"));
@@ -366,24 +380,9 @@ static void test_track_trunk(void **st) {
   assert_close(o.track_trunk.q[0][0], -2.9399 * M_PI / 180, 1e-12);
   assert_close(o.track_trunk.q[0][1], -6.1511 * M_PI / 180, 1e-12);
   assert_close(o.track_trunk.weight, 4.0, 0.0);
-  nms_walk_options o_off = o;
-  o_off.track_trunk.weight = 0.0;
-  nms_walk_options o_none = o;
-  memset(&o_none.track_trunk, 0, sizeof o_none.track_trunk);
-  nms_walk_eval on, off, none;
-  assert_int_equal(nms_walk_evaluate(m, &p, &o, &on, &err), 0);
-  assert_int_equal(nms_walk_evaluate(m, &p, &o_off, &off, &err), 0);
-  assert_int_equal(nms_walk_evaluate(m, &p, &o_none, &none, &err), 0);
-  assert_true(off.tracking == none.tracking && off.score == none.score);
-  static track_rec rec;
-  nms_result r;
-  record_run(m, &p, &o, &rec, &r);
-  double sum = tracking_by_hand3(&rec, &o, 2.0, 5.0, 4.0);
-  printf("  tracking over %.2f s: %.6f s with the trunk (weight 4; recomputed %.6f), %.6f s "
-         "without\n", r.sim_time_s, on.tracking, sum, off.tracking);
-  assert_close(on.tracking, sum, 1e-9);
-  assert_close(off.tracking, tracking_by_hand3(&rec, &o, 2.0, 5.0, 0.0), 1e-9);
-  assert_true(on.tracking != off.tracking);
+  check_shaping_term(m, &p, &o, offsetof(nms_walk_options, track_trunk), sizeof o.track_trunk,
+                     offsetof(nms_walk_options, track_trunk.weight), "trunk (weight 4)", 2.0,
+                     5.0, 4.0, 5.0, 0.0);
   nms_track_trunk tt;
   assert_int_equal(nms_track_trunk_read("data/gait-reference/grf.csv", 1.0, &tt, &err), -1);
   assert_non_null(strstr(err.msg, "lumbar_bending_deg"));
