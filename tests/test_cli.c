@@ -86,6 +86,10 @@ static void test_bad_inputs(void **st) {
   expect_input_error("optimize --track-trunk 4 --out x", "needs --track");
   expect_input_error("optimize --rank-cycle 0 --out x", "--rank-cycle");
   expect_input_error("optimize --track data/gait-reference/grf.csv --out x", "grf.csv:1: field 'hip_flexion_r_deg'");
+  expect_input_error("reach /nonexistent-run", "/nonexistent-run/coordinates.sto");
+  expect_input_error("reach --every 0 x", "--every");
+  expect_input_error("reach --frobnicate x", "--frobnicate");
+  expect_input_error("reach", "usage");
   expect_input_error("bogus", "bogus");
   /* nothing was written for the failed runs */
   struct stat sb;
