@@ -685,7 +685,7 @@ int peripheral_reachable(int ndof, int nmus, const double *A, const double *c, d
 double peripheral_capacity(int ndof, int nmus, const double *A, double smax, int dof,
                            int sign) {
   if (ndof < 1 || ndof > NMS_MAX_GROUP_DOF || nmus < 0 || nmus > NMS_MAX_GROUP_MUSCLE ||
-      dof < 0 || dof >= ndof || !A || !(smax > 0 && isfinite(smax)))
+      dof < 0 || dof >= ndof || (sign != 1 && sign != -1) || !A || !(smax > 0 && isfinite(smax)))
     return -1.0;
   /* no stimulus gives more than every muscle pulling its way on this DOF at the bound */
   double hi = 0.0, c[NMS_MAX_GROUP_DOF] = {0};

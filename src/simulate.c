@@ -291,7 +291,8 @@ static int write_summary(const nms_model *m, const nms_controller *ctrl, const n
     cJSON_AddStringToObject(o, "params", "none: no neural system, muscles silent");
   }
   cJSON *inf = cJSON_AddObjectToObject(o, "static_optimization_infeasible_evaluations");
-  for (int g = 0; g < NMS_NGROUP; g++) cJSON_AddNumberToObject(inf, nms_group_name[g], (double)r->infeasible[g]);
+  for (int g = 0; g < NMS_NGROUP; g++)
+    cJSON_AddNumberToObject(inf, nms_group_name[g], (double)r->infeasible[g]);
   cJSON_AddStringToObject(o, "integrator", opt->integrator == NMS_RK4 ? "rk4" : "heun");
   cJSON_AddNumberToObject(o, "dt_s", opt->dt_s);
   cJSON_AddStringToObject(o, "static_optimization", opt->so_per_step ? "once per step (paper 2.4)" : "every derivative evaluation");

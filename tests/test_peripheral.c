@@ -954,6 +954,7 @@ static void test_capacity(void **st) {
   assert_true(peripheral_capacity(2, 3, H, 1.0, 2, 1) < 0);
   assert_true(peripheral_capacity(2, 3, NULL, 1.0, 0, 1) < 0);
   assert_true(peripheral_capacity(2, 3, H, 0.0, 0, 1) < 0);
+  assert_true(peripheral_capacity(2, 3, H, 1.0, 0, 0) < 0);
 }
 
 int main(void) {

@@ -201,8 +201,9 @@ static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk
   opt.stop_after_steps = 0;
   opt.capture_right_strike = (o->steps + 1) / 4 + 1; /* about the middle of the walk */
   /* samples come every round(output_dt / h) steps (simulate.c) */
-  track_ctx tc = {m, &o->track, &o->track_hips, &o->track_pelvis, &o->track_trunk, o->limit_ref_bw_m,
-                  floor(opt.output_dt_s / opt.dt_s + 0.5) * opt.dt_s, 0.0, 0.0, 0};
+  track_ctx tc = {m, &o->track, &o->track_hips, &o->track_pelvis, &o->track_trunk,
+                  o->limit_ref_bw_m, floor(opt.output_dt_s / opt.dt_s + 0.5) * opt.dt_s, 0.0,
+                  0.0, 0};
   if (o->track.on) {
     opt.on_sample = track_sample;
     opt.on_sample_ctx = &tc;
