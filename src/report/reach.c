@@ -68,8 +68,8 @@ int nms_reach(const char *run_dir, const char *model_path, int every, nms_reach_
                   : NULL;
   int rc = 0;
   if (!d || !cap) {
-    if (d) nms_error_set(err, NMS_ERR_INTERNAL, "out of memory");
-    rc = d ? NMS_ERR_INTERNAL : NMS_ERR_INPUT;
+    if (d) nms_error_set(err, NMS_ERR_INTERNAL, "out of memory"); /* else nms_data_make's */
+    rc = NMS_ERR_INTERNAL;
     goto done;
   }
   /* the command columns c_<paper>_<label> of each group's DOF */
