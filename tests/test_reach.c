@@ -22,9 +22,10 @@ static void test_reach_against_lp(void **st) {
   char dir[] = "/tmp/nms_reach_XXXXXX";
   assert_non_null(mkdtemp(dir));
   char cmd[512];
+  const char *bin = getenv("NMSGAIT_BIN") ? getenv("NMSGAIT_BIN") : "build/nmsgait";
   snprintf(cmd, sizeof cmd,
-           "build/nmsgait simulate --params params/start_reference.par --duration 0.02 "
-           "--out %s/run > /dev/null", dir);
+           "%s simulate --params params/start_reference.par --duration 0.02 --out %s/run "
+           "> /dev/null", bin, dir);
   assert_int_equal(system(cmd), 0);
   char run[300];
   snprintf(run, sizeof run, "%s/run", dir);
