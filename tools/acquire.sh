@@ -87,8 +87,12 @@
 # and TRACK_LIMIT (0.1; empty for off): the shaping's --track-weight, --track-sigma and
 # --track-limit (docs/search.md; session 4's acq41, whose frontal stage walked at generation
 # 118 where the session-3 shaping, 2, 0.3 and off, had not at 130), MAX_TIME (12: the
-# simulated seconds of each evaluation; a walk must not fall in them), NMS (the binary,
-# build/nmsgait).
+# simulated seconds of each evaluation; a walk must not fall in them), THORAX_STEP (0.25;
+# empty for off: the thorax spring goes in steps of at most this share, below) and
+# THORAX_MIN_STEP (0.0625), FALL_PELVIS (30 deg; empty for off: from the frontal stage on, a
+# pelvis tilted more than this from upright is a fall, in the runs whose frontal stage begins
+# with it, below), TRACK_TRUNK (5; empty for off: the --track-trunk weight of the 3-D stages
+# begun from here on), NMS (the binary, build/nmsgait).
 set -e
 cd "$(dirname "$0")/.."
 LEVELS=${LEVELS:-"0.7 0.5 0.35 0.25 0.15 0.08 0.04"}
