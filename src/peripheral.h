@@ -70,8 +70,8 @@ int peripheral_reachable(int ndof, int nmus, const double *A, const double *c, d
  * along a ray an interval), each step warm from the last command within reach and, if that
  * solve is flagged, by continuation from it in eight steps; 0 below 1e-5 N m (the test's
  * floor is 1e-6 N m).  tests/test_peripheral.c: within 1e-3 (2e-4 at worst) of the exact LP
- * on 1018 random cases.  Where the muscles' moment arms all turn one way (the trunk at 20 deg
- * of lumbar rotation) it is 0 in the other.  -1 for bad sizes, a sign other than +-1, a NULL
+ * on 1018 capacities of 200 random groups.  Where the muscles' moment arms all turn one way
+ * (the trunk at 20 deg of lumbar rotation) it is 0 in the other.  -1 for bad sizes, a sign other than +-1, a NULL
  * A, a non-finite row or smax <= 0.  No allocation. */
 double peripheral_capacity(int ndof, int nmus, const double *A, double smax, int dof,
                            int sign);
