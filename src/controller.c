@@ -46,6 +46,31 @@ void nms_controller_initial(const nms_controller *c, double *u, double *z) {
   }
 }
 
+int nms_group_matrix(const nms_model *m, const nms_data *d, int g, unsigned long held,
+                     double *A, double *c) {
+  const nms_group *G = &m->group[g];
+  /* rows: the group's DOF, less those held by a constraint (the sagittal stage), whose
+   * moments the constraint supplies */
+  int row[NMS_MAX_GROUP_DOF], nrow = 0;
+  for (int i = 0; i < G->ndof; i++) {
+    int paper = m->coord[m->coord_of_qpos[G->qpos[i]]].paper_index;
+    row[i] = (held >> paper & 1) ? -1 : nrow;
+    if (row[i] < 0) continue;
+    if (c) c[nrow] = d->c_joint[paper];
+    for (int k = 0; k < G->nmuscle; k++) A[nrow * G->nmuscle + k] = 0.0;
+    nrow++;
+  }
+  for (int k = 0; k < G->nmuscle; k++) {
+    int mi = G->muscle[k];
+    const nms_muscle *mu = &m->muscle[mi];
+    for (int cc = 0; cc < mu->ncross; cc++) {
+      int r = row[G->dof_of_qpos[mu->cross_qpos[cc]]];
+      if (r >= 0) A[r * G->nmuscle + k] = d->arm_m[mi][cc] * d->gain_N[mi];
+    }
+  }
+  return nrow;
+}
+
 void nms_controller_eval(const nms_model *m, const nms_controller *c, nms_data *d,
                          const double *q, const double *qd, const double *u, const double *z,
                          double *du, double *dz, unsigned long held, int solve) {
@@ -61,25 +86,7 @@ void nms_controller_eval(const nms_model *m, const nms_controller *c, nms_data *
     const nms_group *G = &m->group[g];
     double A[NMS_MAX_GROUP_DOF * NMS_MAX_GROUP_MUSCLE], cg[NMS_MAX_GROUP_DOF];
     double sg[NMS_MAX_GROUP_MUSCLE];
-    /* rows: the group's DOF, less those held by a constraint (the sagittal stage), whose
-     * moments the constraint supplies */
-    int row[NMS_MAX_GROUP_DOF], nrow = 0;
-    for (int i = 0; i < G->ndof; i++) {
-      int paper = m->coord[m->coord_of_qpos[G->qpos[i]]].paper_index;
-      row[i] = (held >> paper & 1) ? -1 : nrow;
-      if (row[i] < 0) continue;
-      cg[nrow] = d->c_joint[paper];
-      for (int k = 0; k < G->nmuscle; k++) A[nrow * G->nmuscle + k] = 0.0;
-      nrow++;
-    }
-    for (int k = 0; k < G->nmuscle; k++) {
-      int mi = G->muscle[k];
-      const nms_muscle *mu = &m->muscle[mi];
-      for (int cc = 0; cc < mu->ncross; cc++) {
-        int r = row[G->dof_of_qpos[mu->cross_qpos[cc]]];
-        if (r >= 0) A[r * G->nmuscle + k] = d->arm_m[mi][cc] * d->gain_N[mi];
-      }
-    }
+    int nrow = nms_group_matrix(m, d, g, held, A, cg);
     peripheral_result pr;
     /* s_m is the normalized stimulus of A5: at most 1 */
     int rc = peripheral_solve_hint(nrow, G->nmuscle, A, cg, NMS_STIM_MAX, sg, d->lambda[g],

@@ -28,6 +28,13 @@ void nms_controller_initial(const nms_controller *c, double *u, double *z);
  * contact_forces: sets d->stim, d->c_joint and the neural derivatives du, dz (1-based).
  * held: DOF held by a constraint (nms_options.locked), left out of the static optimization.
  * solve 0: keep the stimuli of the last solve (nms_options.so_per_step). */
+/* A10's problem of group g at the data's posture: A (row-major, rows x the group's muscles)
+ * with A_im = r_im dF_m/ds_m (N m per unit stimulus) and, if c is not NULL, the commands c_i
+ * of d->c_joint, for the group's DOF in order less those held (bit = paper index); returns
+ * the number of rows.  The controller's and `nmsgait reach`'s one assembly. */
+int nms_group_matrix(const nms_model *m, const nms_data *d, int g, unsigned long held,
+                     double *A, double *c);
+
 void nms_controller_eval(const nms_model *m, const nms_controller *c, nms_data *d,
                          const double *q, const double *qd, const double *u, const double *z,
                          double *du, double *dz, unsigned long held, int solve);

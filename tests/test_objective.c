@@ -303,6 +303,20 @@ static void test_track_hips(void **st) {
   nms_model_free(m);
 }
 
+/* The pelvis and trunk shaping tests' start: the model, params/start_reference.par, the
+ * tracking options of tracking_options with the aid's pitch part off and the hips at weight 2 */
+static nms_model *shaping_setup(nms_params *p, nms_walk_options *o) {
+  nms_error err;
+  nms_model *m = nms_model_load(TEST_MODEL, &err);
+  assert_non_null(m);
+  assert_int_equal(nms_params_read("params/start_reference.par", p, &err), 0);
+  tracking_options(o);
+  o->sim.assist_cut[NMS_ASSIST_pelvis_pitch] = 1.0;
+  assert_int_equal(nms_track_hips_read("data/gait-reference/kinematics.csv", 2.0, &o->track_hips,
+                                       &err), 0);
+  return m;
+}
+
 /* The shaping of one more term (its weight field *weight in o, the struct at term, size
  * term_size): weight 0 is off (the integral and score as with the term zeroed, bit for bit),
  * and with the term on the integral equals tracking_by_hand3 with the hips at wh, the pelvis
@@ -339,13 +353,9 @@ static void check_shaping_term(const nms_model *m, const nms_params *p, const nm
 static void test_track_pelvis(void **st) {
   (void)st;
   nms_error err;
-  nms_model *m = nms_model_load(TEST_MODEL, &err);
   nms_params p;
-  assert_int_equal(nms_params_read("params/start_reference.par", &p, &err), 0);
   nms_walk_options o;
-  tracking_options(&o);
-  o.sim.assist_cut[NMS_ASSIST_pelvis_pitch] = 1.0;
-  assert_int_equal(nms_track_hips_read("data/gait-reference/kinematics.csv", 2.0, &o.track_hips, &err), 0);
+  nms_model *m = shaping_setup(&p, &o);
   /* the CSV's row 0: pelvis_tilt_deg 3.9722 (+ posterior) */
   assert_int_equal(nms_track_pelvis_read("data/gait-reference/kinematics.csv", 5.0, &o.track_pelvis, &err), 0);
   assert_close(o.track_pelvis.q[0], -3.9722 * M_PI / 180, 1e-12);
@@ -366,14 +376,10 @@ static void test_track_pelvis(void **st) {
 static void test_track_trunk(void **st) {
   (void)st;
   nms_error err;
-  nms_model *m = nms_model_load(TEST_MODEL, &err);
   nms_params p;
-  assert_int_equal(nms_params_read("params/start_reference.par", &p, &err), 0);
   nms_walk_options o;
-  tracking_options(&o);
-  o.sim.assist_cut[NMS_ASSIST_pelvis_pitch] = 1.0;
+  nms_model *m = shaping_setup(&p, &o);
   o.sim.assist_cut[NMS_ASSIST_thorax] = 1.0;
-  assert_int_equal(nms_track_hips_read("data/gait-reference/kinematics.csv", 2.0, &o.track_hips, &err), 0);
   assert_int_equal(nms_track_pelvis_read("data/gait-reference/kinematics.csv", 5.0, &o.track_pelvis, &err), 0);
   /* the CSV's row 0: lumbar_bending_deg -2.9399, lumbar_rotation_deg -6.1511 */
   assert_int_equal(nms_track_trunk_read("data/gait-reference/kinematics.csv", 4.0, &o.track_trunk, &err), 0);

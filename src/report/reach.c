@@ -7,25 +7,12 @@
 #include <string.h>
 
 #include "body.h"
+#include "controller.h"
 #include "model.h"
 #include "muscle.h"
 #include "peripheral.h"
 #include "report/kinematics.h"
 #include "report/table.h"
-
-/* A10's matrix of group g at the data's posture: A_im = r_im dF_m/ds_m (controller.c) */
-static void group_matrix(const nms_model *m, const nms_data *d, int g, double *A) {
-  const nms_group *G = &m->group[g];
-  memset(A, 0, sizeof(double) * (size_t)G->ndof * (size_t)G->nmuscle);
-  for (int k = 0; k < G->nmuscle; k++) {
-    int mi = G->muscle[k];
-    const nms_muscle *mu = &m->muscle[mi];
-    for (int c = 0; c < mu->ncross; c++) {
-      int r = G->dof_of_qpos[mu->cross_qpos[c]];
-      if (r >= 0) A[r * G->nmuscle + k] = d->arm_m[mi][c] * d->gain_N[mi];
-    }
-  }
-}
 
 static int cmp_double(const void *a, const void *b) {
   double x = *(const double *)a, y = *(const double *)b;
@@ -97,7 +84,7 @@ int nms_reach(const char *run_dir, const char *model_path, int every, nms_reach_
     for (int g = 0; g < NMS_NGROUP; g++) {
       const nms_group *G = &m->group[g];
       double A[NMS_MAX_GROUP_DOF * NMS_MAX_GROUP_MUSCLE];
-      group_matrix(m, d, g, A);
+      nms_group_matrix(m, d, g, 0, A, NULL);
       for (int i = 0; i < G->ndof; i++)
         for (int k = 0; k < 2; k++)
           cap[((g * NMS_MAX_GROUP_DOF + i) * 2 + k) * nsamp + s] =
