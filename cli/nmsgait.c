@@ -25,7 +25,7 @@ static void usage(FILE *f) {
         "                        [--output-rate HZ] [--hold sagittal] [--so-per-step] [--report]\n"
         "                        [--assist LEVEL] [--fall-height FRAC] [--fall-tilt DEG]\n"
         "                        [--fall-yaw DEG] [--fall-flight S] [--fall-pelvis DEG]\n"
-        "                        [--assist-off PARTS]\n"
+        "                        [--fall-twist DEG] [--assist-off PARTS]\n"
         "                        --out DIR\n"
         "       nmsgait bench [--json] [--accuracy] [--model FILE] [--params FILE] [--sim-seconds S]\n"
         "       nmsgait optimize [--params START.par] [--algorithm cmaes|ga] ... --out DIR  (optimize --help)\n"
@@ -47,6 +47,7 @@ static void usage(FILE *f) {
         "  --fall-tilt DEG  a fall is also the thorax tilted over DEG from vertical (default off)\n"
         "  --fall-yaw DEG  ... or the pelvis heading over DEG from +X (default off)\n"
         "  --fall-pelvis DEG  ... or the pelvis tilted over DEG from upright (default off)\n"
+        "  --fall-twist DEG  ... or the lumbar rotation over DEG either way (default off)\n"
         "  --fall-flight S  ... or both feet off the ground for over S seconds (default off)\n"
         "  --assist-off PARTS  with --assist: these parts of the aid off, comma-separated:\n"
         "                thorax, pelvis, heading, harness, pull, hips, pelvis_pitch (the\n"
@@ -120,7 +121,8 @@ static int cmd_simulate(int argc, char **argv) {
                 !strcmp(a, "--dt") || !strcmp(a, "--friction") || !strcmp(a, "--output-rate") ||
                 !strcmp(a, "--hold") || !strcmp(a, "--assist") || !strcmp(a, "--fall-height") ||
                 !strcmp(a, "--fall-tilt") || !strcmp(a, "--fall-yaw") || !strcmp(a, "--fall-flight") ||
-                !strcmp(a, "--fall-pelvis") || !strcmp(a, "--assist-off");
+                !strcmp(a, "--fall-pelvis") || !strcmp(a, "--fall-twist") ||
+                !strcmp(a, "--assist-off");
     if (!known) {
       fprintf(stderr, "nmsgait simulate: unknown option '%s' (see nmsgait --help)\n", a);
       return NMS_ERR_INPUT;
@@ -169,6 +171,7 @@ static int cmd_simulate(int argc, char **argv) {
       else if (!strcmp(a, "--fall-yaw")) opt.fall_yaw_deg = x;
       else if (!strcmp(a, "--fall-flight")) opt.fall_flight_s = x;
       else if (!strcmp(a, "--fall-pelvis")) opt.fall_pelvis_deg = x;
+      else if (!strcmp(a, "--fall-twist")) opt.fall_twist_deg = x;
       else if (!strcmp(a, "--output-rate")) {
         if (!(x > 0)) return fail_input("option --output-rate: must be > 0");
         rate_hz = x;

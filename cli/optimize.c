@@ -48,7 +48,8 @@ static void optimize_usage(FILE *f) {
         "                 pelvis below F of its standing height (default 0.8), thorax over DEG\n"
         "                 from vertical (45), pelvis heading over DEG from +X (45); --fall-flight S:\n"
         "                 both feet off the ground for over S (0.05); --fall-pelvis DEG: the\n"
-        "                 pelvis tilted over DEG from upright (off)\n"
+        "                 pelvis tilted over DEG from upright (off); --fall-twist DEG: the\n"
+        "                 lumbar rotation over DEG either way (off)\n"
         "  --track CSV    shape the score of falls toward the sagittal leg angles of measured\n"
         "                 walking (data/gait-reference/kinematics.csv), tracked in time;\n"
         "                 --track-cycle S (1.1), --track-weight W (1 per second of tracking;\n"
@@ -208,7 +209,8 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                         "--max-time", "--sigma", "--out", "--resume",
                                         "--dt", "--integrator", "--stage", "--assist",
                                         "--fall-height", "--fall-tilt", "--fall-yaw",
-                                        "--fall-pelvis", "--fall-flight", "--track", "--track-cycle",
+                                        "--fall-pelvis", "--fall-twist", "--fall-flight", "--track",
+                                        "--track-cycle",
                                         "--track-weight", "--track-sigma", "--track-limit",
                                         "--track-hips", "--track-pelvis", "--track-trunk",
                                         "--rank-cycle", "--starts",
@@ -266,7 +268,7 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
       o.walk.sim.dt_s = d;
     } else if (!strcmp(a, "--assist") || !strcmp(a, "--fall-height") || !strcmp(a, "--fall-tilt") ||
                !strcmp(a, "--fall-yaw") || !strcmp(a, "--fall-flight") ||
-               !strcmp(a, "--fall-pelvis")) {
+               !strcmp(a, "--fall-pelvis") || !strcmp(a, "--fall-twist")) {
       char *end;
       errno = 0;
       d = strtod(v, &end);
@@ -276,6 +278,7 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
       if (!strcmp(a, "--fall-tilt")) bad |= d > 180, o.walk.sim.fall_tilt_deg = d;
       if (!strcmp(a, "--fall-yaw")) bad |= d > 180, o.walk.sim.fall_yaw_deg = d;
       if (!strcmp(a, "--fall-pelvis")) bad |= d > 180, o.walk.sim.fall_pelvis_deg = d;
+      if (!strcmp(a, "--fall-twist")) bad |= d > 180, o.walk.sim.fall_twist_deg = d;
       if (!strcmp(a, "--fall-flight")) bad |= d > 1e6, o.walk.sim.fall_flight_s = d;
       if (bad) return opt_fail(a, v, !strcmp(a, "--assist")        ? "is not in [0, 10]"
                                      : !strcmp(a, "--fall-height") ? "is not in [0, 1)"

@@ -93,6 +93,12 @@ typedef struct {
    * pelvis tip 40 deg back, onto the hip ligaments (docs/acquisition.md, "Session 8").  Right
    * after assist_cut: checkpoints of version 2 are one double shorter here (search/optimize.c) */
   double fall_pelvis_deg;
+  /* and the lumbar spine twisted more than fall_twist_deg (|q5|, the lumbar rotation, the
+   * trunk's only axial joint; 0 = not checked): the 3-D walkers of session 8 swung it +-35 deg
+   * (measured walking: -8.5 to +4.6), where the trunk muscles can give it 5 N m more at most
+   * (docs/acquisition.md, "Session 9").  Right after fall_pelvis_deg: checkpoints of version 3
+   * and before are one double shorter here */
+  double fall_twist_deg;
   /* fall criteria: the pelvis below fall_height_frac of its standing height (0 = the model's
    * default, one half), or the thorax tilted more than fall_tilt_deg from the vertical (0 =
    * not checked); the search uses stricter ones than a plain simulation, so that a crouch or

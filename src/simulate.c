@@ -341,6 +341,7 @@ static int write_summary(const nms_model *m, const nms_controller *ctrl, const n
   json_num(o, "fall_tilt_deg", opt->fall_tilt_deg > 0 ? opt->fall_tilt_deg : NAN);
   json_num(o, "fall_yaw_deg", opt->fall_yaw_deg > 0 ? opt->fall_yaw_deg : NAN);
   json_num(o, "fall_pelvis_deg", opt->fall_pelvis_deg > 0 ? opt->fall_pelvis_deg : NAN);
+  json_num(o, "fall_twist_deg", opt->fall_twist_deg > 0 ? opt->fall_twist_deg : NAN);
   json_num(o, "fall_flight_s", opt->fall_flight_s > 0 ? opt->fall_flight_s : NAN);
   if (opt->friction_mu > 0) cJSON_AddNumberToObject(o, "friction_mu", opt->friction_mu);
   else cJSON_AddStringToObject(o, "friction_mu", "off (paper model: no friction limit)");
@@ -379,7 +380,7 @@ static double tilt_deg(const nms_data *d, int body) {
 }
 
 static int check_fall(const nms_model *m, const nms_options *opt, const nms_data *d,
-                      double flight_s, char *cause, size_t cap) {
+                      const double *x, double flight_s, char *cause, size_t cap) {
   double hp = body_xpos(d, m->pelvis_body)[2];
   double frac = opt->fall_height_frac > 0 ? opt->fall_height_frac : 0.5;
   double hmin = opt->fall_height_frac > 0 ? frac * m->stand_height_m : m->fall_pelvis_height_m;
@@ -397,6 +398,12 @@ static int check_fall(const nms_model *m, const nms_options *opt, const nms_data
   if (opt->fall_pelvis_deg > 0 && (tilt = tilt_deg(d, m->pelvis_body)) > opt->fall_pelvis_deg) {
     snprintf(cause, cap, "pelvis tilted %.1f deg from upright (limit %.1f)", tilt,
              opt->fall_pelvis_deg);
+    return 1;
+  }
+  double twist;
+  if (opt->fall_twist_deg > 0 &&
+      fabs(twist = x[m->coord[5 - 1].qpos] * 180.0 / M_PI) > opt->fall_twist_deg) {
+    snprintf(cause, cap, "lumbar spine twisted %.1f deg (limit %.1f)", twist, opt->fall_twist_deg);
     return 1;
   }
   if (opt->fall_flight_s > 0 && flight_s > opt->fall_flight_s) {
@@ -461,6 +468,11 @@ static int validate_options(const nms_model *m, const nms_options *opt, nms_erro
   if (!(opt->fall_pelvis_deg >= 0 && opt->fall_pelvis_deg <= 180)) {
     nms_error_set(err, NMS_ERR_INPUT, "option --fall-pelvis: %g is not in [0, 180] deg",
                   opt->fall_pelvis_deg);
+    return -1;
+  }
+  if (!(opt->fall_twist_deg >= 0 && opt->fall_twist_deg <= 180)) {
+    nms_error_set(err, NMS_ERR_INPUT, "option --fall-twist: %g is not in [0, 180] deg",
+                  opt->fall_twist_deg);
     return -1;
   }
   if (!(opt->fall_tilt_deg >= 0 && opt->fall_tilt_deg <= 180)) {
@@ -565,7 +577,7 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
     }
     /* time since a foot last bore weight */
     flight_s = (d->grf[0][2] > 0.0 || d->grf[1][2] > 0.0) ? 0.0 : flight_s + h;
-    if (check_fall(m, opt, d, flight_s, res->fall_cause, sizeof res->fall_cause)) {
+    if (check_fall(m, opt, d, x, flight_s, res->fall_cause, sizeof res->fall_cause)) {
       res->fell = 1;
       res->fall_time_s = t;
       break;

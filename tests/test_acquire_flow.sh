@@ -278,7 +278,7 @@ echo "acquire flow: a hips step that never walks"
 start "$tmp/c"
 FAKE_NOWALK_DIR="hips-0.7 hips-0.7-r" FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 \
   GEN_STAGE=20 GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 TRACK_WEIGHT=2 TRACK_SIGMA=0.3 \
-  TRACK_LIMIT= TRACK_HIPS= TRACK_PELVIS= TRACK_TRUNK= FALL_PELVIS= CYCLE_REF= SIGN_BOUNDS=0 BALANCE_SIGNS=0 ANKLE_SIGNS=0 KNEE_SIGNS=0 HIP_SIGNS=0 TRUNK_SIGNS=0 OFFSET_BOUNDS=0 TRUNK_ALL=0 TRANSVERSE_ALL=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
+  TRACK_LIMIT= TRACK_HIPS= TRACK_PELVIS= TRACK_TRUNK= FALL_PELVIS= FALL_TWIST= CYCLE_REF= SIGN_BOUNDS=0 BALANCE_SIGNS=0 ANKLE_SIGNS=0 KNEE_SIGNS=0 HIP_SIGNS=0 TRUNK_SIGNS=0 OFFSET_BOUNDS=0 TRUNK_ALL=0 TRANSVERSE_ALL=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
 check "the script ends with 0" [ $? -eq 0 ]
 check "TRANSVERSE_ALL=0: the transverse stage fixes 106 of 125" [ "$(grep -c '^fixed ' "$tmp/c/start_transverse.par")" -eq 106 ]
 grep -q -- "--population 16 .*--out $tmp/c/transverse\$" "$tmp/c.log" && [ "$(tail -n 1 "$tmp/c/transverse/history.csv" | cut -d, -f1)" = 8 ]
@@ -290,7 +290,7 @@ check "SIGN_BOUNDS=0 (and OFFSET_BOUNDS=0): no bounds" [ "$(grep -c '^bounds ' "
 [ "$(grep -c '^bounds ' "$tmp/c/start_frontal.par")" -eq 0 ] &&
   [ "$(grep '^alpha_44 ' "$tmp/c/start_frontal.par" | cut -d' ' -f2)" = 0 ]
 report $? "BALANCE_SIGNS=0: no balance bounds, the start unchanged"
-check "TRACK_WEIGHT and TRACK_SIGMA reach every stage, and an empty TRACK_LIMIT, TRACK_HIPS, TRACK_PELVIS, TRACK_TRUNK, FALL_PELVIS and CYCLE_REF turn them off" \
+check "TRACK_WEIGHT and TRACK_SIGMA reach every stage, and an empty TRACK_LIMIT, TRACK_HIPS, TRACK_PELVIS, TRACK_TRUNK, FALL_PELVIS, FALL_TWIST and CYCLE_REF turn them off" \
   [ "$(grep '^optimize --params' "$tmp/c.log" | grep -c -- '--track-weight 2 --track-sigma 0.3 --starts')" -eq "$(grep -c '^optimize --params' "$tmp/c.log")" ]
 grep '^optimize --params' "$tmp/c.log" | sed -n 's/.*--out .*\/\(hips-[^/ ]*\)$/\1/p' | tr '\n' ' ' \
   > "$tmp/c.hips"
@@ -429,7 +429,7 @@ FAKE_LOG=$tmp/q2.log OUT=$tmp/q2 NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_TRANS
 check "it ends with 0" [ $? -eq 0 ]
 check "and runs no sagittal-p" [ ! -d "$tmp/q2/sagittal-p" ]
 
-echo "acquire flow: the pelvis criterion (FALL_PELVIS) and the trunk shaping (TRACK_TRUNK)"
+echo "acquire flow: the pelvis and twist criteria (FALL_PELVIS, FALL_TWIST) and the trunk shaping (TRACK_TRUNK)"
 # run a, with the defaults: --fall-pelvis 30 in every stage from the frontal one on, in their
 # optimize and in the re-runs that measure the aid's load, and marked; --track-trunk 5 in the
 # 3-D stages
@@ -447,9 +447,29 @@ report $? "--track-trunk 5 in the 18 3-D stages"
 # run q2 of above (start_frontal.par copied, the mark not)
 ! grep -q -- '--fall-pelvis' "$tmp/q2.log"
 report $? "a run begun before it goes on without the criterion"
+# --fall-twist 15 from the transverse stage on (the 3-D stages), marked, in the re-runs too
+[ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--fall-twist 15 ')" -eq 18 ] &&
+  ! grep '^optimize --params' "$tmp/a.log" | grep -- '--fall-twist' | grep -q -v -- '--stage 3d' &&
+  [ "$(cat "$tmp/a/fall_twist")" = 15 ] && [ "$(cat "$tmp/a/transverse/fall_twist")" = 15 ] &&
+  [ ! -f "$tmp/a/frontal/fall_twist" ] &&
+  grep '^simulate' "$tmp/a.log" | grep -q -- '--fall-twist 15 .*--out [^ ]*/pelvis2-0.25/best-run' &&
+  ! grep '^simulate' "$tmp/a.log" | grep -- '--out [^ ]*/frontal/best-run' | grep -q -- '--fall-twist'
+report $? "--fall-twist 15 from the transverse stage on (the 18 3-D stages; the stages marked), in their re-runs, not in the frontal one's"
+# a run whose transverse stage began before the twist criterion (no fall_twist) goes on
+# without it: run q2 (start_transverse.par removed, so that is rewritten: use run a's frontal
+# state instead, its transverse start kept and its mark not)
+mkdir "$tmp/q3"
+cp -r "$tmp"/a/*.par "$tmp/a/fall_pelvis" "$tmp/a/sagittal" "$tmp/a/sagittal-p" "$tmp/a/frontal" "$tmp/q3/"
+rm -f "$tmp/q3/final_start.par" "$tmp/q3/trunk_3d.par" "$tmp/q3/start_trunk.par"
+FAKE_LOG=$tmp/q3.log OUT=$tmp/q3 NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 HIPS_STEP=0.5 \
+  GEN_FINAL=5 LEVELS="0.5" STALL=60 sh "$here/tools/acquire.sh" > "$tmp/q3.out" 2>&1
+[ $? -eq 0 ] && grep -q -- '--fall-pelvis 30' "$tmp/q3.log" && ! grep -q -- '--fall-twist' "$tmp/q3.log" &&
+  [ ! -f "$tmp/q3/fall_twist" ]
+report $? "a run begun before it goes on without the twist criterion (the pelvis one kept)"
 sh "$here/tools/save_state.sh" "$tmp/a" "$tmp/saved-fp" > /dev/null
-[ "$(cat "$tmp/saved-fp/fall_pelvis")" = 30 ] && [ "$(cat "$tmp/saved-fp/frontal/fall_pelvis")" = 30 ]
-report $? "save_state keeps the criterion's marks"
+[ "$(cat "$tmp/saved-fp/fall_pelvis")" = 30 ] && [ "$(cat "$tmp/saved-fp/frontal/fall_pelvis")" = 30 ] &&
+  [ "$(cat "$tmp/saved-fp/fall_twist")" = 15 ] && [ "$(cat "$tmp/saved-fp/transverse/fall_twist")" = 15 ]
+report $? "save_state keeps the criteria's marks"
 
 echo "acquire flow: the thorax steps (THORAX_STEP)"
 # a step that never walks: it restarts once, gives up, and the step halves; after a step that

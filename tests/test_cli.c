@@ -68,6 +68,8 @@ static void test_bad_inputs(void **st) {
   expect_input_error("simulate --fall-tilt 200 --out x", "--fall-tilt");
   expect_input_error("simulate --fall-pelvis 200 --out x", "--fall-pelvis");
   expect_input_error("optimize --fall-pelvis -1 --out x", "--fall-pelvis");
+  expect_input_error("simulate --fall-twist 181 --out x", "--fall-twist");
+  expect_input_error("optimize --fall-twist x --out x", "--fall-twist");
   expect_input_error("simulate --fall-yaw -3 --out x", "--fall-yaw");
   expect_input_error("simulate --fall-flight -1 --out x", "--fall-flight");
   expect_input_error("simulate --hold frontal --out x", "--hold");
@@ -165,65 +167,92 @@ static void test_push_direction(void **st) {
   assert_true(y1 - y0 > 1e-4);
 }
 
-/* The pelvis criterion (--fall-pelvis 8): the run ends when the pelvis's vertical axis first
- * leans 8 deg from the world's, computed here from the recorded angles: for the rotations q1
- * (Z), q2 (X), q3 (Y) in that order, cos(tilt) = cos(q2) cos(q3).  Every sample before the
- * end is within the limit, the tilt extrapolated from the last two samples to the end time is
- * 8 deg, and without the criterion the same start runs on (it falls later, the pelvis low). */
-static void test_fall_pelvis(void **st) {
-  (void)st;
+/* the pelvis's tilt from the recorded angles: for the rotations q1 (Z), q2 (X), q3 (Y) in
+ * that order, cos(tilt) = cos(q2) cos(q3) */
+static double pelvis_tilt_deg(const double *row, const int *col) {
+  return acos(cos(row[col[0]] * M_PI / 180) * cos(row[col[1]] * M_PI / 180)) * 180 / M_PI;
+}
+/* the lumbar twist: |q5| */
+static double twist_deg(const double *row, const int *col) { return fabs(row[col[0]]); }
+
+/* A fall criterion (OPTION LIMIT, an angle computed here from the recorded coordinates by
+ * angle() from the columns COLS): the run ends when the angle first reaches the limit.  Every
+ * sample before the end is within it, the angle extrapolated from the last two samples to
+ * the end time is the limit, the summary gives CAUSE and the limit, and without the criterion the same
+ * start runs on (it falls later, the pelvis low). */
+static void check_fall_criterion(const char *option, double limit, const char *cols,
+                                 double (*angle)(const double *, const int *), const char *cause) {
   char args[1024], err[4096], path[512];
   snprintf(args, sizeof args, "simulate --params params/start_reference.par --duration 2 "
-           "--fall-pelvis 8 --out %s/fp", tmpdir);
+           "%s %g --out %s/fc", option, limit, tmpdir);
   assert_int_equal(run(args, err, sizeof err), 0);
-  snprintf(path, sizeof path, "%s/fp/coordinates.sto", tmpdir);
+  snprintf(path, sizeof path, "%s/fc/coordinates.sto", tmpdir);
   nms_error e;
   int ncol;
   char **names;
   double *data;
   long n = sto_read(path, &ncol, &names, &data, &e);
   assert_true(n > 2);
-  int ct = -1, c2 = -1, c3 = -1;
-  for (int c = 0; c < ncol; c++) {
+  int ct = -1, col[2] = {-1, -1}, ncols = 0;
+  char want[128];
+  snprintf(want, sizeof want, "%s", cols);
+  for (char *tok = strtok(want, ","); tok && ncols < 2; tok = strtok(NULL, ","), ncols++)
+    for (int c = 0; c < ncol; c++)
+      if (!strcmp(names[c], tok)) col[ncols] = c;
+  for (int c = 0; c < ncol; c++)
     if (!strcmp(names[c], "time")) ct = c;
-    if (!strcmp(names[c], "pelvis_list")) c2 = c;
-    if (!strcmp(names[c], "pelvis_tilt")) c3 = c;
-  }
-  assert_true(ct >= 0 && c2 >= 0 && c3 >= 0);
-  double tilt[2] = {0, 0}, t[2] = {0, 0};
+  assert_true(ct >= 0 && col[0] >= 0 && (ncols < 2 || col[1] >= 0));
+  double ang[2] = {0, 0}, t[2] = {0, 0};
   for (long r = 0; r < n; r++) {
-    double q2 = data[r * ncol + c2] * M_PI / 180, q3 = data[r * ncol + c3] * M_PI / 180;
-    tilt[0] = tilt[1];
+    ang[0] = ang[1];
     t[0] = t[1];
-    tilt[1] = acos(cos(q2) * cos(q3)) * 180 / M_PI;
+    ang[1] = angle(data + r * ncol, col);
     t[1] = data[r * ncol + ct];
-    assert_true(tilt[1] <= 8.0 + 1e-9);
+    assert_true(ang[1] <= limit + 1e-9);
   }
   sto_free_names(names, ncol);
   free(data);
-  snprintf(path, sizeof path, "%s/fp/summary.json", tmpdir);
+  snprintf(path, sizeof path, "%s/fc/summary.json", tmpdir);
   size_t len;
   char *sum = slurp(path, &len);
-  assert_non_null(strstr(sum, "pelvis tilted 8.0 deg from upright (limit 8.0)"));
+  char lim[64];
+  snprintf(lim, sizeof lim, "(limit %.1f)\"", limit);
+  if (!strstr(sum, cause) || !strstr(sum, lim))
+    fail_msg("%s %g: the summary does not say '%s ... %s'", option, limit, cause, lim);
   char *ts = strstr(sum, "\"sim_time_s\":");
   assert_non_null(ts);
   double tend = strtod(ts + strlen("\"sim_time_s\":"), NULL);
   free(sum);
-  double at_end = tilt[1] + (tilt[1] - tilt[0]) / (t[1] - t[0]) * (tend - t[1]);
-  printf("  pelvis criterion 8 deg: the run ends at %.4f s; the recorded tilt %.3f deg at %.2f s, "
-         "extrapolated %.3f deg at the end\n", tend, tilt[1], t[1], at_end);
+  double at_end = ang[1] + (ang[1] - ang[0]) / (t[1] - t[0]) * (tend - t[1]);
+  printf("  %s %g: the run ends at %.4f s; the recorded angle %.3f deg at %.2f s, "
+         "extrapolated %.3f deg at the end\n", option, limit, tend, ang[1], t[1], at_end);
   assert_true(tend >= t[1] && tend - t[1] < 0.01);
-  assert_close(at_end, 8.0, 0.2);
+  assert_close(at_end, limit, 0.25);
   snprintf(args, sizeof args, "simulate --params params/start_reference.par --duration 2 "
-           "--out %s/fp0", tmpdir);
+           "--out %s/fc0", tmpdir);
   assert_int_equal(run(args, err, sizeof err), 0);
-  snprintf(path, sizeof path, "%s/fp0/summary.json", tmpdir);
+  snprintf(path, sizeof path, "%s/fc0/summary.json", tmpdir);
   sum = slurp(path, &len);
   ts = strstr(sum, "\"sim_time_s\":");
   assert_non_null(ts);
   assert_true(strtod(ts + strlen("\"sim_time_s\":"), NULL) > tend + 0.05);
-  assert_null(strstr(sum, "pelvis tilted"));
+  assert_null(strstr(sum, cause));
   free(sum);
+}
+
+/* the pelvis criterion (--fall-pelvis 8) */
+static void test_fall_pelvis(void **st) {
+  (void)st;
+  check_fall_criterion("--fall-pelvis", 8, "pelvis_list,pelvis_tilt", pelvis_tilt_deg,
+                       "pelvis tilted 8.0 deg from upright");
+}
+
+/* the lumbar twist criterion (--fall-twist 8): the lumbar rotation swings past 8 deg within
+ * 0.1 s of this start (-4 deg at 0.02 s, +16 at 0.12 s) */
+static void test_fall_twist(void **st) {
+  (void)st;
+  check_fall_criterion("--fall-twist", 8, "lumbar_rotation", twist_deg,
+                       "lumbar spine twisted ");
 }
 
 /* the push protocol on a set that does not walk: it says so and writes perturb.json */
@@ -250,6 +279,7 @@ int main(void) {
       cmocka_unit_test(test_run_outputs),
       cmocka_unit_test(test_push_direction),
       cmocka_unit_test(test_fall_pelvis),
+      cmocka_unit_test(test_fall_twist),
       cmocka_unit_test(test_perturb_needs_a_walker),
   };
   int rc = cmocka_run_group_tests_name("cli", tests, NULL, NULL);

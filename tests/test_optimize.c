@@ -652,6 +652,7 @@ static void test_checkpoint_v1(void **st) {
   assert_close(o.walk.sim.assist_cut[NMS_ASSIST_pelvis], 0.0, 0);
   assert_close(o.walk.sim.assist_cut[NMS_ASSIST_pelvis_pitch], 0.0, 0);
   assert_close(o.walk.sim.fall_pelvis_deg, 0.0, 0);
+  assert_close(o.walk.sim.fall_twist_deg, 0.0, 0);
   assert_close(o.walk.sim.fall_tilt_deg, 45.0, 0);
   assert_close(o.walk.sim.fall_yaw_deg, 45.0, 0);
   assert_true(o.walk.track.on);
@@ -678,10 +679,41 @@ static void test_checkpoint_v2(void **st) {
   assert_close(o.walk.sim.assist_cut[NMS_ASSIST_hips], 0.5, 0);
   assert_close(o.walk.sim.assist_cut[NMS_ASSIST_pelvis_pitch], 1.0, 0);
   assert_close(o.walk.sim.fall_pelvis_deg, 0.0, 0);
+  assert_close(o.walk.sim.fall_twist_deg, 0.0, 0);
   assert_close(o.walk.sim.fall_tilt_deg, 45.0, 0);
   assert_close(o.walk.track_hips.weight, 2.0, 0);
   assert_close(o.walk.track_pelvis.weight, 10.0, 0);
   assert_close(o.walk.track_trunk.weight, 0.0, 0);
+  assert_close(o.walk.cycle_ref_rad, 3.0 * M_PI / 180.0, 1e-15);
+}
+
+/* A version-3 checkpoint (tests/data/checkpoint-v3: written by the build of session 8, before
+ * the twist criterion; as checkpoint-v2, with the pelvis criterion 30 deg and the trunk
+ * shaping 5): its options read as given (the pelvis criterion, just before the new field,
+ * and the fall height, just after it, included), the twist criterion off, and generation 3
+ * is the session-8 build's. */
+static void test_checkpoint_v3(void **st) {
+  (void)st;
+  nms_optimize_options o;
+  resume_old_checkpoint("v3", &o,
+                        "3,12,0.474221932536,0.317809135166,0.466368201253,0,0.240126889962,"
+                        "0.2476,5.74691804824,3.02892367547e+16,3.30149653739e-07,"
+                        "0.00947774523913,");
+  assert_int_equal(o.population, 4);
+  assert_int_equal(o.walk.starts, 2);
+  assert_close(o.walk.max_time_s, 0.3, 1e-15);
+  assert_close(o.walk.sim.assist_cut[NMS_ASSIST_thorax], 1.0, 0);
+  assert_close(o.walk.sim.assist_cut[NMS_ASSIST_hips], 0.5, 0);
+  assert_close(o.walk.sim.assist_cut[NMS_ASSIST_pelvis_pitch], 1.0, 0);
+  assert_close(o.walk.sim.fall_pelvis_deg, 30.0, 0);
+  assert_close(o.walk.sim.fall_twist_deg, 0.0, 0);
+  assert_close(o.walk.sim.fall_height_frac, 0.8, 0);
+  assert_close(o.walk.sim.fall_tilt_deg, 45.0, 0);
+  assert_close(o.walk.sim.fall_yaw_deg, 45.0, 0);
+  assert_close(o.walk.sim.fall_flight_s, 0.05, 0);
+  assert_close(o.walk.track_hips.weight, 2.0, 0);
+  assert_close(o.walk.track_pelvis.weight, 10.0, 0);
+  assert_close(o.walk.track_trunk.weight, 5.0, 0);
   assert_close(o.walk.cycle_ref_rad, 3.0 * M_PI / 180.0, 1e-15);
 }
 
@@ -694,6 +726,7 @@ int main(void) {
       cmocka_unit_test(test_bad_checkpoint),
       cmocka_unit_test(test_checkpoint_v1),
       cmocka_unit_test(test_checkpoint_v2),
+      cmocka_unit_test(test_checkpoint_v3),
       cmocka_unit_test(test_cli_run),
       cmocka_unit_test(test_mpi),
   };

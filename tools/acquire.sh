@@ -92,7 +92,9 @@
 # THORAX_MIN_STEP (0.0625), FALL_PELVIS (30 deg; empty for off: from the frontal stage on, a
 # pelvis tilted more than this from upright is a fall, in the runs whose frontal stage begins
 # with it, below), TRACK_TRUNK (5; empty for off: the --track-trunk weight of the 3-D stages
-# begun from here on), NMS (the binary, build/nmsgait).
+# begun from here on), FALL_TWIST (15 deg; empty for off: from the transverse stage on, a
+# lumbar rotation over this either way is a fall, in the runs whose transverse stage begins
+# with it, below), NMS (the binary, build/nmsgait).
 set -e
 cd "$(dirname "$0")/.."
 LEVELS=${LEVELS:-"0.7 0.5 0.35 0.25 0.15 0.08 0.04"}
@@ -135,6 +137,7 @@ MAX_TIME=${MAX_TIME:-12}
 THORAX_STEP=${THORAX_STEP-0.25}  # set but empty: off
 FALL_PELVIS=${FALL_PELVIS-30}  # set but empty: off
 TRACK_TRUNK=${TRACK_TRUNK-5}  # set but empty: off
+FALL_TWIST=${FALL_TWIST-15}  # set but empty: off
 THORAX_MIN_STEP=${THORAX_MIN_STEP:-0.0625}
 NMS=${NMS:-./build/nmsgait}  # a frozen copy keeps a long run on one binary
 # the sign rules of the feedback gains follow each pair's orientation, which only the sign
@@ -158,13 +161,18 @@ best_load() { # DIR LEVEL sagittal|frontal|3d [PARTS_OFF]
   [ "$3" = sagittal ] && hold=sagittal
   [ "$3" = frontal ] && hold=transverse
   $NMS simulate --params "$1/best.par" --assist "$2" --assist-off "${4:-none}" --hold "$hold" \
-    --duration "$MAX_TIME" --fall-height 0.8 $(fall_pelvis_opt "$1") \
+    --duration "$MAX_TIME" --fall-height 0.8 $(fall_opts "$1") \
     --fall-tilt 45 --fall-yaw 45 --fall-flight 0.05 --out "$1/best-run" > /dev/null 2>&1 || return 0
   json_field "$1/best-run/summary.json" assist_mean_load
 }
 
-# the pelvis criterion of a stage (the file fall_pelvis records that it has one), as options
-fall_pelvis_opt() { [ -f "$1/fall_pelvis" ] && echo "--fall-pelvis $(cat "$1/fall_pelvis")"; return 0; }
+# the pelvis and twist criteria of a stage (the files fall_pelvis and fall_twist record that
+# it has them), as options
+fall_opts() {
+  [ -f "$1/fall_pelvis" ] && echo "--fall-pelvis $(cat "$1/fall_pelvis")"
+  [ -f "$1/fall_twist" ] && echo "--fall-twist $(cat "$1/fall_twist")"
+  return 0
+}
 
 # a run's best score so far, and: STAGE_DIR becomes DIR if DIR's best beats STAGE_DIR's (a
 # restart samples around the old best and may never score as well as it did)
@@ -219,6 +227,9 @@ stage() {
     [ "${6:-3d}" = 3d ] && trk=$TRACK_TRUNK
     # the pelvis criterion from the frontal stage on, in a run whose frontal stage began with it
     if [ -n "$fall_pelvis" ]; then mkdir -p "$dir"; echo "$fall_pelvis" > "$dir/fall_pelvis"; fi
+    # and the twist criterion from the transverse stage on, in a run whose transverse stage
+    # began with it
+    if [ -n "$fall_twist" ]; then mkdir -p "$dir"; echo "$fall_twist" > "$dir/fall_twist"; fi
     first=$CHUNK
     [ "$first" -gt "$4" ] && first=$4
     $NMS optimize --params "$2" --algorithm cmaes --sigma "$stage_sigma" --assist "$3" --stage "${6:-3d}" \
@@ -226,7 +237,7 @@ stage() {
       --track data/gait-reference/kinematics.csv --track-cycle 1.1 --track-weight "$TRACK_WEIGHT" \
       --track-sigma "$TRACK_SIGMA" ${TRACK_LIMIT:+--track-limit "$TRACK_LIMIT"} \
       ${hips:+--track-hips "$hips"} ${pelv:+--track-pelvis "$pelv"} ${trk:+--track-trunk "$trk"} \
-      ${fall_pelvis:+--fall-pelvis "$fall_pelvis"} \
+      ${fall_pelvis:+--fall-pelvis "$fall_pelvis"} ${fall_twist:+--fall-twist "$fall_twist"} \
       ${CYCLE_REF:+--rank-cycle "$CYCLE_REF"} --starts 3 \
       ${7:+--population "$7"} --seed "$SEED" --generations "$first" --threads "$THREADS" \
       --out "$dir" || { echo "acquire: stage $1 failed to start"; exit 1; }
@@ -482,6 +493,7 @@ fi
 # file fall_pelvis): the walkers of the runs begun before would all fall at once.
 fall_pelvis=
 [ -f "$OUT/fall_pelvis" ] && fall_pelvis=$(cat "$OUT/fall_pelvis")
+fall_twist=
 stage frontal "$OUT/start_frontal.par" 1 "$GEN_STAGE" 1 frontal "" "$(pp none)"
 # then full 3-D with the full aid, searching first only the 19 parameters that act on the
 # transverse DOF alone (held until now, so never searched): the lumbar and hip rotation pairs
@@ -504,8 +516,18 @@ if [ ! -f "$OUT/start_transverse.par" ]; then
         fixed[++nf] = $1 }
     END { for (k = 1; k <= nf; k++) print "fixed " fixed[k] }' \
     "$STAGE_DIR/best.par" "$STAGE_DIR/best.par" > "$OUT/start_transverse.par.tmp"
+  if [ -n "$FALL_TWIST" ]; then echo "$FALL_TWIST" > "$OUT/fall_twist"; fi
   mv "$OUT/start_transverse.par.tmp" "$OUT/start_transverse.par"
 fi
+# With FALL_TWIST (15 deg, since session 9) a candidate whose lumbar rotation goes past that
+# either way falls (--fall-twist), from the transverse stage on (the lumbar rotation is held
+# before it): acq59's and acq60's transverse walkers, searched without it, swung it +-35 deg
+# (measured walking: -8.5 to +4.6) with the arms flung from -55 to +90 deg, and at that twist
+# the trunk muscles can give 5 N m of further rotation at most; their commands were out of
+# reach 58-64 % of the samples, and the trunk shaping (TRACK_TRUNK) did not bring the twist
+# back.  Only in a run whose transverse stage begins with it (the file fall_twist), as
+# FALL_PELVIS.
+[ -f "$OUT/fall_twist" ] && fall_twist=$(cat "$OUT/fall_twist")
 # With TRANSVERSE_ALL (1, since session 7) the transverse stage searches every parameter
 # and must walk (as the stages before it): with the pitch part off, acq57's transverse stage
 # over the 19 alone found no walk in 80 generations (best 7.2 s), and its trunk stage, begun

@@ -23,7 +23,7 @@
 
 #define CKPT_MAGIC "NMSOPTCK"
 /* 2 since session 7 (the aid's part pelvis_pitch); 1: one part fewer, read still */
-#define CKPT_VERSION 3u
+#define CKPT_VERSION 4u
 #define MSG_CAP 256
 
 void nms_optimize_options_default(nms_optimize_options *o) {
@@ -155,7 +155,7 @@ static void put_walk(nms_wbuf *b, const nms_walk_options *w) {
   nms_wbuf_bytes(b, w, sizeof *w);
 }
 
-/* ver: the checkpoint's version (1 and 2: older layouts of nms_walk_options, below) */
+/* ver: the checkpoint's version (1 to 3: older layouts of nms_walk_options, below) */
 static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
   nms_walk_options_default(w);
   w->steps = (int)nms_rbuf_u32(b);
@@ -190,22 +190,31 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
   /* the layouts of earlier builds end before a field appended since (each off at 0): the
    * joint-limit shaping (session 4), the hip shaping and the limit-cycle rank (session 5),
    * the pelvis shaping (session 7), the trunk shaping (session 8);
-   * and they lack fields inserted inside nms_options since: in version 2 (sessions 7 and 8)
-   * fall_pelvis_deg, right after assist_cut (one double), and in version 1 (before session 7)
-   * also the aid's last part (pelvis_pitch, the last double of assist_cut): a gap of that
-   * size there, read as 0 (the new part not cut, the new criterion off).  The size alone
-   * cannot tell the versions apart (a version-1 layout with every field is as long as a
-   * version-2 one without the last) */
+   * and they lack fields inserted inside nms_options since, all of them just before
+   * fall_height_frac: in version 3 (sessions 8 and 9) fall_twist_deg (one double), in version
+   * 2 (sessions 7 and 8) also fall_pelvis_deg, and in version 1 (before session 7) also the
+   * aid's last part (pelvis_pitch, the last double of assist_cut): a gap of that size there,
+   * read as 0 (the new part not cut, the new criteria off).  The size alone cannot tell the
+   * versions apart (a version-1 layout with every field is as long as a version-2 one without
+   * the last) */
   const size_t known[] = {sizeof *w, offsetof(nms_walk_options, track_trunk),
                           offsetof(nms_walk_options, track_pelvis),
                           offsetof(nms_walk_options, cycle_ref_rad),
                           offsetof(nms_walk_options, track_hips),
                           offsetof(nms_walk_options, limit_ref_bw_m)};
-  const size_t cut_end = offsetof(nms_walk_options, sim) + offsetof(nms_options, assist_cut) +
-                         sizeof w->sim.assist_cut;
-  size_t gap = 0, gap_at = cut_end;
+  const size_t gap_end = offsetof(nms_walk_options, sim) + offsetof(nms_options, fall_height_frac);
+  _Static_assert(offsetof(nms_options, assist_cut) + sizeof(double) * NMS_ASSIST_NPART ==
+                         offsetof(nms_options, fall_pelvis_deg) &&
+                     offsetof(nms_options, fall_pelvis_deg) + sizeof(double) ==
+                         offsetof(nms_options, fall_twist_deg) &&
+                     offsetof(nms_options, fall_twist_deg) + sizeof(double) ==
+                         offsetof(nms_options, fall_height_frac),
+                 "the fields older checkpoints lack are contiguous, before fall_height_frac");
+  size_t gap = 0;
+  if (ver <= 3) gap += sizeof w->sim.fall_twist_deg;
   if (ver <= 2) gap += sizeof w->sim.fall_pelvis_deg;
-  if (ver <= 1) gap += sizeof w->sim.assist_cut[0], gap_at -= sizeof w->sim.assist_cut[0];
+  if (ver <= 1) gap += sizeof w->sim.assist_cut[0];
+  const size_t gap_at = gap_end - gap;
   int ok = 0;
   for (size_t k = 0; k < sizeof known / sizeof *known; k++) ok |= size + gap == known[k];
   if (ok && size >= gap_at) {
