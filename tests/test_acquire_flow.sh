@@ -30,13 +30,14 @@ cat > "$tmp/nmsgait" <<'FAKE'
 #!/bin/sh
 echo "$*" >> "$FAKE_LOG"
 cmd=$1; shift
-out=""; params=""; resume=""; gens=10
+out=""; params=""; resume=""; gens=10; dur=12
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) out=$2; shift ;;
     --params) params=$2; shift ;;
     --resume) resume=$2; shift ;;
     --generations) gens=$2; shift ;;
+    --duration) dur=$2; shift ;;
     --*) shift ;;
   esac
   shift
@@ -62,8 +63,12 @@ if [ "$cmd" = optimize ]; then
 elif [ "$cmd" = simulate ]; then
   [ -n "${FAKE_PARAMS_COPY:-}" ] && cp "$params" "$FAKE_PARAMS_COPY"
   mkdir -p "$out"
-  printf '{\n\t"specific_power":\t4.5,\n\t"tension_rate":\t5e16,\n\t"assist_mean_load":\t0.3\n}\n' \
-    > "$out/summary.json"
+  # the run lasts its --duration when the set's alpha_7 is at least FAKE_A7_WALK (5), else
+  # alpha_7 % of it (the transverse start's scan of alpha_7)
+  t=$(awk -v d="$dur" -v w="${FAKE_A7_WALK:-5}" '$1 == "alpha_7" { a = $2 }
+    END { print (a >= w ? d : d * a / 100) }' "$params")
+  printf '{\n\t"sim_time_s":\t%s,\n\t"specific_power":\t4.5,\n\t"tension_rate":\t5e16,\n\t"assist_mean_load":\t0.3\n}\n' \
+    "$t" > "$out/summary.json"
 fi
 exit 0
 FAKE
@@ -171,6 +176,18 @@ check "the rotation pairs start with the hip pair's time constants" \
        "$tmp/a/start_transverse.par")" = 1 ]
 check "the 3-D stages after the trunk search all parameters" \
   [ "$(grep -c '^fixed ' "$tmp/a/trunk_3d.par")" -eq 0 ]
+# ROTATION_START (the default): the lumbar rotation pair starts with the bending pair's gains
+# (of the frontal stage's best), and alpha_7 is the first of 1 2 5 ... whose re-run of the
+# start (the transverse stage's aid and criteria) lasts the MAX_TIME: 5 with the stand-in
+awk 'FNR == NR { if ($1 == "lambda_1" || $1 == "lambda_2") f[$1] = $2; next }
+  $1 == "lambda_3" { a = ($2 == f["lambda_1"]) } $1 == "lambda_4" { b = ($2 == f["lambda_2"]) }
+  $1 == "alpha_7" { c = ($2 == 5) } END { exit !(a && b && c) }' \
+  "$tmp/a/frontal/best.par" "$tmp/a/start_transverse.par" &&
+  [ "$(grep '^simulate' "$tmp/a.log" | grep -c -- '--out [^ ]*/start_transverse.par.tmp.scan$')" -eq 3 ] &&
+  grep '^simulate' "$tmp/a.log" | grep -- '.scan$' |
+    grep -q -- '--assist 1 --assist-off pelvis_pitch --hold none --duration 12 --fall-height 0.8 --fall-pelvis 30 --fall-twist 15 ' &&
+  ! ls "$tmp/a" | grep -q scan
+report $? "the rotation pair's start: lambda_3, 4 = lambda_1, 2 and alpha_7 5, after 3 re-runs with the stage's aid and criteria (none left behind)"
 check "omega = S / D = 4.5 / 5e16 before the final stage" \
   [ "$(awk '$1 == "omega" { print $2 }' "$tmp/a/final_start.par")" = 9e-17 ]
 check "each stage ends marked done" [ "$(ls -d "$tmp"/a/*/done | wc -l)" -eq 21 ]
@@ -470,6 +487,26 @@ sh "$here/tools/save_state.sh" "$tmp/a" "$tmp/saved-fp" > /dev/null
 [ "$(cat "$tmp/saved-fp/fall_pelvis")" = 30 ] && [ "$(cat "$tmp/saved-fp/frontal/fall_pelvis")" = 30 ] &&
   [ "$(cat "$tmp/saved-fp/fall_twist")" = 15 ] && [ "$(cat "$tmp/saved-fp/transverse/fall_twist")" = 15 ]
 report $? "save_state keeps the criteria's marks"
+
+echo "acquire flow: the lumbar rotation pair's start (ROTATION_START)"
+# none of the scan's re-runs lasts the MAX_TIME: the longest (alpha_7 50: the stand-in's
+# run lasts alpha_7 % of the MAX_TIME)
+mkdir "$tmp/r1"
+cp -r "$tmp"/a/*.par "$tmp/a/fall_pelvis" "$tmp/a/sagittal" "$tmp/a/sagittal-p" "$tmp/a/frontal" "$tmp/r1/"
+rm -f "$tmp/r1/final_start.par" "$tmp/r1/trunk_3d.par" "$tmp/r1/start_trunk.par" "$tmp/r1/start_transverse.par"
+cp -r "$tmp/r1" "$tmp/r0"
+FAKE_A7_WALK=1000 FAKE_LOG=$tmp/r1.log OUT=$tmp/r1 NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 HIPS_STEP=0.5 \
+  GEN_FINAL=5 LEVELS="0.5" STALL=60 sh "$here/tools/acquire.sh" > "$tmp/r1.out" 2>&1
+[ $? -eq 0 ] && [ "$(awk '$1 == "alpha_7" { print $2 }' "$tmp/r1/start_transverse.par")" = 50 ] &&
+  [ "$(grep -c -- '.scan$' "$tmp/r1.log")" -eq 6 ]
+report $? "no re-run walks: the longest (6 re-runs)"
+FAKE_LOG=$tmp/r0.log OUT=$tmp/r0 NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 HIPS_STEP=0.5 ROTATION_START=0 \
+  GEN_FINAL=5 LEVELS="0.5" STALL=60 sh "$here/tools/acquire.sh" > "$tmp/r0.out" 2>&1
+[ $? -eq 0 ] && ! grep -q -- '.scan$' "$tmp/r0.log" &&
+  awk 'FNR == NR { if ($1 ~ /^(lambda_[34]|alpha_7)$/) f[$1] = $2; next }
+    $1 ~ /^(lambda_[34]|alpha_7)$/ && $2 != f[$1] { bad = 1 } END { exit bad }' \
+    "$tmp/r0/frontal/best.par" "$tmp/r0/start_transverse.par"
+report $? "ROTATION_START=0: no scan, the pair's gains and alpha_7 as the frontal stage left them"
 
 echo "acquire flow: the thorax steps (THORAX_STEP)"
 # a step that never walks: it restarts once, gives up, and the step halves; after a step that

@@ -94,7 +94,8 @@
 # with it, below), TRACK_TRUNK (5; empty for off: the --track-trunk weight of the 3-D stages
 # begun from here on), FALL_TWIST (15 deg; empty for off: from the transverse stage on, a
 # lumbar rotation over this either way is a fall, in the runs whose transverse stage begins
-# with it, below), NMS (the binary, build/nmsgait).
+# with it, below), ROTATION_START (1: the lumbar rotation pair's start at the transverse
+# stage, below; 0 for the runs begun before session 9), NMS (the binary, build/nmsgait).
 set -e
 cd "$(dirname "$0")/.."
 LEVELS=${LEVELS:-"0.7 0.5 0.35 0.25 0.15 0.08 0.04"}
@@ -138,6 +139,7 @@ THORAX_STEP=${THORAX_STEP-0.25}  # set but empty: off
 FALL_PELVIS=${FALL_PELVIS-30}  # set but empty: off
 TRACK_TRUNK=${TRACK_TRUNK-5}  # set but empty: off
 FALL_TWIST=${FALL_TWIST-15}  # set but empty: off
+ROTATION_START=${ROTATION_START:-1}
 THORAX_MIN_STEP=${THORAX_MIN_STEP:-0.0625}
 NMS=${NMS:-./build/nmsgait}  # a frozen copy keeps a long run on one binary
 # the sign rules of the feedback gains follow each pair's orientation, which only the sign
@@ -501,14 +503,46 @@ stage frontal "$OUT/start_frontal.par" 1 "$GEN_STAGE" 1 frontal "" "$(pp none)"
 # the fit gave every leg pair (the sagittal stage has changed the hip pair's since, and a
 # rotation pair left at the old ones would beat at its own rhythm): pelvis and hip rotation
 # follow the stride.  Every other parameter is fixed at the frontal stage's best.
+# With ROTATION_START (1, since session 9) the lumbar rotation pair (3/4), held and never
+# searched until now, starts with the bending pair's gains (lambda_3, 4 from lambda_1, 2: the
+# trunk's other pair outside the sagittal plane, searched in the frontal stage) and with the
+# restoring gain of its feedback on the twist, alpha_7, the smallest of ROTATION_GAINS (1 2 5
+# 10 20 50) whose re-run of the start, with the stage's aid and fall criteria, walks the
+# MAX_TIME (if none does, the one that lasted longest): at their placeholder gains (+-2 N m,
+# tools/reference_init.c) the pair's command stayed within 5 N m, and the arms' swing twisted
+# the spine +-35 deg against it.  From acq60's frontal walker, with the bending pair's gains,
+# alpha_7 0.5 (the placeholder) swung the twist -37 deg, 2 -29 to +21, 5 -15 to +8 (it fell
+# at 7.0 s, the twist past 15 deg), and 10 -5.9 to +3.0 deg (measured walking: -8.5 to
+# +4.6), walking the 12 s (docs/acquisition.md, "Session 9").
+ROTATION_GAINS=${ROTATION_GAINS:-"1 2 5 10 20 50"}
+# the alpha_7 of the scan above: rotation_scan PAR (written with its lambdas) prints it
+rotation_scan() {
+  rs_best=; rs_best_t=-1
+  for a7 in $ROTATION_GAINS; do
+    awk -v a="$a7" '$1 == "alpha_7" { $2 = a } { print }' "$1" > "$1.scan.par"
+    $NMS simulate --params "$1.scan.par" --assist 1 --assist-off "$(pp none)" --hold none \
+      --duration "$MAX_TIME" --fall-height 0.8 ${fall_pelvis:+--fall-pelvis "$fall_pelvis"} \
+      ${FALL_TWIST:+--fall-twist "$FALL_TWIST"} --fall-tilt 45 --fall-yaw 45 --fall-flight 0.05 \
+      --out "$1.scan" > /dev/null 2>&1 || continue
+    rs_t=$(json_field "$1.scan/summary.json" sim_time_s)
+    echo "acquire: transverse start, alpha_7 $a7: ${rs_t:-?} s" >&2
+    [ -n "$rs_t" ] || continue
+    if awk -v t="$rs_t" -v m="$MAX_TIME" 'BEGIN { exit !(t >= m - 1e-9) }'; then rs_best=$a7; break; fi
+    if awk -v t="$rs_t" -v b="$rs_best_t" 'BEGIN { exit !(t > b) }'; then rs_best=$a7; rs_best_t=$rs_t; fi
+  done
+  rm -rf "$1.scan.par" "$1.scan"
+  echo "$rs_best"
+}
 if [ ! -f "$OUT/start_transverse.par" ]; then
-  awk -v all="$TRANSVERSE_ALL" 'FNR == NR { if ($1 ~ /^tau2?_1[12]$/) v[$1] = $2; next }
+  awk -v all="$TRANSVERSE_ALL" -v rot="$ROTATION_START" 'FNR == NR { if ($1 ~ /^tau2?_1[12]$/ || $1 ~ /^lambda_[12]$/) v[$1] = $2; next }
     $1 == "fixed" { next }
     { src = ""
       if ($1 == "tau_3" || $1 == "tau_19") src = "tau_11"
       if ($1 == "tau_4" || $1 == "tau_20") src = "tau_12"
       if ($1 == "tau2_3" || $1 == "tau2_19") src = "tau2_11"
       if ($1 == "tau2_4" || $1 == "tau2_20") src = "tau2_12"
+      if (rot == 1 && $1 == "lambda_3") src = "lambda_1"
+      if (rot == 1 && $1 == "lambda_4") src = "lambda_2"
       if (src != "") $2 = v[src]
       print
       if (all != 1 && $1 ~ /^(tau|tau2|lambda|alpha)_[0-9]+$|^beta$|^u0$/ &&
@@ -516,6 +550,15 @@ if [ ! -f "$OUT/start_transverse.par" ]; then
         fixed[++nf] = $1 }
     END { for (k = 1; k <= nf; k++) print "fixed " fixed[k] }' \
     "$STAGE_DIR/best.par" "$STAGE_DIR/best.par" > "$OUT/start_transverse.par.tmp"
+  if [ "$ROTATION_START" = 1 ]; then
+    a7=$(rotation_scan "$OUT/start_transverse.par.tmp")
+    if [ -n "$a7" ]; then
+      awk -v a="$a7" '$1 == "alpha_7" { $2 = a } { print }' "$OUT/start_transverse.par.tmp" \
+        > "$OUT/start_transverse.par.a7"
+      mv "$OUT/start_transverse.par.a7" "$OUT/start_transverse.par.tmp"
+      echo "acquire: the transverse stage starts with alpha_7 $a7"
+    fi
+  fi
   if [ -n "$FALL_TWIST" ]; then echo "$FALL_TWIST" > "$OUT/fall_twist"; fi
   mv "$OUT/start_transverse.par.tmp" "$OUT/start_transverse.par"
 fi
