@@ -660,38 +660,48 @@ static void test_checkpoint_v1(void **st) {
   assert_close(o.walk.cycle_ref_rad, 3.0 * M_PI / 180.0, 1e-15);
 }
 
+/* The options of checkpoint-v2 and checkpoint-v3, given on the same command line but for the
+ * pelvis criterion and the trunk shaping (fall_pelvis_deg, track_trunk: as expected of each):
+ * params/start_reference.par, population 4, seed 3, two starts, 0.3 s evaluations, the aid at
+ * 1 with "thorax,hips=0.5,pelvis_pitch" off, the search's fall criteria (0.8, 45 deg, 45 deg,
+ * 0.05 s), the hip shaping 2, the pelvis shaping 10, the limit-cycle rank 3 deg; the twist
+ * criterion, newer than both, off. */
+static void check_v2_v3_options(const nms_optimize_options *o, double fall_pelvis_deg,
+                                double track_trunk) {
+  assert_int_equal(o->population, 4);
+  assert_int_equal(o->walk.starts, 2);
+  assert_close(o->walk.max_time_s, 0.3, 1e-15);
+  assert_close(o->walk.sim.assist_cut[NMS_ASSIST_thorax], 1.0, 0);
+  assert_close(o->walk.sim.assist_cut[NMS_ASSIST_hips], 0.5, 0);
+  assert_close(o->walk.sim.assist_cut[NMS_ASSIST_pelvis_pitch], 1.0, 0);
+  assert_close(o->walk.sim.fall_pelvis_deg, fall_pelvis_deg, 0);
+  assert_close(o->walk.sim.fall_twist_deg, 0.0, 0);
+  assert_close(o->walk.sim.fall_height_frac, 0.8, 0);
+  assert_close(o->walk.sim.fall_tilt_deg, 45.0, 0);
+  assert_close(o->walk.sim.fall_yaw_deg, 45.0, 0);
+  assert_close(o->walk.sim.fall_flight_s, 0.05, 0);
+  assert_close(o->walk.track_hips.weight, 2.0, 0);
+  assert_close(o->walk.track_pelvis.weight, 10.0, 0);
+  assert_close(o->walk.track_trunk.weight, track_trunk, 0);
+  assert_close(o->walk.cycle_ref_rad, 3.0 * M_PI / 180.0, 1e-15);
+}
+
 /* A version-2 checkpoint (tests/data/checkpoint-v2: written by the build of session 7, before
- * the pelvis criterion and the trunk shaping; params/start_reference.par, population 4, seed
- * 3, two starts, 0.3 s evaluations, the aid at 1 with "thorax,hips=0.5,pelvis_pitch" off, the
- * hip shaping 2, the pelvis shaping 10, the limit-cycle rank 3 deg): its options read as
- * given, the pelvis criterion and the trunk shaping off, and generation 3 is the session-7
- * build's. */
+ * the pelvis criterion and the trunk shaping): its options read as given, those two off, and
+ * generation 3 is the session-7 build's. */
 static void test_checkpoint_v2(void **st) {
   (void)st;
   nms_optimize_options o;
   resume_old_checkpoint("v2", &o,
                         "3,12,0.646410504814,0.458738919658,0.646410504814,0,0.485756580164,0.3,"
                         "4.11975283783,7.89337578705e+16,1.26688441682e-07,0.0094811760603,");
-  assert_int_equal(o.population, 4);
-  assert_int_equal(o.walk.starts, 2);
-  assert_close(o.walk.max_time_s, 0.3, 1e-15);
-  assert_close(o.walk.sim.assist_cut[NMS_ASSIST_thorax], 1.0, 0);
-  assert_close(o.walk.sim.assist_cut[NMS_ASSIST_hips], 0.5, 0);
-  assert_close(o.walk.sim.assist_cut[NMS_ASSIST_pelvis_pitch], 1.0, 0);
-  assert_close(o.walk.sim.fall_pelvis_deg, 0.0, 0);
-  assert_close(o.walk.sim.fall_twist_deg, 0.0, 0);
-  assert_close(o.walk.sim.fall_tilt_deg, 45.0, 0);
-  assert_close(o.walk.track_hips.weight, 2.0, 0);
-  assert_close(o.walk.track_pelvis.weight, 10.0, 0);
-  assert_close(o.walk.track_trunk.weight, 0.0, 0);
-  assert_close(o.walk.cycle_ref_rad, 3.0 * M_PI / 180.0, 1e-15);
+  check_v2_v3_options(&o, 0.0, 0.0);
 }
 
 /* A version-3 checkpoint (tests/data/checkpoint-v3: written by the build of session 8, before
- * the twist criterion; as checkpoint-v2, with the pelvis criterion 30 deg and the trunk
- * shaping 5): its options read as given (the pelvis criterion, just before the new field,
- * and the fall height, just after it, included), the twist criterion off, and generation 3
- * is the session-8 build's. */
+ * the twist criterion; the pelvis criterion 30 deg and the trunk shaping 5): its options read
+ * as given (the pelvis criterion, just before the new field, and the fall height, just after
+ * it, included), and generation 3 is the session-8 build's. */
 static void test_checkpoint_v3(void **st) {
   (void)st;
   nms_optimize_options o;
@@ -699,22 +709,7 @@ static void test_checkpoint_v3(void **st) {
                         "3,12,0.474221932536,0.317809135166,0.466368201253,0,0.240126889962,"
                         "0.2476,5.74691804824,3.02892367547e+16,3.30149653739e-07,"
                         "0.00947774523913,");
-  assert_int_equal(o.population, 4);
-  assert_int_equal(o.walk.starts, 2);
-  assert_close(o.walk.max_time_s, 0.3, 1e-15);
-  assert_close(o.walk.sim.assist_cut[NMS_ASSIST_thorax], 1.0, 0);
-  assert_close(o.walk.sim.assist_cut[NMS_ASSIST_hips], 0.5, 0);
-  assert_close(o.walk.sim.assist_cut[NMS_ASSIST_pelvis_pitch], 1.0, 0);
-  assert_close(o.walk.sim.fall_pelvis_deg, 30.0, 0);
-  assert_close(o.walk.sim.fall_twist_deg, 0.0, 0);
-  assert_close(o.walk.sim.fall_height_frac, 0.8, 0);
-  assert_close(o.walk.sim.fall_tilt_deg, 45.0, 0);
-  assert_close(o.walk.sim.fall_yaw_deg, 45.0, 0);
-  assert_close(o.walk.sim.fall_flight_s, 0.05, 0);
-  assert_close(o.walk.track_hips.weight, 2.0, 0);
-  assert_close(o.walk.track_pelvis.weight, 10.0, 0);
-  assert_close(o.walk.track_trunk.weight, 5.0, 0);
-  assert_close(o.walk.cycle_ref_rad, 3.0 * M_PI / 180.0, 1e-15);
+  check_v2_v3_options(&o, 30.0, 5.0);
 }
 
 int main(void) {
