@@ -508,6 +508,43 @@ FAKE_LOG=$tmp/r0.log OUT=$tmp/r0 NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 HIPS_STEP
     "$tmp/r0/frontal/best.par" "$tmp/r0/start_transverse.par"
 report $? "ROTATION_START=0: no scan, the pair's gains and alpha_7 as the frontal stage left them"
 
+echo "acquire flow: the pull in the sagittal plane (PULL_SAGITTAL)"
+start "$tmp/ps"
+FAKE_LOG=$tmp/ps.log OUT=$tmp/ps NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_FINAL=5 LEVELS="0.5" \
+  STALL=60 HIPS_STEP=0.5 PULL_SAGITTAL=1 sh "$here/tools/acquire.sh" > "$tmp/ps.out" 2>&1
+check "the script ends with 0" [ $? -eq 0 ]
+grep '^optimize --params' "$tmp/ps.log" |
+  sed 's/.*--assist \([^ ]*\) --stage \([^ ]*\) --assist-off \([^ ]*\).*--out .*\/\([^/ ]*\)$/\4 \1 \2 \3/' \
+  > "$tmp/ps.stages"
+cat > "$tmp/ps.expect" <<'EXP'
+sagittal 1 sagittal none
+sagittal-p 1 sagittal pelvis_pitch
+sagittal-pull-0.25 1 sagittal pull=0.25,pelvis_pitch
+sagittal-pull-0.5 1 sagittal pull=0.5,pelvis_pitch
+sagittal-pull-0.75 1 sagittal pull=0.75,pelvis_pitch
+sagittal-pull-1 1 sagittal pull=1,pelvis_pitch
+frontal 1 frontal pelvis_pitch,pull
+transverse 1 3d pelvis_pitch,pull
+trunk-0.25 1 3d thorax=0.25,pelvis_pitch,pull
+trunk-0.5 1 3d thorax=0.5,pelvis_pitch,pull
+trunk-0.75 1 3d thorax=0.75,pelvis_pitch,pull
+trunk-1 1 3d thorax=1,pelvis_pitch,pull
+hips-0.5 1 3d thorax,harness,hips=0.5,heading=0.5,pelvis_pitch,pull
+hips-1 1 3d thorax,harness,hips=1,heading=1,pelvis_pitch,pull
+pelvis1-0.5 0.5 3d thorax,hips,heading,harness,pull,pelvis_pitch
+final 0 3d none
+EXP
+check "the pull goes in four sagittal steps after sagittal-p and stays off (no stage names it twice; the hips steps without pull=)" \
+  cmp -s "$tmp/ps.stages" "$tmp/ps.expect"
+diff "$tmp/ps.stages" "$tmp/ps.expect" | head -5
+check "the run is marked" [ -f "$tmp/ps/pull_sagittal" ]
+# a run whose frontal stage began without the steps goes on without them: run a
+check "a run begun before goes on without them" [ ! -f "$tmp/a/pull_sagittal" ]
+grep -q -- '--out [^ ]*/sagittal-pull' "$tmp/a.log"
+report $((!$?)) "... (run a: no sagittal-pull stage)"
+sh "$here/tools/save_state.sh" "$tmp/ps" "$tmp/saved-ps" > /dev/null
+check "save_state keeps the mark" [ -f "$tmp/saved-ps/pull_sagittal" ]
+
 echo "acquire flow: the thorax steps (THORAX_STEP)"
 # a step that never walks: it restarts once, gives up, and the step halves; after a step that
 # walked it doubles back

@@ -95,7 +95,9 @@
 # begun from here on), FALL_TWIST (15 deg; empty for off: from the transverse stage on, a
 # lumbar rotation over this either way is a fall, in the runs whose transverse stage begins
 # with it, below), ROTATION_START (1: the lumbar rotation pair's start at the transverse
-# stage, below; 0 for the runs begun before session 9), NMS (the binary, build/nmsgait).
+# stage, below; 0 for the runs begun before session 9), PULL_SAGITTAL (0; 1: the pull goes
+# in steps in the sagittal plane, after sagittal-p, below), PULL_STEP (0.25) and
+# PULL_MIN_STEP (0.0625), NMS (the binary, build/nmsgait).
 set -e
 cd "$(dirname "$0")/.."
 LEVELS=${LEVELS:-"0.7 0.5 0.35 0.25 0.15 0.08 0.04"}
@@ -140,6 +142,10 @@ FALL_PELVIS=${FALL_PELVIS-30}  # set but empty: off
 TRACK_TRUNK=${TRACK_TRUNK-5}  # set but empty: off
 FALL_TWIST=${FALL_TWIST-15}  # set but empty: off
 ROTATION_START=${ROTATION_START:-1}
+PULL_SAGITTAL=${PULL_SAGITTAL:-0}
+PULL_STEP=${PULL_STEP:-0.25}
+PULL_MIN_STEP=${PULL_MIN_STEP:-0.0625}
+pull_off=  # 1 once the pull steps of the sagittal plane are behind (below)
 THORAX_MIN_STEP=${THORAX_MIN_STEP:-0.0625}
 NMS=${NMS:-./build/nmsgait}  # a frozen copy keeps a long run on one binary
 # the sign rules of the feedback gains follow each pair's orientation, which only the sign
@@ -292,7 +298,8 @@ stage() {
 }
 
 # cut_steps NAME MAX_STEP MIN_STEP PARTS_FN WHAT [BEFORE_FN]: takes a share of the aid away in
-# steps, from the share `reached` to 1, each step a stage NAME-CUT (mode 3) from `prev` with
+# steps, from the share `reached` to 1, each step a stage NAME-CUT (mode 3, held DOF as
+# `cut_mode`: 3d unless set) from `prev` with
 # the parts `PARTS_FN CUT` off (BEFORE_FN runs before each, with `cut` set); after a step that
 # walked, `prev` is its best, `reached` its cut and the step doubles (up to MAX_STEP); after
 # one that gave up, the step halves, and below MIN_STEP the script stops, naming WHAT.
@@ -301,7 +308,7 @@ cut_steps() {
   while awk -v r="$reached" 'BEGIN { exit !(r < 1) }'; do
     cut=$(awk -v r="$reached" -v s="$step" 'BEGIN { c = r + s; if (c > 0.999) c = 1; printf "%g", c }')
     [ -n "${6:-}" ] && "$6"
-    if stage "$1-$cut" "$prev" 1 "$GEN_STAGE" 3 3d "" "$("$4" "$cut")"; then
+    if stage "$1-$cut" "$prev" 1 "$GEN_STAGE" 3 "${cut_mode:-3d}" "" "$("$4" "$cut")"; then
       prev=$STAGE_DIR/best.par
       reached=$cut
       step=$(awk -v s="$step" -v m="$2" 'BEGIN { s *= 2; if (s > m) s = m; printf "%g", s }')
@@ -330,9 +337,19 @@ fi
 # from acq53's sagittal walker) and 58 (acq56); acq53's, with it, at 141.  The roll part stays
 # to the pelvis levels.  pp PARTS: PARTS with the pitch part off when asked.
 pp() {
+  pp_parts=${1:-none}
   if [ "$PELVIS_PITCH_OFF" = 1 ]; then
-    case "$1" in none | "") echo pelvis_pitch ;; *) echo "$1,pelvis_pitch" ;; esac
-  else echo "${1:-none}"; fi
+    case "$pp_parts" in none) pp_parts=pelvis_pitch ;; *) pp_parts="$pp_parts,pelvis_pitch" ;; esac
+  fi
+  # and the pull, once the sagittal pull steps are behind (PULL_SAGITTAL), unless named
+  if [ "$pull_off" = 1 ]; then
+    case ",$pp_parts," in
+      *,pull,* | *,pull=*) ;;
+      ,none,) pp_parts=pull ;;
+      *) pp_parts="$pp_parts,pull" ;;
+    esac
+  fi
+  echo "$pp_parts"
 }
 # first the sagittal plane (frontal and transverse DOF held exactly), with the full aid; the 45
 # parameters that act only on the held DOF (the lumbar bending and rotation pairs, the hip
@@ -454,6 +471,27 @@ if [ "$PELVIS_PITCH_OFF" = 1 ] && { [ -d "$OUT/sagittal-p" ] || [ ! -f "$OUT/sta
   stage_sigma=$STEP_SIGMA
   stage sagittal-p "$STAGE_DIR/best.par" 1 "$GEN_STAGE" 1 sagittal "" pelvis_pitch
   stage_sigma=$SIGMA
+fi
+# With PULL_SAGITTAL (1; 0, the default, until a chain has gone through it) the pull toward
+# 1.3 m/s goes next, in steps in the sagittal plane (stages sagittal-pull-CUT, as the thorax
+# steps: PULL_STEP, halving to PULL_MIN_STEP after a step that gives up), and stays off from
+# then on: every walker so far was propelled by it.  acq56's sagittal-p walker walks 12 s with
+# it, 1.5 s with half of it and 0.79 s without it (going backward); acq63's trunk-0.75 walker
+# (3-D) 12 s, 2.5 s and 0.95 s; the search had taken the ankle's plantarflexion gain lambda_16
+# from the fit's -31 N m to -5.8 and the hip's lambda_11 from 6.4 to 34 (docs/acquisition.md,
+# "Session 9").  Only in a run whose frontal stage has not begun (the file pull_sagittal
+# records that a run has the steps).
+if [ "$PULL_SAGITTAL" = 1 ] && [ ! -f "$OUT/start_frontal.par" ]; then touch "$OUT/pull_sagittal"; fi
+if [ -f "$OUT/pull_sagittal" ]; then
+  prev=$STAGE_DIR/best.par
+  reached=0
+  stage_sigma=$STEP_SIGMA
+  cut_mode=sagittal
+  pull_parts() { pp "pull=$1"; }
+  cut_steps sagittal-pull "$PULL_STEP" "$PULL_MIN_STEP" pull_parts "the pull"
+  cut_mode=
+  stage_sigma=$SIGMA
+  pull_off=1
 fi
 # then the frontal plane too (the transverse DOF held: pelvis yaw, lumbar and hip rotation),
 # with the full aid; the parameters that act only on the transverse DOF stay fixed
@@ -655,9 +693,9 @@ hips_parts() {
   pp "$(hips_parts_ "$1")"
 }
 hips_parts_() {
-  awk -v c="$1" -v p="$PULL_WITH_HIPS" -v pv="$PELVIS_WITH_HIPS" 'BEGIN {
+  awk -v c="$1" -v p="$PULL_WITH_HIPS" -v pv="$PELVIS_WITH_HIPS" -v off="$pull_off" 'BEGIN {
     s = sprintf("thorax,harness,hips=%g,heading=%g", c, c)
-    if (p == 1 && c > 0.5) s = s sprintf(",pull=%g", 2 * (c - 0.5))
+    if (p == 1 && c > 0.5 && off != 1) s = s sprintf(",pull=%g", 2 * (c - 0.5))
     if (pv > 0) s = s sprintf(",pelvis=%g", pv * c)
     print s }'
 }
@@ -686,7 +724,7 @@ stage_sigma=$STEP_SIGMA
 cut_steps hips "$HIPS_STEP" "$HIPS_MIN_STEP" hips_parts "the hip and heading springs" hips_again
 # then the pull toward 1.3 m/s goes (the walk must propel itself), with every parameter
 # searched again; with PULL_WITH_HIPS it went with the hip springs
-if [ "$PULL_WITH_HIPS" != 1 ]; then
+if [ "$PULL_WITH_HIPS" != 1 ] && [ "$pull_off" != 1 ]; then
   stage pull "$prev" 1 "$GEN_STAGE" 1 3d "" "$(pp thorax,hips,heading,harness,pull)"
 fi
 # and last the pelvis spring, the one part without which every candidate fell at once,
