@@ -95,7 +95,7 @@ typedef struct {
   double fall_pelvis_deg;
   /* and the lumbar spine twisted more than fall_twist_deg (|q5|, the lumbar rotation, the
    * trunk's only axial joint; 0 = not checked): the 3-D walkers of session 8 swung it +-35 deg
-   * (measured walking: -8.5 to +4.6), where the trunk muscles can give it 5 N m more at most
+   * (measured walking: -8.5 to +4.6); at 20 deg the trunk muscles can give it only 5 N m more
    * (docs/acquisition.md, "Session 9").  Right after fall_pelvis_deg: checkpoints of version 3
    * and before are one double shorter here */
   double fall_twist_deg;

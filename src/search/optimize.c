@@ -22,7 +22,8 @@
 #endif
 
 #define CKPT_MAGIC "NMSOPTCK"
-/* 2 since session 7 (the aid's part pelvis_pitch); 1: one part fewer, read still */
+/* 4 since session 9 (fall_twist_deg), 3 since session 8 (fall_pelvis_deg), 2 since session 7
+ * (the aid's part pelvis_pitch); 1: one part fewer; all read still */
 #define CKPT_VERSION 4u
 #define MSG_CAP 256
 
