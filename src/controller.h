@@ -24,10 +24,6 @@ int nms_controller_make(const nms_params *p, nms_controller *c, nms_error *err);
  * default: u_odd = 0.1, u_even = 0, z = 0 (a small asymmetry that starts every pair). */
 void nms_controller_initial(const nms_controller *c, double *u, double *z);
 
-/* The neural part of one derivative evaluation, after body_set_state, muscle_geometry and
- * contact_forces: sets d->stim, d->c_joint and the neural derivatives du, dz (1-based).
- * held: DOF held by a constraint (nms_options.locked), left out of the static optimization.
- * solve 0: keep the stimuli of the last solve (nms_options.so_per_step). */
 /* A10's problem of group g at the data's posture: A (row-major, rows x the group's muscles)
  * with A_im = r_im dF_m/ds_m (N m per unit stimulus) and, if c is not NULL, the commands c_i
  * of d->c_joint, for the group's DOF in order less those held (bit = paper index); returns
@@ -35,6 +31,10 @@ void nms_controller_initial(const nms_controller *c, double *u, double *z);
 int nms_group_matrix(const nms_model *m, const nms_data *d, int g, unsigned long held,
                      double *A, double *c);
 
+/* The neural part of one derivative evaluation, after body_set_state, muscle_geometry and
+ * contact_forces: sets d->stim, d->c_joint and the neural derivatives du, dz (1-based).
+ * held: DOF held by a constraint (nms_options.locked), left out of the static optimization.
+ * solve 0: keep the stimuli of the last solve (nms_options.so_per_step). */
 void nms_controller_eval(const nms_model *m, const nms_controller *c, nms_data *d,
                          const double *q, const double *qd, const double *u, const double *z,
                          double *du, double *dz, unsigned long held, int solve);

@@ -400,7 +400,7 @@ static int check_fall(const nms_model *m, const nms_options *opt, const nms_data
              opt->fall_pelvis_deg);
     return 1;
   }
-  double twist;
+  double twist; /* q5, the lumbar rotation (coord[] is in paper order) */
   if (opt->fall_twist_deg > 0 &&
       fabs(twist = x[m->coord[5 - 1].qpos] * 180.0 / M_PI) > opt->fall_twist_deg) {
     snprintf(cause, cap, "lumbar spine twisted %.1f deg (limit %.1f)", twist, opt->fall_twist_deg);

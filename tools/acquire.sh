@@ -163,16 +163,25 @@ first_walk() { awk -F, 'NR > 1 && $3 >= 1000 { print $1; exit }' "$1/history.csv
 done_gens() { tail -n 1 "$1/history.csv" | cut -d, -f1; }
 # a number field of a summary.json, or nothing
 json_field() { sed -n "s/.*\"$2\":[[:space:]]*\([-0-9.eE+]*\).*/\1/p" "$1" 2>/dev/null || true; }
+# search_run PAR LEVEL HOLD PARTS_OFF OUT [OPTION...]: a run of PAR as the search evaluates
+# it (MAX_TIME and the search's fall criteria; OPTIONs: a stage's own criteria), into OUT
+search_run() {
+  sr_par=$1 sr_level=$2 sr_hold=$3 sr_parts=$4 sr_out=$5
+  shift 5
+  $NMS simulate --params "$sr_par" --assist "$sr_level" --assist-off "$sr_parts" --hold "$sr_hold" \
+    --duration "$MAX_TIME" --fall-height 0.8 "$@" \
+    --fall-tilt 45 --fall-yaw 45 --fall-flight 0.05 --out "$sr_out" > /dev/null 2>&1
+}
 # the mean aid load of a run's best (a re-run of best.par, as evaluated, into DIR/best-run)
 best_load() { # DIR LEVEL sagittal|frontal|3d [PARTS_OFF]
   hold=none
   [ "$3" = sagittal ] && hold=sagittal
   [ "$3" = frontal ] && hold=transverse
-  $NMS simulate --params "$1/best.par" --assist "$2" --assist-off "${4:-none}" --hold "$hold" \
-    --duration "$MAX_TIME" --fall-height 0.8 $(fall_opts "$1") \
-    --fall-tilt 45 --fall-yaw 45 --fall-flight 0.05 --out "$1/best-run" > /dev/null 2>&1 || return 0
+  search_run "$1/best.par" "$2" "$hold" "${4:-none}" "$1/best-run" $(fall_opts "$1") || return 0
   json_field "$1/best-run/summary.json" assist_mean_load
 }
+# set_param PAR NAME VALUE: PAR with the parameter NAME set to VALUE
+set_param() { awk -v n="$2" -v v="$3" '$1 == n { $2 = v } { print }' "$1"; }
 
 # the pelvis and twist criteria of a stage (the files fall_pelvis and fall_twist record that
 # it has them), as options
@@ -557,11 +566,9 @@ ROTATION_GAINS=${ROTATION_GAINS:-"1 2 5 10 20 50"}
 rotation_scan() {
   rs_best=; rs_best_t=-1
   for a7 in $ROTATION_GAINS; do
-    awk -v a="$a7" '$1 == "alpha_7" { $2 = a } { print }' "$1" > "$1.scan.par"
-    $NMS simulate --params "$1.scan.par" --assist 1 --assist-off "$(pp none)" --hold none \
-      --duration "$MAX_TIME" --fall-height 0.8 ${fall_pelvis:+--fall-pelvis "$fall_pelvis"} \
-      ${FALL_TWIST:+--fall-twist "$FALL_TWIST"} --fall-tilt 45 --fall-yaw 45 --fall-flight 0.05 \
-      --out "$1.scan" > /dev/null 2>&1 || continue
+    set_param "$1" alpha_7 "$a7" > "$1.scan.par"
+    search_run "$1.scan.par" 1 none "$(pp none)" "$1.scan" \
+      ${fall_pelvis:+--fall-pelvis "$fall_pelvis"} ${FALL_TWIST:+--fall-twist "$FALL_TWIST"} || continue
     rs_t=$(json_field "$1.scan/summary.json" sim_time_s)
     echo "acquire: transverse start, alpha_7 $a7: ${rs_t:-?} s" >&2
     [ -n "$rs_t" ] || continue
@@ -591,8 +598,7 @@ if [ ! -f "$OUT/start_transverse.par" ]; then
   if [ "$ROTATION_START" = 1 ]; then
     a7=$(rotation_scan "$OUT/start_transverse.par.tmp")
     if [ -n "$a7" ]; then
-      awk -v a="$a7" '$1 == "alpha_7" { $2 = a } { print }' "$OUT/start_transverse.par.tmp" \
-        > "$OUT/start_transverse.par.a7"
+      set_param "$OUT/start_transverse.par.tmp" alpha_7 "$a7" > "$OUT/start_transverse.par.a7"
       mv "$OUT/start_transverse.par.a7" "$OUT/start_transverse.par.tmp"
       echo "acquire: the transverse stage starts with alpha_7 $a7"
     fi
