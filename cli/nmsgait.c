@@ -25,7 +25,7 @@ static void usage(FILE *f) {
         "                        [--output-rate HZ] [--hold sagittal] [--so-per-step] [--report]\n"
         "                        [--assist LEVEL] [--fall-height FRAC] [--fall-tilt DEG]\n"
         "                        [--fall-yaw DEG] [--fall-flight S] [--fall-pelvis DEG]\n"
-        "                        [--fall-twist DEG] [--assist-off PARTS]\n"
+        "                        [--fall-twist DEG] [--fall-stall M_PER_S] [--assist-off PARTS]\n"
         "                        --out DIR\n"
         "       nmsgait bench [--json] [--accuracy] [--model FILE] [--params FILE] [--sim-seconds S]\n"
         "       nmsgait optimize [--params START.par] [--algorithm cmaes|ga] ... --out DIR  (optimize --help)\n"
@@ -48,6 +48,8 @@ static void usage(FILE *f) {
         "  --fall-yaw DEG  ... or the pelvis heading over DEG from +X (default off)\n"
         "  --fall-pelvis DEG  ... or the pelvis tilted over DEG from upright (default off)\n"
         "  --fall-twist DEG  ... or the lumbar rotation over DEG either way (default off)\n"
+        "  --fall-stall V  ... or the pelvis gone forward less than V x 2 s in a 2 s window\n"
+        "                (m/s; windows from t = 0; default off)\n"
         "  --fall-flight S  ... or both feet off the ground for over S seconds (default off)\n"
         "  --assist-off PARTS  with --assist: these parts of the aid off, comma-separated:\n"
         "                thorax, pelvis, heading, harness, pull, hips, pelvis_pitch (the\n"
@@ -122,7 +124,7 @@ static int cmd_simulate(int argc, char **argv) {
                 !strcmp(a, "--hold") || !strcmp(a, "--assist") || !strcmp(a, "--fall-height") ||
                 !strcmp(a, "--fall-tilt") || !strcmp(a, "--fall-yaw") || !strcmp(a, "--fall-flight") ||
                 !strcmp(a, "--fall-pelvis") || !strcmp(a, "--fall-twist") ||
-                !strcmp(a, "--assist-off");
+                !strcmp(a, "--fall-stall") || !strcmp(a, "--assist-off");
     if (!known) {
       fprintf(stderr, "nmsgait simulate: unknown option '%s' (see nmsgait --help)\n", a);
       return NMS_ERR_INPUT;
@@ -172,6 +174,7 @@ static int cmd_simulate(int argc, char **argv) {
       else if (!strcmp(a, "--fall-flight")) opt.fall_flight_s = x;
       else if (!strcmp(a, "--fall-pelvis")) opt.fall_pelvis_deg = x;
       else if (!strcmp(a, "--fall-twist")) opt.fall_twist_deg = x;
+      else if (!strcmp(a, "--fall-stall")) opt.fall_stall_mps = x;
       else if (!strcmp(a, "--output-rate")) {
         if (!(x > 0)) return fail_input("option --output-rate: must be > 0");
         rate_hz = x;

@@ -49,7 +49,8 @@ static void optimize_usage(FILE *f) {
         "                 from vertical (45), pelvis heading over DEG from +X (45); --fall-flight S:\n"
         "                 both feet off the ground for over S (0.05); --fall-pelvis DEG: the\n"
         "                 pelvis tilted over DEG from upright (off); --fall-twist DEG: the\n"
-        "                 lumbar rotation over DEG either way (off)\n"
+        "                 lumbar rotation over DEG either way (off); --fall-stall V: the\n"
+        "                 pelvis gone forward less than V x 2 s in a 2 s window (m/s; off)\n"
         "  --track CSV    shape the score of falls toward the sagittal leg angles of measured\n"
         "                 walking (data/gait-reference/kinematics.csv), tracked in time;\n"
         "                 --track-cycle S (1.1), --track-weight W (1 per second of tracking;\n"
@@ -209,8 +210,8 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                         "--max-time", "--sigma", "--out", "--resume",
                                         "--dt", "--integrator", "--stage", "--assist",
                                         "--fall-height", "--fall-tilt", "--fall-yaw",
-                                        "--fall-pelvis", "--fall-twist", "--fall-flight", "--track",
-                                        "--track-cycle",
+                                        "--fall-pelvis", "--fall-twist", "--fall-stall",
+                                        "--fall-flight", "--track", "--track-cycle",
                                         "--track-weight", "--track-sigma", "--track-limit",
                                         "--track-hips", "--track-pelvis", "--track-trunk",
                                         "--rank-cycle", "--starts",
@@ -268,7 +269,8 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
       o.walk.sim.dt_s = d;
     } else if (!strcmp(a, "--assist") || !strcmp(a, "--fall-height") || !strcmp(a, "--fall-tilt") ||
                !strcmp(a, "--fall-yaw") || !strcmp(a, "--fall-flight") ||
-               !strcmp(a, "--fall-pelvis") || !strcmp(a, "--fall-twist")) {
+               !strcmp(a, "--fall-pelvis") || !strcmp(a, "--fall-twist") ||
+               !strcmp(a, "--fall-stall")) {
       char *end;
       errno = 0;
       d = strtod(v, &end);
@@ -280,9 +282,11 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
       if (!strcmp(a, "--fall-pelvis")) bad |= d > 180, o.walk.sim.fall_pelvis_deg = d;
       if (!strcmp(a, "--fall-twist")) bad |= d > 180, o.walk.sim.fall_twist_deg = d;
       if (!strcmp(a, "--fall-flight")) bad |= d > 1e6, o.walk.sim.fall_flight_s = d;
+      if (!strcmp(a, "--fall-stall")) bad |= d > 100, o.walk.sim.fall_stall_mps = d;
       if (bad) return opt_fail(a, v, !strcmp(a, "--assist")        ? "is not in [0, 10]"
                                      : !strcmp(a, "--fall-height") ? "is not in [0, 1)"
                                      : !strcmp(a, "--fall-flight") ? "is not a time >= 0 s"
+                                     : !strcmp(a, "--fall-stall")  ? "is not in [0, 100] m/s"
                                                                    : "is not in [0, 180] deg");
     } else if (!strcmp(a, "--assist-off")) {
       nms_error aerr = {0};

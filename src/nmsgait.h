@@ -99,6 +99,12 @@ typedef struct {
    * (docs/acquisition.md, "Session 9").  Right after fall_pelvis_deg: checkpoints of version 3
    * and before are one double shorter here */
   double fall_twist_deg;
+  /* and the pelvis gone forward less than fall_stall_mps x NMS_STALL_WINDOW_S in a window of
+   * NMS_STALL_WINDOW_S (windows from t = 0 on; 0 = not checked): without the aid's pull the
+   * search's best stood 12 s on the spot, which outscored walking a few steps (docs/
+   * acquisition.md, "Session 10").  Right after fall_twist_deg: checkpoints of version 4 and
+   * before are one double shorter here */
+  double fall_stall_mps;
   /* fall criteria: the pelvis below fall_height_frac of its standing height (0 = the model's
    * default, one half), or the thorax tilted more than fall_tilt_deg from the vertical (0 =
    * not checked); the search uses stricter ones than a plain simulation, so that a crouch or
@@ -116,6 +122,9 @@ typedef struct {
   void (*on_sample)(void *ctx, double t, const double *x, int n);
   void *on_sample_ctx;
 } nms_options;
+
+/* the window of the stall criterion (fall_stall_mps) */
+#define NMS_STALL_WINDOW_S 2.0
 
 void nms_options_default(nms_options *opt);
 

@@ -342,6 +342,7 @@ static int write_summary(const nms_model *m, const nms_controller *ctrl, const n
   json_num(o, "fall_yaw_deg", opt->fall_yaw_deg > 0 ? opt->fall_yaw_deg : NAN);
   json_num(o, "fall_pelvis_deg", opt->fall_pelvis_deg > 0 ? opt->fall_pelvis_deg : NAN);
   json_num(o, "fall_twist_deg", opt->fall_twist_deg > 0 ? opt->fall_twist_deg : NAN);
+  json_num(o, "fall_stall_mps", opt->fall_stall_mps > 0 ? opt->fall_stall_mps : NAN);
   json_num(o, "fall_flight_s", opt->fall_flight_s > 0 ? opt->fall_flight_s : NAN);
   if (opt->friction_mu > 0) cJSON_AddNumberToObject(o, "friction_mu", opt->friction_mu);
   else cJSON_AddStringToObject(o, "friction_mu", "off (paper model: no friction limit)");
@@ -475,6 +476,11 @@ static int validate_options(const nms_model *m, const nms_options *opt, nms_erro
                   opt->fall_twist_deg);
     return -1;
   }
+  if (!(opt->fall_stall_mps >= 0 && opt->fall_stall_mps <= 100)) {
+    nms_error_set(err, NMS_ERR_INPUT, "option --fall-stall: %g is not in [0, 100] m/s",
+                  opt->fall_stall_mps);
+    return -1;
+  }
   if (!(opt->fall_tilt_deg >= 0 && opt->fall_tilt_deg <= 180)) {
     nms_error_set(err, NMS_ERR_INPUT, "option --fall-tilt: %g is not in [0, 180] deg", opt->fall_tilt_deg);
     return -1;
@@ -547,6 +553,9 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
   const long nsteps = (long)floor(opt->duration_s / h + 0.5);
   const long out_every = (long)floor(opt->output_dt_s / h + 0.5);
   double energy_J = 0, tension_int = 0, assist_int = 0, limit_int = 0, x0 = 0, flight_s = 0;
+  /* the stall criterion: the pelvis's x at the start of the window, and the window in steps */
+  double stall_x = 0;
+  const long stall_every = (long)floor(NMS_STALL_WINDOW_S / h + 0.5);
   double assist_part_int[NMS_ASSIST_NPART] = {0};
   double pair_on[NMS_NPAIR][2] = {{0}};
   long pair_switches[NMS_NPAIR] = {0};
@@ -564,7 +573,7 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
       res->fall_time_s = t;
       break;
     }
-    if (step == 0) x0 = body_xpos(d, m->pelvis_body)[0];
+    if (step == 0) stall_x = x0 = body_xpos(d, m->pelvis_body)[0];
     if (step == 0) gait_start(d, &gait);
     if (gait_update(m, d, &gait, t, x) && gait.nright == opt->capture_right_strike) {
       res->captured = 1;
@@ -581,6 +590,18 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
       res->fell = 1;
       res->fall_time_s = t;
       break;
+    }
+    if (opt->fall_stall_mps > 0 && step > 0 && step % stall_every == 0) {
+      const double px = body_xpos(d, m->pelvis_body)[0];
+      if (px - stall_x < opt->fall_stall_mps * NMS_STALL_WINDOW_S) {
+        snprintf(res->fall_cause, sizeof res->fall_cause,
+                 "pelvis went %.3f m forward in %.1f s (at least %.3f m: stalled)", px - stall_x,
+                 NMS_STALL_WINDOW_S, opt->fall_stall_mps * NMS_STALL_WINDOW_S);
+        res->fell = 1;
+        res->fall_time_s = t;
+        break;
+      }
+      stall_x = px;
     }
     res->distance_m = body_xpos(d, m->pelvis_body)[0] - x0;
     if (step == nsteps || (opt->stop_after_steps > 0 && gait.nstrike >= opt->stop_after_steps)) break;

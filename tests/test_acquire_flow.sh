@@ -542,8 +542,21 @@ check "the run is marked" [ -f "$tmp/ps/pull_sagittal" ]
 check "a run begun before goes on without them" [ ! -f "$tmp/a/pull_sagittal" ]
 grep -q -- '--out [^ ]*/sagittal-pull' "$tmp/a.log"
 report $((!$?)) "... (run a: no sagittal-pull stage)"
+# the stall criterion (FALL_STALL, 0.25) from the pull steps on: the run and every stage from
+# sagittal-pull-0.25 on record it and their searches have it; the sagittal stages before not
+check "the run records the stall criterion" [ "$(cat "$tmp/ps/fall_stall" 2>/dev/null)" = 0.25 ]
+awk '/^optimize --params/ { n = $0; sub(/.*--out .*\//, "", n); has = index($0, "--fall-stall 0.25 ") > 0
+    pre = (n == "sagittal" || n == "sagittal-p"); if (has == pre) bad = 1; m++ }
+    END { exit bad || m < 10 }' "$tmp/ps.log" &&
+  [ "$(cat "$tmp/ps/sagittal-pull-0.25/fall_stall")" = 0.25 ] &&
+  [ "$(cat "$tmp/ps/hips-1/fall_stall")" = 0.25 ] && [ ! -f "$tmp/ps/sagittal-p/fall_stall" ]
+report $? "... every search from sagittal-pull-0.25 on has --fall-stall 0.25 and records it; sagittal and sagittal-p not"
+grep -q -- '--fall-stall' "$tmp/a.log"
+report $((!$?)) "... a run without the pull steps (run a) has no stall criterion"
 sh "$here/tools/save_state.sh" "$tmp/ps" "$tmp/saved-ps" > /dev/null
 check "save_state keeps the mark" [ -f "$tmp/saved-ps/pull_sagittal" ]
+[ "$(cat "$tmp/saved-ps/fall_stall")" = 0.25 ] && [ "$(cat "$tmp/saved-ps/frontal/fall_stall")" = 0.25 ]
+report $? "save_state keeps the stall marks (the run's and a stage's)"
 
 echo "acquire flow: the thorax steps (THORAX_STEP)"
 # a step that never walks: it restarts once, gives up, and the step halves; after a step that

@@ -255,6 +255,76 @@ static void test_fall_twist(void **st) {
                        "lumbar spine twisted ");
 }
 
+/* the summary's sim_time_s and whether it contains TEXT */
+static double summary_time(const char *dir, const char *text, int *has_text) {
+  char path[512];
+  snprintf(path, sizeof path, "%s/%s/summary.json", tmpdir, dir);
+  size_t len;
+  char *sum = slurp(path, &len);
+  char *ts = strstr(sum, "\"sim_time_s\":");
+  assert_non_null(ts);
+  double t = strtod(ts + strlen("\"sim_time_s\":"), NULL);
+  *has_text = strstr(sum, text) != NULL;
+  free(sum);
+  return t;
+}
+
+/* the stall criterion (--fall-stall V): the pelvis's forward travel in each 2 s window, read
+ * from the recorded pelvis_tx of a run without it (the aid's pull walks this start on at about
+ * 1 m/s, a little slower after the first window), sets V between the first window's travel and
+ * a later, shorter one's: the run with it ends at that window's end, the summary giving the
+ * recorded travel; with V below every window's, it runs the whole 6 s. */
+static void test_fall_stall(void **st) {
+  (void)st;
+  char args[1024], err[4096], path[512];
+  const char *run0 = "simulate --params params/start_reference.par --assist 1 --duration 6";
+  snprintf(args, sizeof args, "%s --out %s/stall0", run0, tmpdir);
+  assert_int_equal(run(args, err, sizeof err), 0);
+  snprintf(path, sizeof path, "%s/stall0/coordinates.sto", tmpdir);
+  nms_error e;
+  int ncol;
+  char **names;
+  double *data;
+  long n = sto_read(path, &ncol, &names, &data, &e);
+  assert_true(n > 2);
+  int ct = -1, cx = -1;
+  for (int c = 0; c < ncol; c++) {
+    if (!strcmp(names[c], "time")) ct = c;
+    if (!strcmp(names[c], "pelvis_tx")) cx = c;
+  }
+  assert_true(ct >= 0 && cx >= 0);
+  double xw[4]; /* pelvis_tx at 0, 2, 4 and 6 s */
+  int nw = 0;
+  for (long r = 0; r < n && nw < 4; r++)
+    if (fabs(data[r * ncol + ct] - 2.0 * nw) < 1e-9) xw[nw++] = data[r * ncol + cx];
+  sto_free_names(names, ncol);
+  free(data);
+  assert_int_equal(nw, 4);
+  int has;
+  assert_close(summary_time("stall0", "stalled", &has), 6.0, 1e-9);
+  assert_false(has);
+  int k = 1; /* the first later window shorter than the first */
+  while (k < 3 && xw[k + 1] - xw[k] >= xw[1] - xw[0]) k++;
+  assert_true(k < 3);
+  double dk = xw[k + 1] - xw[k], v = 0.25 * (xw[1] - xw[0] + dk);
+  snprintf(args, sizeof args, "%s --fall-stall %.6f --out %s/stall1", run0, v, tmpdir);
+  assert_int_equal(run(args, err, sizeof err), 0);
+  char cause[128];
+  snprintf(cause, sizeof cause, "pelvis went %.3f m forward in 2.0 s (at least %.3f m: stalled)", dk,
+           2.0 * v);
+  double tend = summary_time("stall1", cause, &has);
+  printf("  --fall-stall %.4f: windows of %.3f, %.3f, %.3f m; the run ends at %.4f s\n", v,
+         xw[1] - xw[0], xw[2] - xw[1], xw[3] - xw[2], tend);
+  if (!has) fail_msg("--fall-stall %g: the summary does not say '%s'", v, cause);
+  assert_close(tend, 2.0 * (k + 1), 1e-9);
+  double dmin = fmin(xw[1] - xw[0], fmin(xw[2] - xw[1], xw[3] - xw[2]));
+  snprintf(args, sizeof args, "%s --fall-stall %.6f --out %s/stall2", run0, 0.49 * dmin, tmpdir);
+  assert_int_equal(run(args, err, sizeof err), 0);
+  assert_close(summary_time("stall2", "stalled", &has), 6.0, 1e-9);
+  assert_false(has);
+  expect_input_error("simulate --fall-stall -1 --out x", "--fall-stall");
+}
+
 /* the push protocol on a set that does not walk: it says so and writes perturb.json */
 static void test_perturb_needs_a_walker(void **st) {
   char args[1024], err[4096], path[512];
@@ -280,6 +350,7 @@ int main(void) {
       cmocka_unit_test(test_push_direction),
       cmocka_unit_test(test_fall_pelvis),
       cmocka_unit_test(test_fall_twist),
+      cmocka_unit_test(test_fall_stall),
       cmocka_unit_test(test_perturb_needs_a_walker),
   };
   int rc = cmocka_run_group_tests_name("cli", tests, NULL, NULL);

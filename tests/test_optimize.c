@@ -660,14 +660,14 @@ static void test_checkpoint_v1(void **st) {
   assert_close(o.walk.cycle_ref_rad, 3.0 * M_PI / 180.0, 1e-15);
 }
 
-/* The options of checkpoint-v2 and checkpoint-v3, given on the same command line but for the
- * pelvis criterion and the trunk shaping (fall_pelvis_deg, track_trunk: as expected of each):
- * params/start_reference.par, population 4, seed 3, two starts, 0.3 s evaluations, the aid at
- * 1 with "thorax,hips=0.5,pelvis_pitch" off, the search's fall criteria (0.8, 45 deg, 45 deg,
- * 0.05 s), the hip shaping 2, the pelvis shaping 10, the limit-cycle rank 3 deg; the twist
- * criterion, newer than both, off. */
-static void check_v2_v3_options(const nms_optimize_options *o, double fall_pelvis_deg,
-                                double track_trunk) {
+/* The options of checkpoint-v2, -v3 and -v4, given on the same command line but for the
+ * pelvis and twist criteria and the trunk shaping (fall_pelvis_deg, fall_twist_deg,
+ * track_trunk: as expected of each): params/start_reference.par, population 4, seed 3, two
+ * starts, 0.3 s evaluations, the aid at 1 with "thorax,hips=0.5,pelvis_pitch" off, the
+ * search's fall criteria (0.8, 45 deg, 45 deg, 0.05 s), the hip shaping 2, the pelvis shaping
+ * 10, the limit-cycle rank 3 deg; the stall criterion, newer than all three, off. */
+static void check_old_options(const nms_optimize_options *o, double fall_pelvis_deg,
+                              double fall_twist_deg, double track_trunk) {
   assert_int_equal(o->population, 4);
   assert_int_equal(o->walk.starts, 2);
   assert_close(o->walk.max_time_s, 0.3, 1e-15);
@@ -675,7 +675,8 @@ static void check_v2_v3_options(const nms_optimize_options *o, double fall_pelvi
   assert_close(o->walk.sim.assist_cut[NMS_ASSIST_hips], 0.5, 0);
   assert_close(o->walk.sim.assist_cut[NMS_ASSIST_pelvis_pitch], 1.0, 0);
   assert_close(o->walk.sim.fall_pelvis_deg, fall_pelvis_deg, 0);
-  assert_close(o->walk.sim.fall_twist_deg, 0.0, 0);
+  assert_close(o->walk.sim.fall_twist_deg, fall_twist_deg, 0);
+  assert_close(o->walk.sim.fall_stall_mps, 0.0, 0);
   assert_close(o->walk.sim.fall_height_frac, 0.8, 0);
   assert_close(o->walk.sim.fall_tilt_deg, 45.0, 0);
   assert_close(o->walk.sim.fall_yaw_deg, 45.0, 0);
@@ -695,7 +696,7 @@ static void test_checkpoint_v2(void **st) {
   resume_old_checkpoint("v2", &o,
                         "3,12,0.646410504814,0.458738919658,0.646410504814,0,0.485756580164,0.3,"
                         "4.11975283783,7.89337578705e+16,1.26688441682e-07,0.0094811760603,");
-  check_v2_v3_options(&o, 0.0, 0.0);
+  check_old_options(&o, 0.0, 0.0, 0.0);
 }
 
 /* A version-3 checkpoint (tests/data/checkpoint-v3: written by the build of session 8, before
@@ -709,7 +710,21 @@ static void test_checkpoint_v3(void **st) {
                         "3,12,0.474221932536,0.317809135166,0.466368201253,0,0.240126889962,"
                         "0.2476,5.74691804824,3.02892367547e+16,3.30149653739e-07,"
                         "0.00947774523913,");
-  check_v2_v3_options(&o, 30.0, 5.0);
+  check_old_options(&o, 30.0, 0.0, 5.0);
+}
+
+/* A version-4 checkpoint (tests/data/checkpoint-v4: written by the build of session 9, before
+ * the stall criterion; the pelvis criterion 30 deg, the twist criterion 12 deg and the trunk
+ * shaping 5): its options read as given (the twist criterion, just before the new field, and
+ * the fall height, just after it, included), and generation 3 is the session-9 build's. */
+static void test_checkpoint_v4(void **st) {
+  (void)st;
+  nms_optimize_options o;
+  resume_old_checkpoint("v4", &o,
+                        "3,12,0.357393676462,0.293609070318,0.357393676462,0,0.137784204905,"
+                        "0.1212,6.15019235165,1.16599152366e+17,8.57638715415e-08,"
+                        "0.00948294049571,");
+  check_old_options(&o, 30.0, 12.0, 5.0);
 }
 
 int main(void) {
@@ -722,6 +737,7 @@ int main(void) {
       cmocka_unit_test(test_checkpoint_v1),
       cmocka_unit_test(test_checkpoint_v2),
       cmocka_unit_test(test_checkpoint_v3),
+      cmocka_unit_test(test_checkpoint_v4),
       cmocka_unit_test(test_cli_run),
       cmocka_unit_test(test_mpi),
   };

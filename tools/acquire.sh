@@ -97,7 +97,9 @@
 # with it, below), ROTATION_START (1: the lumbar rotation pair's start at the transverse
 # stage, below; 0 for the runs begun before session 9), PULL_SAGITTAL (0; 1: the pull goes
 # in steps in the sagittal plane, after sagittal-p, below), PULL_STEP (0.25) and
-# PULL_MIN_STEP (0.0625), NMS (the binary, build/nmsgait).
+# PULL_MIN_STEP (0.0625), FALL_STALL (0.25 m/s; empty for off: from the pull steps on, a
+# pelvis that goes forward less than twice this in a 2 s window is a fall, in the runs whose
+# pull steps begin with it, below), NMS (the binary, build/nmsgait).
 set -e
 cd "$(dirname "$0")/.."
 LEVELS=${LEVELS:-"0.7 0.5 0.35 0.25 0.15 0.08 0.04"}
@@ -145,6 +147,7 @@ ROTATION_START=${ROTATION_START:-1}
 PULL_SAGITTAL=${PULL_SAGITTAL:-0}
 PULL_STEP=${PULL_STEP:-0.25}
 PULL_MIN_STEP=${PULL_MIN_STEP:-0.0625}
+FALL_STALL=${FALL_STALL-0.25}  # set but empty: off
 pull_off=  # 1 once the pull steps of the sagittal plane are behind (below)
 THORAX_MIN_STEP=${THORAX_MIN_STEP:-0.0625}
 NMS=${NMS:-./build/nmsgait}  # a frozen copy keeps a long run on one binary
@@ -183,11 +186,12 @@ best_load() { # DIR LEVEL sagittal|frontal|3d [PARTS_OFF]
 # set_param PAR NAME VALUE: PAR with the parameter NAME set to VALUE
 set_param() { awk -v n="$2" -v v="$3" '$1 == n { $2 = v } { print }' "$1"; }
 
-# the pelvis and twist criteria of a stage (the files fall_pelvis and fall_twist record that
-# it has them), as options
+# the pelvis, twist and stall criteria of a stage (the files fall_pelvis, fall_twist and
+# fall_stall record that it has them), as options
 fall_opts() {
   [ -f "$1/fall_pelvis" ] && echo "--fall-pelvis $(cat "$1/fall_pelvis")"
   [ -f "$1/fall_twist" ] && echo "--fall-twist $(cat "$1/fall_twist")"
+  [ -f "$1/fall_stall" ] && echo "--fall-stall $(cat "$1/fall_stall")"
   return 0
 }
 
@@ -247,6 +251,8 @@ stage() {
     # and the twist criterion from the transverse stage on, in a run whose transverse stage
     # began with it
     if [ -n "$fall_twist" ]; then mkdir -p "$dir"; echo "$fall_twist" > "$dir/fall_twist"; fi
+    # and the stall criterion from the pull steps on, in a run whose pull steps began with it
+    if [ -n "$fall_stall" ]; then mkdir -p "$dir"; echo "$fall_stall" > "$dir/fall_stall"; fi
     first=$CHUNK
     [ "$first" -gt "$4" ] && first=$4
     $NMS optimize --params "$2" --algorithm cmaes --sigma "$stage_sigma" --assist "$3" --stage "${6:-3d}" \
@@ -255,6 +261,7 @@ stage() {
       --track-sigma "$TRACK_SIGMA" ${TRACK_LIMIT:+--track-limit "$TRACK_LIMIT"} \
       ${hips:+--track-hips "$hips"} ${pelv:+--track-pelvis "$pelv"} ${trk:+--track-trunk "$trk"} \
       ${fall_pelvis:+--fall-pelvis "$fall_pelvis"} ${fall_twist:+--fall-twist "$fall_twist"} \
+      ${fall_stall:+--fall-stall "$fall_stall"} \
       ${CYCLE_REF:+--rank-cycle "$CYCLE_REF"} --starts 3 \
       ${7:+--population "$7"} --seed "$SEED" --generations "$first" --threads "$THREADS" \
       --out "$dir" || { echo "acquire: stage $1 failed to start"; exit 1; }
@@ -490,7 +497,21 @@ fi
 # from the fit's -31 N m to -5.8 and the hip's lambda_11 from 6.4 to 34 (docs/acquisition.md,
 # "Session 9").  Only in a run whose frontal stage has not begun (the file pull_sagittal
 # records that a run has the steps).
-if [ "$PULL_SAGITTAL" = 1 ] && [ ! -f "$OUT/start_frontal.par" ]; then touch "$OUT/pull_sagittal"; fi
+# With FALL_STALL (0.25 m/s, since session 10) a candidate whose pelvis goes forward less
+# than 0.5 m in a window of 2 s falls (--fall-stall), from the pull steps on: without the pull,
+# acq64's sagittal-pull-1 search ranked first a candidate that stood the 12 s on the spot
+# (0.38 m, one step), which the score of falls (distance, time, steps and tracking) put above
+# walking a few steps and falling; the population then closed in on standing (CMA-ES's step
+# 0.002 of each range by generation 300).  Its sagittal-pull-0.75 walker goes 0.50 m/s.  In a
+# run whose frontal stage has not begun, the stages begun from here on get it (the file
+# fall_stall keeps it for the later stages; each stage records it, as the other criteria, in
+# its own file, so a stage begun before goes on without it).
+if [ "$PULL_SAGITTAL" = 1 ] && [ ! -f "$OUT/start_frontal.par" ]; then
+  touch "$OUT/pull_sagittal"
+  if [ -n "$FALL_STALL" ] && [ ! -f "$OUT/fall_stall" ]; then echo "$FALL_STALL" > "$OUT/fall_stall"; fi
+fi
+fall_stall=
+[ -f "$OUT/fall_stall" ] && fall_stall=$(cat "$OUT/fall_stall")
 if [ -f "$OUT/pull_sagittal" ]; then
   prev=$STAGE_DIR/best.par
   reached=0

@@ -22,9 +22,10 @@
 #endif
 
 #define CKPT_MAGIC "NMSOPTCK"
-/* 4 since session 9 (fall_twist_deg), 3 since session 8 (fall_pelvis_deg), 2 since session 7
- * (the aid's part pelvis_pitch); 1: one part fewer; all read still */
-#define CKPT_VERSION 4u
+/* 5 since session 10 (fall_stall_mps), 4 since session 9 (fall_twist_deg), 3 since session 8
+ * (fall_pelvis_deg), 2 since session 7 (the aid's part pelvis_pitch); 1: one part fewer; all
+ * read still */
+#define CKPT_VERSION 5u
 #define MSG_CAP 256
 
 void nms_optimize_options_default(nms_optimize_options *o) {
@@ -156,7 +157,7 @@ static void put_walk(nms_wbuf *b, const nms_walk_options *w) {
   nms_wbuf_bytes(b, w, sizeof *w);
 }
 
-/* ver: the checkpoint's version (1 to 3: older layouts of nms_walk_options, below) */
+/* ver: the checkpoint's version (1 to 4: older layouts of nms_walk_options, below) */
 static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
   nms_walk_options_default(w);
   w->steps = (int)nms_rbuf_u32(b);
@@ -192,10 +193,11 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
    * joint-limit shaping (session 4), the hip shaping and the limit-cycle rank (session 5),
    * the pelvis shaping (session 7), the trunk shaping (session 8);
    * and they lack fields inserted inside nms_options since, all of them just before
-   * fall_height_frac: in version 3 (sessions 8 and 9) fall_twist_deg (one double), in version
-   * 2 (sessions 7 and 8) also fall_pelvis_deg, and in version 1 (before session 7) also the
-   * aid's last part (pelvis_pitch, the last double of assist_cut): a gap of that size there,
-   * read as 0 (the new part not cut, the new criteria off).  The size alone cannot tell the
+   * fall_height_frac: in version 4 (sessions 9 and 10) fall_stall_mps (one double), in
+   * version 3 (sessions 8 and 9) also fall_twist_deg, in version 2 (sessions 7 and 8) also
+   * fall_pelvis_deg, and in version 1 (before session 7) also the aid's last part
+   * (pelvis_pitch, the last double of assist_cut): a gap of that size there, read as 0 (the
+   * new part not cut, the new criteria off).  The size alone cannot tell the
    * versions apart (a version-1 layout with every field is as long as a version-2 one without
    * the last) */
   const size_t known[] = {sizeof *w, offsetof(nms_walk_options, track_trunk),
@@ -209,9 +211,12 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
                      offsetof(nms_options, fall_pelvis_deg) + sizeof(double) ==
                          offsetof(nms_options, fall_twist_deg) &&
                      offsetof(nms_options, fall_twist_deg) + sizeof(double) ==
+                         offsetof(nms_options, fall_stall_mps) &&
+                     offsetof(nms_options, fall_stall_mps) + sizeof(double) ==
                          offsetof(nms_options, fall_height_frac),
                  "the fields older checkpoints lack are contiguous, before fall_height_frac");
   size_t gap = 0;
+  if (ver <= 4) gap += sizeof w->sim.fall_stall_mps;
   if (ver <= 3) gap += sizeof w->sim.fall_twist_deg;
   if (ver <= 2) gap += sizeof w->sim.fall_pelvis_deg;
   if (ver <= 1) gap += sizeof w->sim.assist_cut[0];
