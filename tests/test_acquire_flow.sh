@@ -558,6 +558,45 @@ check "save_state keeps the mark" [ -f "$tmp/saved-ps/pull_sagittal" ]
 [ "$(cat "$tmp/saved-ps/fall_stall")" = 0.25 ] && [ "$(cat "$tmp/saved-ps/frontal/fall_stall")" = 0.25 ]
 report $? "save_state keeps the stall marks (the run's and a stage's)"
 
+echo "acquire flow: no pull at all (NO_PULL)"
+start "$tmp/np"
+FAKE_LOG=$tmp/np.log OUT=$tmp/np NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_FINAL=5 LEVELS="0.5" \
+  STALL=60 HIPS_STEP=0.5 NO_PULL=1 PULL_SAGITTAL=1 sh "$here/tools/acquire.sh" > "$tmp/np.out" 2>&1
+check "the script ends with 0" [ $? -eq 0 ]
+grep '^optimize --params' "$tmp/np.log" |
+  sed 's/.*--assist \([^ ]*\) --stage \([^ ]*\) --assist-off \([^ ]*\).*--out .*\/\([^/ ]*\)$/\4 \1 \2 \3/' \
+  > "$tmp/np.stages"
+cat > "$tmp/np.expect" <<'EXP'
+sagittal 1 sagittal pull
+sagittal-p 1 sagittal pelvis_pitch,pull
+frontal 1 frontal pelvis_pitch,pull
+transverse 1 3d pelvis_pitch,pull
+trunk-0.25 1 3d thorax=0.25,pelvis_pitch,pull
+trunk-0.5 1 3d thorax=0.5,pelvis_pitch,pull
+trunk-0.75 1 3d thorax=0.75,pelvis_pitch,pull
+trunk-1 1 3d thorax=1,pelvis_pitch,pull
+hips-0.5 1 3d thorax,harness,hips=0.5,heading=0.5,pelvis_pitch,pull
+hips-1 1 3d thorax,harness,hips=1,heading=1,pelvis_pitch,pull
+pelvis1-0.5 0.5 3d thorax,hips,heading,harness,pull,pelvis_pitch
+final 0 3d none
+EXP
+check "the pull is off in every stage from the sagittal one on, and no pull steps (PULL_SAGITTAL has nothing to do)" \
+  cmp -s "$tmp/np.stages" "$tmp/np.expect"
+diff "$tmp/np.stages" "$tmp/np.expect" | head -5
+[ -f "$tmp/np/no_pull" ] && [ ! -f "$tmp/np/pull_sagittal" ] && [ "$(cat "$tmp/np/fall_stall")" = 0.25 ] &&
+  [ "$(cat "$tmp/np/sagittal/fall_stall")" = 0.25 ]
+report $? "the run is marked no_pull (not pull_sagittal), and the stall criterion holds from the sagittal stage on"
+awk '/^optimize --params/ { m++; if (index($0, "--fall-stall 0.25 ") == 0) bad = 1 } END { exit bad || m < 10 }' \
+  "$tmp/np.log"
+report $? "... every search has --fall-stall 0.25"
+sh "$here/tools/save_state.sh" "$tmp/np" "$tmp/saved-np" > /dev/null
+check "save_state keeps the mark" [ -f "$tmp/saved-np/no_pull" ]
+# a run whose sagittal stage began without it goes on with the pull (run ps, resumed)
+FAKE_LOG=$tmp/ps2.log OUT=$tmp/ps NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_FINAL=5 LEVELS="0.5" \
+  STALL=60 HIPS_STEP=0.5 NO_PULL=1 sh "$here/tools/acquire.sh" > "$tmp/ps2.out" 2>&1
+[ $? -eq 0 ] && [ ! -f "$tmp/ps/no_pull" ]
+report $? "a run whose sagittal stage began before is not marked"
+
 echo "acquire flow: the thorax steps (THORAX_STEP)"
 # a step that never walks: it restarts once, gives up, and the step halves; after a step that
 # walked it doubles back

@@ -99,7 +99,8 @@
 # in steps in the sagittal plane, after sagittal-p, below), PULL_STEP (0.25) and
 # PULL_MIN_STEP (0.0625), FALL_STALL (0.25 m/s; empty for off: from the pull steps on, a
 # pelvis that goes forward less than twice this in a 2 s window is a fall, in the runs whose
-# pull steps begin with it, below), NMS (the binary, build/nmsgait).
+# pull steps begin with it, below), NO_PULL (0; 1: no pull in any stage, and FALL_STALL from
+# the first stage on, in the runs begun with it, below), NMS (the binary, build/nmsgait).
 set -e
 cd "$(dirname "$0")/.."
 LEVELS=${LEVELS:-"0.7 0.5 0.35 0.25 0.15 0.08 0.04"}
@@ -148,7 +149,8 @@ PULL_SAGITTAL=${PULL_SAGITTAL:-0}
 PULL_STEP=${PULL_STEP:-0.25}
 PULL_MIN_STEP=${PULL_MIN_STEP:-0.0625}
 FALL_STALL=${FALL_STALL-0.25}  # set but empty: off
-pull_off=  # 1 once the pull steps of the sagittal plane are behind (below)
+NO_PULL=${NO_PULL:-0}
+pull_off=  # 1 once the pull steps of the sagittal plane are behind, or with NO_PULL (below)
 THORAX_MIN_STEP=${THORAX_MIN_STEP:-0.0625}
 NMS=${NMS:-./build/nmsgait}  # a frozen copy keeps a long run on one binary
 # the sign rules of the feedback gains follow each pair's orientation, which only the sign
@@ -478,14 +480,30 @@ if [ ! -f "$OUT/start_sagittal.par" ]; then
   } > "$OUT/start_sagittal.par.tmp"
   mv "$OUT/start_sagittal.par.tmp" "$OUT/start_sagittal.par"
 fi
-stage sagittal "$OUT/start_sagittal.par" 1 "$GEN_STAGE" 1 sagittal
+# With NO_PULL (1; 0, the default) the aid has no pull at all, from the sagittal stage on,
+# and the stall criterion (FALL_STALL, below) holds from that stage on too: every walker of
+# the chains with the pull leaned on it (acq64's sagittal-pull-0.75 walker, at 0.50 m/s, has
+# a mean horizontal ground force of -30 N against the pull's +30 N, its ankles at -72 to +37
+# deg and its knees locked at -16 deg; it falls backward in 1.3 s without the rest of the
+# pull), and the sagittal stage, searched with the pull, built its gait around it.  Only in a
+# run whose sagittal stage begins with it (the file no_pull); with it PULL_SAGITTAL has
+# nothing to do.
+if [ "$NO_PULL" = 1 ] && [ ! -d "$OUT/sagittal" ]; then touch "$OUT/no_pull"; fi
+if [ -f "$OUT/no_pull" ]; then
+  pull_off=1
+  if [ -n "$FALL_STALL" ] && [ ! -f "$OUT/fall_stall" ]; then echo "$FALL_STALL" > "$OUT/fall_stall"; fi
+fi
+fall_stall=
+[ -f "$OUT/fall_stall" ] && fall_stall=$(cat "$OUT/fall_stall")
+stage sagittal "$OUT/start_sagittal.par" 1 "$GEN_STAGE" 1 sagittal "" \
+  "$([ "$pull_off" = 1 ] && echo pull || echo none)"
 # With PELVIS_PITCH_OFF the pitch part goes first in the sagittal plane, a step from the
 # sagittal walker (STEP_SIGMA), in the stage sagittal-p (acq56's sagittal walker, searched with
 # it, fell in 0.47 s without it; acq53's walked on); a run whose frontal stage began without
 # this stage goes on without it
 if [ "$PELVIS_PITCH_OFF" = 1 ] && { [ -d "$OUT/sagittal-p" ] || [ ! -f "$OUT/start_frontal.par" ]; }; then
   stage_sigma=$STEP_SIGMA
-  stage sagittal-p "$STAGE_DIR/best.par" 1 "$GEN_STAGE" 1 sagittal "" pelvis_pitch
+  stage sagittal-p "$STAGE_DIR/best.par" 1 "$GEN_STAGE" 1 sagittal "" "$(pp none)"
   stage_sigma=$SIGMA
 fi
 # With PULL_SAGITTAL (1; 0, the default, until a chain has gone through it) the pull toward
@@ -506,11 +524,10 @@ fi
 # run whose frontal stage has not begun, the stages begun from here on get it (the file
 # fall_stall keeps it for the later stages; each stage records it, as the other criteria, in
 # its own file, so a stage begun before goes on without it).
-if [ "$PULL_SAGITTAL" = 1 ] && [ ! -f "$OUT/start_frontal.par" ]; then
+if [ "$PULL_SAGITTAL" = 1 ] && [ ! -f "$OUT/start_frontal.par" ] && [ ! -f "$OUT/no_pull" ]; then
   touch "$OUT/pull_sagittal"
   if [ -n "$FALL_STALL" ] && [ ! -f "$OUT/fall_stall" ]; then echo "$FALL_STALL" > "$OUT/fall_stall"; fi
 fi
-fall_stall=
 [ -f "$OUT/fall_stall" ] && fall_stall=$(cat "$OUT/fall_stall")
 if [ -f "$OUT/pull_sagittal" ]; then
   prev=$STAGE_DIR/best.par

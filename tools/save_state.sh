@@ -2,15 +2,19 @@
 # Copies an acquisition's resumable state (tools/acquire.sh's OUT) into the repository's
 # search-state/: the top-level .par files and, for each stage, best.par, checkpoint,
 # history.csv and the markers done, gave_up, restarted_to, track_hips, fall_pelvis,
-# fall_twist, fall_stall (and the run's own fall_pelvis, fall_twist, fall_stall and
-# pull_sagittal); not the re-runs (best-run) nor the lock.  To resume: cp -r search-state/NAME runs/NAME && OUT=runs/NAME tools/acquire.sh
+# fall_twist, fall_stall (and the run's own fall_pelvis, fall_twist, fall_stall,
+# pull_sagittal and no_pull); not the re-runs (best-run) nor the lock.  To resume:
+#   cp -r search-state/NAME runs/NAME && OUT=runs/NAME tools/acquire.sh
 #   tools/save_state.sh runs/acq41 search-state/acq41
 set -e
 [ $# -eq 2 ] || { echo "usage: tools/save_state.sh RUN_DIR DEST_DIR" >&2; exit 2; }
 src=$1 dst=$2
 [ -d "$src" ] || { echo "tools/save_state.sh: $src: no such directory" >&2; exit 2; }
 mkdir -p "$dst"
-for f in "$src"/*.par "$src/fall_pelvis" "$src/fall_twist" "$src/fall_stall" "$src/pull_sagittal"; do [ -f "$f" ] && cp "$f" "$dst/"; done
+for f in "$src"/*.par "$src/fall_pelvis" "$src/fall_twist" "$src/fall_stall" "$src/pull_sagittal" \
+  "$src/no_pull"; do
+  [ -f "$f" ] && cp "$f" "$dst/"
+done
 for d in "$src"/*/; do
   [ -f "$d/history.csv" ] || continue
   n=$(basename "$d")
