@@ -26,6 +26,11 @@ check() { # DESCRIPTION COMMAND...
 report() {
   if [ "$1" -eq 0 ]; then echo "  ok: $2"; else echo "  FAILED: $2"; fails=$((fails + 1)); fi
 }
+# LOG: the stages a run started, in order: name, aid level, held DOF and parts off
+stage_list() {
+  grep '^optimize --params' "$1" |
+    sed 's/.*--assist \([^ ]*\) --stage \([^ ]*\) --assist-off \([^ ]*\).*--out .*\/\([^/ ]*\)$/\4 \1 \2 \3/'
+}
 cat > "$tmp/nmsgait" <<'FAKE'
 #!/bin/sh
 echo "$*" >> "$FAKE_LOG"
@@ -85,9 +90,7 @@ FAKE_LOG=$tmp/a.log OUT=$tmp/a NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_TRANSVE
   GEN_FINAL=5 LEVELS="0.5 0.25" STALL=60 sh "$here/tools/acquire.sh" > "$tmp/a.out" 2>&1
 check "the script ends with 0" [ $? -eq 0 ]
 # the stages that were started, in order, with level, held DOF and parts off
-grep '^optimize --params' "$tmp/a.log" |
-  sed 's/.*--assist \([^ ]*\) --stage \([^ ]*\) --assist-off \([^ ]*\).*--out .*\/\([^/ ]*\)$/\4 \1 \2 \3/' \
-  > "$tmp/a.stages"
+stage_list "$tmp/a.log" > "$tmp/a.stages"
 cat > "$tmp/a.expect" <<'EXP'
 sagittal 1 sagittal none
 sagittal-p 1 sagittal pelvis_pitch
@@ -513,9 +516,7 @@ start "$tmp/ps"
 FAKE_LOG=$tmp/ps.log OUT=$tmp/ps NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_FINAL=5 LEVELS="0.5" \
   STALL=60 HIPS_STEP=0.5 PULL_SAGITTAL=1 sh "$here/tools/acquire.sh" > "$tmp/ps.out" 2>&1
 check "the script ends with 0" [ $? -eq 0 ]
-grep '^optimize --params' "$tmp/ps.log" |
-  sed 's/.*--assist \([^ ]*\) --stage \([^ ]*\) --assist-off \([^ ]*\).*--out .*\/\([^/ ]*\)$/\4 \1 \2 \3/' \
-  > "$tmp/ps.stages"
+stage_list "$tmp/ps.log" > "$tmp/ps.stages"
 cat > "$tmp/ps.expect" <<'EXP'
 sagittal 1 sagittal none
 sagittal-p 1 sagittal pelvis_pitch
@@ -563,9 +564,7 @@ start "$tmp/np"
 FAKE_LOG=$tmp/np.log OUT=$tmp/np NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_FINAL=5 LEVELS="0.5" \
   STALL=60 HIPS_STEP=0.5 NO_PULL=1 PULL_SAGITTAL=1 sh "$here/tools/acquire.sh" > "$tmp/np.out" 2>&1
 check "the script ends with 0" [ $? -eq 0 ]
-grep '^optimize --params' "$tmp/np.log" |
-  sed 's/.*--assist \([^ ]*\) --stage \([^ ]*\) --assist-off \([^ ]*\).*--out .*\/\([^/ ]*\)$/\4 \1 \2 \3/' \
-  > "$tmp/np.stages"
+stage_list "$tmp/np.log" > "$tmp/np.stages"
 cat > "$tmp/np.expect" <<'EXP'
 sagittal 1 sagittal pull
 sagittal-p 1 sagittal pelvis_pitch,pull

@@ -167,6 +167,30 @@ static void test_push_direction(void **st) {
   assert_true(y1 - y0 > 1e-4);
 }
 
+/* the recorded coordinates of the run in tmpdir/DIR (coordinates.sto), at least 3 rows */
+static long read_coordinates(const char *dir, int *ncol, char ***names, double **data) {
+  char path[512];
+  snprintf(path, sizeof path, "%s/%s/coordinates.sto", tmpdir, dir);
+  nms_error e;
+  long n = sto_read(path, ncol, names, data, &e);
+  if (n <= 2) fail_msg("%s: %ld rows (%s)", path, n, n < 0 ? e.msg : "too few");
+  return n;
+}
+
+/* the summary's sim_time_s and whether it contains TEXT */
+static double summary_time(const char *dir, const char *text, int *has_text) {
+  char path[512];
+  snprintf(path, sizeof path, "%s/%s/summary.json", tmpdir, dir);
+  size_t len;
+  char *sum = slurp(path, &len);
+  char *ts = strstr(sum, "\"sim_time_s\":");
+  assert_non_null(ts);
+  double t = strtod(ts + strlen("\"sim_time_s\":"), NULL);
+  *has_text = strstr(sum, text) != NULL;
+  free(sum);
+  return t;
+}
+
 /* the pelvis's tilt from the recorded angles: for the rotations q1 (Z), q2 (X), q3 (Y) in
  * that order, cos(tilt) = cos(q2) cos(q3) */
 static double pelvis_tilt_deg(const double *row, const int *col) {
@@ -186,13 +210,10 @@ static void check_fall_criterion(const char *option, double limit, const char *c
   snprintf(args, sizeof args, "simulate --params params/start_reference.par --duration 2 "
            "%s %g --out %s/fc", option, limit, tmpdir);
   assert_int_equal(run(args, err, sizeof err), 0);
-  snprintf(path, sizeof path, "%s/fc/coordinates.sto", tmpdir);
-  nms_error e;
   int ncol;
   char **names;
   double *data;
-  long n = sto_read(path, &ncol, &names, &data, &e);
-  assert_true(n > 2);
+  long n = read_coordinates("fc", &ncol, &names, &data);
   int ct = -1, col[2] = {-1, -1}, ncols = 0;
   char want[128];
   snprintf(want, sizeof want, "%s", cols);
@@ -231,13 +252,9 @@ static void check_fall_criterion(const char *option, double limit, const char *c
   snprintf(args, sizeof args, "simulate --params params/start_reference.par --duration 2 "
            "--out %s/fc0", tmpdir);
   assert_int_equal(run(args, err, sizeof err), 0);
-  snprintf(path, sizeof path, "%s/fc0/summary.json", tmpdir);
-  sum = slurp(path, &len);
-  ts = strstr(sum, "\"sim_time_s\":");
-  assert_non_null(ts);
-  assert_true(strtod(ts + strlen("\"sim_time_s\":"), NULL) > tend + 0.05);
-  assert_null(strstr(sum, cause));
-  free(sum);
+  int has;
+  assert_true(summary_time("fc0", cause, &has) > tend + 0.05);
+  assert_false(has);
 }
 
 /* the pelvis criterion (--fall-pelvis 8) */
@@ -255,20 +272,6 @@ static void test_fall_twist(void **st) {
                        "lumbar spine twisted ");
 }
 
-/* the summary's sim_time_s and whether it contains TEXT */
-static double summary_time(const char *dir, const char *text, int *has_text) {
-  char path[512];
-  snprintf(path, sizeof path, "%s/%s/summary.json", tmpdir, dir);
-  size_t len;
-  char *sum = slurp(path, &len);
-  char *ts = strstr(sum, "\"sim_time_s\":");
-  assert_non_null(ts);
-  double t = strtod(ts + strlen("\"sim_time_s\":"), NULL);
-  *has_text = strstr(sum, text) != NULL;
-  free(sum);
-  return t;
-}
-
 /* the stall criterion (--fall-stall V): the pelvis's forward travel in each 2 s window, read
  * from the recorded pelvis_tx of a run without it (the aid's pull walks this start on at about
  * 1 m/s, a little slower after the first window), sets V between the first window's travel and
@@ -276,17 +279,14 @@ static double summary_time(const char *dir, const char *text, int *has_text) {
  * recorded travel; with V below every window's, it runs the whole 6 s. */
 static void test_fall_stall(void **st) {
   (void)st;
-  char args[1024], err[4096], path[512];
+  char args[1024], err[4096];
   const char *run0 = "simulate --params params/start_reference.par --assist 1 --duration 6";
   snprintf(args, sizeof args, "%s --out %s/stall0", run0, tmpdir);
   assert_int_equal(run(args, err, sizeof err), 0);
-  snprintf(path, sizeof path, "%s/stall0/coordinates.sto", tmpdir);
-  nms_error e;
   int ncol;
   char **names;
   double *data;
-  long n = sto_read(path, &ncol, &names, &data, &e);
-  assert_true(n > 2);
+  long n = read_coordinates("stall0", &ncol, &names, &data);
   int ct = -1, cx = -1;
   for (int c = 0; c < ncol; c++) {
     if (!strcmp(names[c], "time")) ct = c;
