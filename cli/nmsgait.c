@@ -25,7 +25,7 @@ static void usage(FILE *f) {
         "                        [--output-rate HZ] [--hold sagittal] [--so-per-step] [--report]\n"
         "                        [--assist LEVEL] [--fall-height FRAC] [--fall-tilt DEG]\n"
         "                        [--fall-yaw DEG] [--fall-flight S] [--fall-pelvis DEG]\n"
-        "                        [--fall-twist DEG] [--fall-stall M_PER_S] [--assist-off PARTS]\n"
+        "                        [--fall-twist DEG] [--fall-stall V] [--assist-off PARTS]\n"
         "                        --out DIR\n"
         "       nmsgait bench [--json] [--accuracy] [--model FILE] [--params FILE] [--sim-seconds S]\n"
         "       nmsgait optimize [--params START.par] [--algorithm cmaes|ga] ... --out DIR  (optimize --help)\n"
