@@ -14,6 +14,10 @@
 # step asked for.
 set -u
 here=$(cd "$(dirname "$0")/.." && pwd)
+# The runs below test the recipe with the pull (NO_PULL=0, the default before session 11),
+# except the section "no pull at all", which tests the default since (NO_PULL unset) too
+NO_PULL=0
+export NO_PULL
 tmp=$(mktemp -d)
 trap '[ -n "${KEEP_TMP:-}" ] || rm -rf "$tmp"' EXIT
 fails=0
@@ -588,8 +592,18 @@ report $? "the run is marked no_pull (not pull_sagittal), and the stall criterio
 awk '/^optimize --params/ { m++; if (index($0, "--fall-stall 0.25 ") == 0) bad = 1 } END { exit bad || m < 10 }' \
   "$tmp/np.log"
 report $? "... every search has --fall-stall 0.25"
+grep '^simulate' "$tmp/np.log" | grep -- '--out [^ ]*/start_transverse.par.tmp.scan$' > "$tmp/np.scan"
+[ -s "$tmp/np.scan" ] && ! grep -v -q -- '--assist-off pelvis_pitch,pull .*--fall-twist 15 --fall-stall 0.25 ' "$tmp/np.scan"
+report $? "... and so has the rotation scan's re-runs, with the pull off"
 sh "$here/tools/save_state.sh" "$tmp/np" "$tmp/saved-np" > /dev/null
 check "save_state keeps the mark" [ -f "$tmp/saved-np/no_pull" ]
+# the default (since session 11): NO_PULL unset is NO_PULL=1
+start "$tmp/nd"
+env -u NO_PULL FAKE_LOG=$tmp/nd.log OUT=$tmp/nd NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_FINAL=5 \
+  LEVELS="0.5" STALL=60 HIPS_STEP=0.5 sh "$here/tools/acquire.sh" > "$tmp/nd.out" 2>&1
+[ $? -eq 0 ] && stage_list "$tmp/nd.log" | cmp -s - "$tmp/np.expect" && [ -f "$tmp/nd/no_pull" ] &&
+  [ "$(cat "$tmp/nd/fall_stall")" = 0.25 ]
+report $? "by default (NO_PULL unset) the run has no pull and the stall criterion (the stages of NO_PULL=1)"
 # a run whose sagittal stage began without it goes on with the pull (run ps, resumed)
 FAKE_LOG=$tmp/ps2.log OUT=$tmp/ps NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_FINAL=5 LEVELS="0.5" \
   STALL=60 HIPS_STEP=0.5 NO_PULL=1 sh "$here/tools/acquire.sh" > "$tmp/ps2.out" 2>&1

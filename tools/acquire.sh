@@ -99,8 +99,9 @@
 # in steps in the sagittal plane, after sagittal-p, below), PULL_STEP (0.25) and
 # PULL_MIN_STEP (0.0625), FALL_STALL (0.25 m/s; empty for off: from the pull steps on, a
 # pelvis that goes forward less than twice this in a 2 s window is a fall, in the runs whose
-# pull steps begin with it, below), NO_PULL (0; 1: no pull in any stage, and FALL_STALL from
-# the first stage on, in the runs begun with it, below), NMS (the binary, build/nmsgait).
+# pull steps begin with it, below), NO_PULL (1, since session 11: no pull in any stage, and
+# FALL_STALL from the first stage on, in the runs begun with it, below; 0: the pull, as
+# before), NMS (the binary, build/nmsgait).
 set -e
 cd "$(dirname "$0")/.."
 LEVELS=${LEVELS:-"0.7 0.5 0.35 0.25 0.15 0.08 0.04"}
@@ -149,7 +150,7 @@ PULL_SAGITTAL=${PULL_SAGITTAL:-0}
 PULL_STEP=${PULL_STEP:-0.25}
 PULL_MIN_STEP=${PULL_MIN_STEP:-0.0625}
 FALL_STALL=${FALL_STALL-0.25}  # set but empty: off
-NO_PULL=${NO_PULL:-0}
+NO_PULL=${NO_PULL:-1}
 pull_off=  # 1 once the pull steps of the sagittal plane are behind, or with NO_PULL (below)
 THORAX_MIN_STEP=${THORAX_MIN_STEP:-0.0625}
 NMS=${NMS:-./build/nmsgait}  # a frozen copy keeps a long run on one binary
@@ -480,14 +481,16 @@ if [ ! -f "$OUT/start_sagittal.par" ]; then
   } > "$OUT/start_sagittal.par.tmp"
   mv "$OUT/start_sagittal.par.tmp" "$OUT/start_sagittal.par"
 fi
-# With NO_PULL (1; 0, the default) the aid has no pull at all, from the sagittal stage on,
-# and the stall criterion (FALL_STALL, below) holds from that stage on too: every walker of
-# the chains with the pull leaned on it (acq64's sagittal-pull-0.75 walker, at 0.50 m/s, has
-# a mean horizontal ground force of -30 N against the pull's +30 N, its ankles at -72 to +37
-# deg and its knees locked at -16 deg; it falls backward in 1.3 s without the rest of the
-# pull), and the sagittal stage, searched with the pull, built its gait around it.  Only in a
-# run whose sagittal stage begins with it (the file no_pull); with it PULL_SAGITTAL has
-# nothing to do.
+# With NO_PULL (1, the default since session 11; 0, the pull as before) the aid has no pull
+# at all, from the sagittal stage on, and the stall criterion (FALL_STALL, below) holds from
+# that stage on too: every walker of the chains with the pull leaned on it (acq64's
+# sagittal-pull-0.75 walker, at 0.50 m/s, has a mean horizontal ground force of -30 N
+# against the pull's +30 N, its ankles at -72 to +37 deg and its knees locked at -16 deg; it
+# falls backward in 1.3 s without the rest of the pull), and the sagittal stage, searched
+# with the pull, built its gait around it.  Without it, the sagittal stages of acq66 and
+# acq67 (seeds 11, 12) walked from all three starts after 4 488 and 6 052 candidates
+# (docs/acquisition.md, "Session 11").  Only in a run whose sagittal stage begins with it
+# (the file no_pull); with it PULL_SAGITTAL has nothing to do.
 if [ "$NO_PULL" = 1 ] && [ ! -d "$OUT/sagittal" ]; then touch "$OUT/no_pull"; fi
 if [ -f "$OUT/no_pull" ]; then
   pull_off=1
@@ -606,7 +609,8 @@ rotation_scan() {
   for a7 in $ROTATION_GAINS; do
     set_param "$1" alpha_7 "$a7" > "$1.scan.par"
     search_run "$1.scan.par" 1 none "$(pp none)" "$1.scan" \
-      ${fall_pelvis:+--fall-pelvis "$fall_pelvis"} ${FALL_TWIST:+--fall-twist "$FALL_TWIST"} || continue
+      ${fall_pelvis:+--fall-pelvis "$fall_pelvis"} ${FALL_TWIST:+--fall-twist "$FALL_TWIST"} \
+      ${fall_stall:+--fall-stall "$fall_stall"} || continue
     rs_t=$(json_field "$1.scan/summary.json" sim_time_s)
     echo "acquire: transverse start, alpha_7 $a7: ${rs_t:-?} s" >&2
     [ -n "$rs_t" ] || continue
