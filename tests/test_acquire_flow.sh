@@ -14,10 +14,12 @@
 # step asked for.
 set -u
 here=$(cd "$(dirname "$0")/.." && pwd)
-# The runs below test the recipe with the pull (NO_PULL=0, the default before session 11),
-# except the section "no pull at all", which tests the default since (NO_PULL unset) too
+# The runs below test the recipe with the pull (NO_PULL=0) and the pelvis spring's pitch part
+# in one stage (PITCH_STEP empty), the defaults before session 11, except the sections "no
+# pull at all" and "the pitch part in steps", which test the defaults since (unset) too
 NO_PULL=0
-export NO_PULL
+PITCH_STEP=
+export NO_PULL PITCH_STEP
 tmp=$(mktemp -d)
 trap '[ -n "${KEEP_TMP:-}" ] || rm -rf "$tmp"' EXIT
 fails=0
@@ -609,6 +611,45 @@ FAKE_LOG=$tmp/ps2.log OUT=$tmp/ps NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_FINA
   STALL=60 HIPS_STEP=0.5 NO_PULL=1 sh "$here/tools/acquire.sh" > "$tmp/ps2.out" 2>&1
 [ $? -eq 0 ] && [ ! -f "$tmp/ps/no_pull" ]
 report $? "a run whose sagittal stage began before is not marked"
+
+echo "acquire flow: the pitch part in steps (PITCH_STEP)"
+# the defaults (NO_PULL and PITCH_STEP unset): sagittal-p-0.5 never walks, so it restarts
+# once, gives up, and the step halves to 0.375; after it walked, steps of 0.25 again
+start "$tmp/pt"
+FAKE_NOWALK_DIR="sagittal-p-0.5 sagittal-p-0.5-r" env -u NO_PULL -u PITCH_STEP FAKE_LOG=$tmp/pt.log \
+  OUT=$tmp/pt NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_FINAL=5 LEVELS="0.5" STALL=3 HIPS_STEP=0.5 \
+  sh "$here/tools/acquire.sh" > "$tmp/pt.out" 2>&1
+check "the script ends with 0" [ $? -eq 0 ]
+stage_list "$tmp/pt.log" | sed -n '1,8p' > "$tmp/pt.stages"
+cat > "$tmp/pt.expect" <<'EXP'
+sagittal 1 sagittal pull
+sagittal-p-0.25 1 sagittal pelvis_pitch=0.25,pull
+sagittal-p-0.5 1 sagittal pelvis_pitch=0.5,pull
+sagittal-p-0.5-r 1 sagittal pelvis_pitch=0.5,pull
+sagittal-p-0.375 1 sagittal pelvis_pitch=0.375,pull
+sagittal-p-0.625 1 sagittal pelvis_pitch=0.625,pull
+sagittal-p-0.875 1 sagittal pelvis_pitch=0.875,pull
+sagittal-p-1 1 sagittal pelvis_pitch=1,pull
+EXP
+check "the pitch part goes in steps of 0.25 in the sagittal plane, the step halving after one that gives up" \
+  cmp -s "$tmp/pt.stages" "$tmp/pt.expect"
+diff "$tmp/pt.stages" "$tmp/pt.expect" | head -5
+stage_list "$tmp/pt.log" | sed -n '9p' | grep -q '^frontal 1 frontal pelvis_pitch,pull$' &&
+  grep -q "^optimize --params $tmp/pt/sagittal-p-0.25/best.par .*--out $tmp/pt/sagittal-p-0.375\$" "$tmp/pt.log"
+report $? "sagittal-p-0.375 starts from sagittal-p-0.25's best; then the frontal stage, the pitch part and the pull off"
+grep '^optimize --params' "$tmp/pt.log" | grep -- '--out [^ ]*/sagittal-p-' > "$tmp/pt.steps"
+[ "$(grep -c -- '--sigma 0.002 ' "$tmp/pt.steps")" -eq 7 ] &&
+  [ "$(grep -c -- '--fall-stall 0.25 ' "$tmp/pt.steps")" -eq 7 ] && [ -f "$tmp/pt/pitch_steps" ] &&
+  [ ! -d "$tmp/pt/sagittal-p" ]
+report $? "... each step with STEP_SIGMA and the stall criterion; the run marked pitch_steps, no stage sagittal-p"
+sh "$here/tools/save_state.sh" "$tmp/pt" "$tmp/saved-pt" > /dev/null
+check "save_state keeps the mark" [ -f "$tmp/saved-pt/pitch_steps" ]
+# a run whose sagittal-p stage began before goes on with that one stage (run np, resumed)
+: > "$tmp/np2.log"
+FAKE_LOG=$tmp/np2.log OUT=$tmp/np NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_FINAL=5 LEVELS="0.5" \
+  STALL=60 HIPS_STEP=0.5 env -u PITCH_STEP sh "$here/tools/acquire.sh" > "$tmp/np2.out" 2>&1
+[ $? -eq 0 ] && [ ! -f "$tmp/np/pitch_steps" ] && ! grep -q -- '/sagittal-p-' "$tmp/np2.log"
+report $? "a run whose sagittal-p stage began before is not marked and has no steps"
 
 echo "acquire flow: the thorax steps (THORAX_STEP)"
 # a step that never walks: it restarts once, gives up, and the step halves; after a step that

@@ -101,7 +101,9 @@
 # pelvis that goes forward less than twice this in a 2 s window is a fall, in the runs whose
 # pull steps begin with it, below), NO_PULL (1, since session 11: no pull in any stage, and
 # FALL_STALL from the first stage on, in the runs begun with it, below; 0: the pull, as
-# before), NMS (the binary, build/nmsgait).
+# before), PITCH_STEP (0.25; empty for one stage: the pelvis spring's pitch part goes in
+# steps of this in the sagittal plane, in the runs whose sagittal-p stage has not begun,
+# below) and PITCH_MIN_STEP (0.0625), NMS (the binary, build/nmsgait).
 set -e
 cd "$(dirname "$0")/.."
 LEVELS=${LEVELS:-"0.7 0.5 0.35 0.25 0.15 0.08 0.04"}
@@ -151,6 +153,8 @@ PULL_STEP=${PULL_STEP:-0.25}
 PULL_MIN_STEP=${PULL_MIN_STEP:-0.0625}
 FALL_STALL=${FALL_STALL-0.25}  # set but empty: off
 NO_PULL=${NO_PULL:-1}
+PITCH_STEP=${PITCH_STEP-0.25}  # set but empty: the pitch part in one stage, sagittal-p
+PITCH_MIN_STEP=${PITCH_MIN_STEP:-0.0625}
 pull_off=  # 1 once the pull steps of the sagittal plane are behind, or with NO_PULL (below)
 THORAX_MIN_STEP=${THORAX_MIN_STEP:-0.0625}
 NMS=${NMS:-./build/nmsgait}  # a frozen copy keeps a long run on one binary
@@ -503,8 +507,31 @@ stage sagittal "$OUT/start_sagittal.par" 1 "$GEN_STAGE" 1 sagittal "" \
 # With PELVIS_PITCH_OFF the pitch part goes first in the sagittal plane, a step from the
 # sagittal walker (STEP_SIGMA), in the stage sagittal-p (acq56's sagittal walker, searched with
 # it, fell in 0.47 s without it; acq53's walked on); a run whose frontal stage began without
-# this stage goes on without it
-if [ "$PELVIS_PITCH_OFF" = 1 ] && { [ -d "$OUT/sagittal-p" ] || [ ! -f "$OUT/start_frontal.par" ]; }; then
+# this stage goes on without it.
+# With PITCH_STEP (0.25, since session 11; empty: one stage) it goes in steps, as the thorax
+# spring does (stages sagittal-p-CUT, the step halving down to PITCH_MIN_STEP after a step
+# that gives up), in the runs whose sagittal-p stage has not begun (the file pitch_steps):
+# acq66's sagittal walker without the pull leans on the pitch part more than on the rest of
+# the aid (0.079 of 0.11 body weights); of its three starts two walk the 12 s with a quarter
+# of it cut, one with half, none with three quarters (2.4 s at most), and without it all fall
+# within 0.7 s, and its sagittal-p stage found no walk in 156 generations (docs/
+# acquisition.md, "Session 11").
+if [ "$PELVIS_PITCH_OFF" = 1 ] && [ -n "$PITCH_STEP" ] && [ ! -d "$OUT/sagittal-p" ] &&
+   [ ! -f "$OUT/start_frontal.par" ]; then
+  touch "$OUT/pitch_steps"
+fi
+pitch_parts() { # CUT: the parts off in the pitch step CUT
+  if [ "$pull_off" = 1 ]; then echo "pelvis_pitch=$1,pull"; else echo "pelvis_pitch=$1"; fi
+}
+if [ "$PELVIS_PITCH_OFF" = 1 ] && [ -f "$OUT/pitch_steps" ]; then
+  prev=$STAGE_DIR/best.par
+  reached=0
+  stage_sigma=$STEP_SIGMA
+  cut_mode=sagittal
+  cut_steps sagittal-p "$PITCH_STEP" "$PITCH_MIN_STEP" pitch_parts "the pelvis spring's pitch part"
+  cut_mode=
+  stage_sigma=$SIGMA
+elif [ "$PELVIS_PITCH_OFF" = 1 ] && { [ -d "$OUT/sagittal-p" ] || [ ! -f "$OUT/start_frontal.par" ]; }; then
   stage_sigma=$STEP_SIGMA
   stage sagittal-p "$STAGE_DIR/best.par" 1 "$GEN_STAGE" 1 sagittal "" "$(pp none)"
   stage_sigma=$SIGMA

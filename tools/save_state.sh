@@ -3,7 +3,7 @@
 # search-state/: the top-level .par files and, for each stage, best.par, checkpoint,
 # history.csv and the markers done, gave_up, restarted_to, track_hips, fall_pelvis,
 # fall_twist, fall_stall (and the run's own fall_pelvis, fall_twist, fall_stall,
-# pull_sagittal and no_pull); not the re-runs (best-run) nor the lock.  To resume:
+# pull_sagittal, no_pull and pitch_steps); not the re-runs (best-run) nor the lock.  To resume:
 #   cp -r search-state/NAME runs/NAME && OUT=runs/NAME tools/acquire.sh
 #   tools/save_state.sh runs/acq41 search-state/acq41
 set -e
@@ -12,7 +12,7 @@ src=$1 dst=$2
 [ -d "$src" ] || { echo "tools/save_state.sh: $src: no such directory" >&2; exit 2; }
 mkdir -p "$dst"
 for f in "$src"/*.par "$src/fall_pelvis" "$src/fall_twist" "$src/fall_stall" "$src/pull_sagittal" \
-  "$src/no_pull"; do
+  "$src/no_pull" "$src/pitch_steps"; do
   [ -f "$f" ] && cp "$f" "$dst/"
 done
 for d in "$src"/*/; do
