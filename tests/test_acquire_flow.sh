@@ -639,9 +639,10 @@ stage_list "$tmp/pt.log" | sed -n '9p' | grep -q '^frontal 1 frontal pelvis_pitc
 report $? "sagittal-p-0.375 starts from sagittal-p-0.25's best; then the frontal stage, the pitch part and the pull off"
 grep '^optimize --params' "$tmp/pt.log" | grep -- '--out [^ ]*/sagittal-p-' > "$tmp/pt.steps"
 [ "$(grep -c -- '--sigma 0.002 ' "$tmp/pt.steps")" -eq 7 ] &&
-  [ "$(grep -c -- '--fall-stall 0.25 ' "$tmp/pt.steps")" -eq 7 ] && [ -f "$tmp/pt/pitch_steps" ] &&
-  [ ! -d "$tmp/pt/sagittal-p" ]
-report $? "... each step with STEP_SIGMA and the stall criterion; the run marked pitch_steps, no stage sagittal-p"
+  [ "$(grep -c -- '--fall-stall 0.25 ' "$tmp/pt.steps")" -eq 7 ] &&
+  [ "$(grep -c -- '--track-pelvis 10 ' "$tmp/pt.steps")" -eq 7 ] && [ -f "$tmp/pt/pitch_steps" ] &&
+  [ ! -d "$tmp/pt/sagittal-p" ] && ! grep -- '--out [^ ]*/sagittal$' "$tmp/pt.log" | grep -q -- '--track-pelvis'
+report $? "... each step with STEP_SIGMA, the stall criterion and the pelvis shaping (the sagittal stage without it); the run marked pitch_steps, no stage sagittal-p"
 sh "$here/tools/save_state.sh" "$tmp/pt" "$tmp/saved-pt" > /dev/null
 check "save_state keeps the mark" [ -f "$tmp/saved-pt/pitch_steps" ]
 # a run whose sagittal-p stage began before goes on with that one stage (run np, resumed)

@@ -247,9 +247,10 @@ stage() {
     # track_hips records that a stage has it
     hips=
     [ "${6:-3d}" = 3d ] && hips=$TRACK_HIPS
-    # the pelvis shaping goes with the pelvis spring's pitch part off
+    # the pelvis shaping goes with the pelvis spring's pitch part off, or a share of it (the
+    # pitch steps, PITCH_STEP)
     pelv=
-    case ",${8:-none}," in *,pelvis_pitch,*) pelv=$TRACK_PELVIS ;; esac
+    case ",${8:-none}," in *,pelvis_pitch,* | *,pelvis_pitch=*) pelv=$TRACK_PELVIS ;; esac
     # the trunk shaping for the 3-D stages (the lumbar rotation is held before them)
     trk=
     [ "${6:-3d}" = 3d ] && trk=$TRACK_TRUNK
