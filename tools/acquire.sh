@@ -514,7 +514,7 @@ stage sagittal "$OUT/start_sagittal.par" 1 "$GEN_STAGE" 1 sagittal "" \
 # that gives up), in the runs whose sagittal-p stage has not begun (the file pitch_steps):
 # acq66's sagittal walker without the pull leans on the pitch part more than on the rest of
 # the aid (0.079 of 0.11 body weights); of its three starts two walk the 12 s with a quarter
-# of it cut, one with half, none with three quarters (2.4 s at most), and without it all fall
+# of it cut, one with half, none with three quarters (4.0 s at most), and without it all fall
 # within 0.7 s, and its sagittal-p stage found no walk in 156 generations (docs/
 # acquisition.md, "Session 11").
 if [ "$PELVIS_PITCH_OFF" = 1 ] && [ -n "$PITCH_STEP" ] && [ ! -d "$OUT/sagittal-p" ] &&
