@@ -359,11 +359,16 @@ fi
 # weights, 67 N m, of its 0.32): every 3-D stage learnt to lean on it, and it was the cliff
 # at the end of every chain.  Without it the frontal stage walked at generation 94 (acq57,
 # from acq53's sagittal walker) and 58 (acq56); acq53's, with it, at 141.  The roll part stays
-# to the pelvis levels.  pp PARTS: PARTS with the pitch part off when asked.
+# to the pelvis levels.  pp PARTS: PARTS with the pitch part off when asked, unless named (a
+# share of it: the pitch steps, PITCH_STEP).
 pp() {
   pp_parts=${1:-none}
   if [ "$PELVIS_PITCH_OFF" = 1 ]; then
-    case "$pp_parts" in none) pp_parts=pelvis_pitch ;; *) pp_parts="$pp_parts,pelvis_pitch" ;; esac
+    case ",$pp_parts," in
+      *,pelvis_pitch,* | *,pelvis_pitch=*) ;;
+      ,none,) pp_parts=pelvis_pitch ;;
+      *) pp_parts="$pp_parts,pelvis_pitch" ;;
+    esac
   fi
   # and the pull, once the sagittal pull steps are behind (PULL_SAGITTAL), unless named
   if [ "$pull_off" = 1 ]; then
@@ -521,9 +526,7 @@ if [ "$PELVIS_PITCH_OFF" = 1 ] && [ -n "$PITCH_STEP" ] && [ ! -d "$OUT/sagittal-
    [ ! -f "$OUT/start_frontal.par" ]; then
   touch "$OUT/pitch_steps"
 fi
-pitch_parts() { # CUT: the parts off in the pitch step CUT
-  if [ "$pull_off" = 1 ]; then echo "pelvis_pitch=$1,pull"; else echo "pelvis_pitch=$1"; fi
-}
+pitch_parts() { pp "pelvis_pitch=$1"; }
 if [ "$PELVIS_PITCH_OFF" = 1 ] && [ -f "$OUT/pitch_steps" ]; then
   prev=$STAGE_DIR/best.par
   reached=0
