@@ -26,7 +26,7 @@ static void usage(FILE *f) {
         "                        [--assist LEVEL] [--fall-height FRAC] [--fall-tilt DEG]\n"
         "                        [--fall-yaw DEG] [--fall-flight S] [--fall-pelvis DEG]\n"
         "                        [--fall-twist DEG] [--fall-stall V] [--assist-off PARTS]\n"
-        "                        --out DIR\n"
+        "                        [--assist-pitch-moment NM] [--assist-pitch-damping C] --out DIR\n"
         "       nmsgait bench [--json] [--accuracy] [--model FILE] [--params FILE] [--sim-seconds S]\n"
         "       nmsgait optimize [--params START.par] [--algorithm cmaes|ga] ... --out DIR  (optimize --help)\n"
         "       nmsgait report RUN_DIR   (figures, gait table, 3-D playback of a run)\n"
@@ -54,7 +54,10 @@ static void usage(FILE *f) {
         "  --assist-off PARTS  with --assist: these parts of the aid off, comma-separated:\n"
         "                thorax, pelvis, heading, harness, pull, hips, pelvis_pitch (the\n"
         "                pelvis spring's pitch part alone) (default none); NAME=F takes away\n"
-        "                the share F of a part (hips=0.5: the hip springs at half)\n",
+        "                the share F of a part (hips=0.5: the hip springs at half)\n"
+        "  --assist-pitch-moment NM, --assist-pitch-damping C  with --assist: the pitch hold, a\n"
+        "                constant moment NM (N m, + tips the pelvis forward) and a damper C\n"
+        "                (N m s/rad) on the pelvis's pitch, at these values (default 0, 0: off)\n",
         f);
 }
 
@@ -124,7 +127,8 @@ static int cmd_simulate(int argc, char **argv) {
                 !strcmp(a, "--hold") || !strcmp(a, "--assist") || !strcmp(a, "--fall-height") ||
                 !strcmp(a, "--fall-tilt") || !strcmp(a, "--fall-yaw") || !strcmp(a, "--fall-flight") ||
                 !strcmp(a, "--fall-pelvis") || !strcmp(a, "--fall-twist") ||
-                !strcmp(a, "--fall-stall") || !strcmp(a, "--assist-off");
+                !strcmp(a, "--fall-stall") || !strcmp(a, "--assist-off") ||
+                !strcmp(a, "--assist-pitch-moment") || !strcmp(a, "--assist-pitch-damping");
     if (!known) {
       fprintf(stderr, "nmsgait simulate: unknown option '%s' (see nmsgait --help)\n", a);
       return NMS_ERR_INPUT;
@@ -175,6 +179,8 @@ static int cmd_simulate(int argc, char **argv) {
       else if (!strcmp(a, "--fall-pelvis")) opt.fall_pelvis_deg = x;
       else if (!strcmp(a, "--fall-twist")) opt.fall_twist_deg = x;
       else if (!strcmp(a, "--fall-stall")) opt.fall_stall_mps = x;
+      else if (!strcmp(a, "--assist-pitch-moment")) opt.assist_pitch_moment_Nm = x;
+      else if (!strcmp(a, "--assist-pitch-damping")) opt.assist_pitch_damping = x;
       else if (!strcmp(a, "--output-rate")) {
         if (!(x > 0)) return fail_input("option --output-rate: must be > 0");
         rate_hz = x;

@@ -43,7 +43,10 @@ static void optimize_usage(FILE *f) {
         "                 at level L (default 0; the acquisition lowers it stage by stage to 0);\n"
         "                 --assist-off PARTS: these parts off (thorax, pelvis, heading, harness,\n"
         "                 pull, hips, pelvis_pitch: the pelvis spring's pitch part; comma-\n"
-        "                 separated; NAME=F takes away the share F of a part)\n"
+        "                 separated; NAME=F takes away the share F of a part);\n"
+        "                 --assist-pitch-moment NM, --assist-pitch-damping C: the pitch hold,\n"
+        "                 a constant moment NM (N m, + tips the pelvis forward) and a damper C\n"
+        "                 (N m s/rad) on the pelvis's pitch (default 0, 0: off)\n"
         "  --fall-height F, --fall-tilt DEG, --fall-yaw DEG   the evaluations' fall criteria:\n"
         "                 pelvis below F of its standing height (default 0.8), thorax over DEG\n"
         "                 from vertical (45), pelvis heading over DEG from +X (45); --fall-flight S:\n"
@@ -215,7 +218,8 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                         "--track-weight", "--track-sigma", "--track-limit",
                                         "--track-hips", "--track-pelvis", "--track-trunk",
                                         "--rank-cycle", "--starts",
-                                        "--assist-off"};
+                                        "--assist-off", "--assist-pitch-moment",
+                                        "--assist-pitch-damping"};
     int ok = 0;
     for (size_t k = 0; k < sizeof known / sizeof *known; k++) ok |= !strcmp(a, known[k]);
     if (!ok) {
@@ -288,6 +292,15 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                      : !strcmp(a, "--fall-flight") ? "is not a time >= 0 s"
                                      : !strcmp(a, "--fall-stall")  ? "is not in [0, 100] m/s"
                                                                    : "is not in [0, 180] deg");
+    } else if (!strcmp(a, "--assist-pitch-moment") || !strcmp(a, "--assist-pitch-damping")) {
+      char *end;
+      errno = 0;
+      d = strtod(v, &end);
+      int moment = !strcmp(a, "--assist-pitch-moment");
+      if (end == v || *end || errno == ERANGE || !(fabs(d) <= 1000) || (!moment && d < 0))
+        return opt_fail(a, v, moment ? "is not in [-1000, 1000] N m" : "is not in [0, 1000] N m s/rad");
+      if (moment) o.walk.sim.assist_pitch_moment_Nm = d;
+      else o.walk.sim.assist_pitch_damping = d;
     } else if (!strcmp(a, "--assist-off")) {
       nms_error aerr = {0};
       if (assist_parse_off(v, o.walk.sim.assist_cut, &aerr)) {
@@ -344,6 +357,12 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     }
   }
   o.threads = (int)threads;
+  if ((o.walk.sim.assist_pitch_moment_Nm != 0 || o.walk.sim.assist_pitch_damping != 0) &&
+      !(o.walk.sim.assist > 0)) {
+    fprintf(stderr, "nmsgait optimize: options --assist-pitch-moment, --assist-pitch-damping: the "
+                    "pitch hold is a part of the aid and needs --assist > 0\n");
+    return NMS_ERR_INPUT;
+  }
   {
     /* a walk's minimum distance and duration scale with the steps asked for, at the default
      * per-step values of nms_walk_options_default */

@@ -41,8 +41,10 @@ static void apply_moment(const nms_model *m, nms_data *d, int body, const double
 }
 
 void assist_forces(const nms_model *m, nms_data *d, double level, const double *cut,
-                   const double *q, const double *qd, double *qfrc) {
+                   double pitch_moment_Nm, double pitch_damping, const double *q,
+                   const double *qd, double *qfrc) {
   d->assist_load = 0.0;
+  d->assist_pitch_moment = 0.0;
   for (int k = 0; k < NMS_ASSIST_NPART; k++) d->assist_part_load[k] = 0.0;
   if (level == 0.0) return;
   double *part = d->assist_part_load;
@@ -51,7 +53,8 @@ void assist_forces(const nms_model *m, nms_data *d, double level, const double *
   const double weight_N = m->mass_kg * NMS_GRAVITY;
   double tau[3], load = 0.0;
   const double lt = lv[NMS_ASSIST_pelvis], ly = lv[NMS_ASSIST_heading];
-  if (lt != 0.0 || ly != 0.0) {
+  const int hold = pitch_moment_Nm != 0.0 || pitch_damping != 0.0;
+  if (lt != 0.0 || ly != 0.0 || hold) {
     /* the pelvis: tilt and heading from one rotation and one angular velocity */
     const double *R = body_xmat(d, m->pelvis_body);
     double w[3];
@@ -64,11 +67,14 @@ void assist_forces(const nms_model *m, nms_data *d, double level, const double *
     const double cps = cos(psi), sps = sin(psi);
     const double roll = tau[0] * cps + tau[1] * sps;
     double pitch = -tau[0] * sps + tau[1] * cps;
-    if (cut && cut[NMS_ASSIST_pelvis_pitch] != 0.0) {
-      pitch *= 1.0 - cut[NMS_ASSIST_pelvis_pitch];
+    if ((cut && cut[NMS_ASSIST_pelvis_pitch] != 0.0) || hold) {
+      if (cut) pitch *= 1.0 - cut[NMS_ASSIST_pelvis_pitch];
+      /* the pitch hold: a constant moment and a damper on the pitch rate about e_lat */
+      if (hold) pitch += pitch_moment_Nm - pitch_damping * (-w[0] * sps + w[1] * cps);
       tau[0] = roll * cps - pitch * sps;
       tau[1] = roll * sps + pitch * cps;
     }
+    d->assist_pitch_moment = pitch;
     tau[2] = -ly * (NMS_ASSIST_YAW_K * psi + NMS_ASSIST_YAW_C * w[2]);
     apply_moment(m, d, m->pelvis_body, tau, qfrc);
     const double tilt = hypot(tau[0], tau[1]), yaw = fabs(tau[2]);

@@ -46,7 +46,18 @@
  * about e_fwd = (cos psi, sin psi, 0), is not.  Session 7 measured that acq53's sagittal
  * walker walks 12 s in the sagittal plane with no pelvis spring at all, while its frontal
  * walker, searched with the whole tilt spring on, falls in 1.9 s once the pitch part goes: the
- * 3-D stages learnt to lean on the pitch part. */
+ * 3-D stages learnt to lean on the pitch part.
+ *
+ * The pitch hold (nms_options.assist_pitch_moment_Nm, assist_pitch_damping) adds to that
+ * pitch component a constant moment M_0 and a damper on the pelvis's pitch rate,
+ *   tau_lat += M_0 - C_p (w . e_lat)                  (N m, not scaled by the level)
+ * so that the acquisition can give a walker the static support it draws from the pitch part
+ * as a moment that leaning further back does not increase: the sagittal walkers of the pitch
+ * steps leaned back from 3 to 14 deg as the spring went from 1 to a quarter, and drew 57-85
+ * N m from it at every step; acq67's with a quarter left walks 12 s from its three starts on
+ * M_0 = 59 N m and C_p = 50 N m s/rad with no spring, and its time to fall grows with M_0
+ * (docs/acquisition.md, "Session 12").  It counts in the pitch part's load, and the moment
+ * about e_lat, spring and hold together, is kept signed in nms_data.assist_pitch_moment. */
 #ifndef NMS_ASSIST_H
 #define NMS_ASSIST_H
 
@@ -97,9 +108,11 @@ void assist_torque(const nms_model *m, nms_data *d, int body, double K, double C
 
 /* qfrc += the generalized forces of the assist at 'level' (the pelvis and thorax springs, the
  * harness, the pull and the hip springs; part k at level (1 - cut[k]); cut may be NULL, none
- * cut), at the kinematics of the last body_set_state; q, qd are the state (qpos, qvel
- * order). */
+ * cut), and of the pitch hold (pitch_moment_Nm, pitch_damping; 0, 0: off; above), at the
+ * kinematics of the last body_set_state; q, qd are the state (qpos, qvel order).  Sets
+ * d->assist_load, d->assist_part_load and d->assist_pitch_moment. */
 void assist_forces(const nms_model *m, nms_data *d, double level, const double *cut,
-                   const double *q, const double *qd, double *qfrc);
+                   double pitch_moment_Nm, double pitch_damping, const double *q,
+                   const double *qd, double *qfrc);
 
 #endif

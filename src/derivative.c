@@ -52,7 +52,9 @@ void nms_derivative(void *system, double t, const double *x, double *dx) {
     if (t >= pu->t_s && t < pu->t_s + pu->dur_s)
       body_point_force(m, d, pu->body, pu->f_N, body_xipos(d, pu->body), n);
   }
-  assist_forces(m, d, s->opt->assist, s->opt->assist_cut, q, qd, n); /* a search aid; 0 in the paper's model */
+  /* a search aid; 0 in the paper's model */
+  assist_forces(m, d, s->opt->assist, s->opt->assist_cut, s->opt->assist_pitch_moment_Nm,
+                s->opt->assist_pitch_damping, q, qd, n);
   memcpy(dx, qd, sizeof(double) * NMS_NQ);
   if (s->opt->locked) {
     int lk[NMS_NQ], nl = 0;

@@ -107,6 +107,7 @@ struct nms_data {
   long infeasible[NMS_NGROUP];        /* evaluations whose group command was unreachable */
   double assist_load;                 /* the search aid's load at the last evaluation (assist.h) */
   double assist_part_load[NMS_ASSIST_NPART]; /* ... by part (NMS_ASSIST_PARTS order); sums to it */
+  double assist_pitch_moment; /* the aid's signed pitch moment on the pelvis, N m (assist.h) */
   int infeasible_now[NMS_NGROUP];     /* ... at the last evaluation (1/0) */
   long n_eval;
 };

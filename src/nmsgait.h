@@ -105,6 +105,17 @@ typedef struct {
    * acquisition.md, "Session 10").  Right after fall_twist_deg: checkpoints of version 4 and
    * before are one double shorter here */
   double fall_stall_mps;
+  /* the pitch hold, a search aid (with assist > 0; assist.h): a constant moment of
+   * assist_pitch_moment_Nm about the pelvis heading's lateral axis (+ tips the pelvis
+   * forward) and a damper of assist_pitch_damping N m s/rad on the pelvis's pitch rate, at
+   * these values whatever the level, on top of the tilt spring's pitch part (which the
+   * acquisition cuts wholly where it uses them; 0, 0: off).  A constant moment, unlike the
+   * spring, gives a walker no more support for leaning further back: the sagittal walkers
+   * that the pitch steps took down to a quarter of the spring leaned back from 3 to 14 deg
+   * and kept drawing 57-85 N m from it (docs/acquisition.md, "Session 12").  Right after
+   * fall_stall_mps: checkpoints of version 5 and before are two doubles shorter here */
+  double assist_pitch_moment_Nm;
+  double assist_pitch_damping;
   /* fall criteria: the pelvis below fall_height_frac of its standing height (0 = the model's
    * default, one half), or the thorax tilted more than fall_tilt_deg from the vertical (0 =
    * not checked); the search uses stricter ones than a plain simulation, so that a crouch or
@@ -165,6 +176,11 @@ typedef struct {
   long n_eval;              /* derivative evaluations */
   double assist_mean_load;  /* time average of the search aid's load (assist.h); 0 when off */
   double assist_mean_part_load[NMS_ASSIST_NPART]; /* ... by part (NMS_ASSIST_PARTS order) */
+  /* time average of the aid's signed moment on the pelvis about its heading's lateral axis
+   * (the tilt spring's pitch part and the pitch hold; + tips the pelvis forward), N m: the
+   * static support a walk draws from it, which the load's magnitudes do not tell from
+   * damping that averages out */
+  double assist_mean_pitch_moment_Nm;
   double limit_mean_load;   /* time average of the joint-limit load (passive.h), body weights m */
   double stride_change_rad; /* how far the walk is from a limit cycle: the RMS over the 19
                                anatomical angles (q4..q22) of their change from one right

@@ -316,6 +316,9 @@ static int write_summary(const nms_model *m, const nms_controller *ctrl, const n
     NMS_ASSIST_PARTS(X)
 #undef X
   }
+  cJSON_AddNumberToObject(o, "assist_pitch_moment_Nm", opt->assist_pitch_moment_Nm);
+  cJSON_AddNumberToObject(o, "assist_pitch_damping", opt->assist_pitch_damping);
+  json_num(o, "assist_mean_pitch_moment_Nm", r->assist_mean_pitch_moment_Nm);
   cJSON_AddNumberToObject(o, "limit_mean_load", r->limit_mean_load);
   json_num(o, "stride_change_deg", r->stride_change_rad * 180.0 / M_PI);
   if (ctrl) {
@@ -481,6 +484,22 @@ static int validate_options(const nms_model *m, const nms_options *opt, nms_erro
                   opt->fall_stall_mps);
     return -1;
   }
+  if (!(fabs(opt->assist_pitch_moment_Nm) <= 1000)) {
+    nms_error_set(err, NMS_ERR_INPUT, "option --assist-pitch-moment: %g is not in [-1000, 1000] N m",
+                  opt->assist_pitch_moment_Nm);
+    return -1;
+  }
+  if (!(opt->assist_pitch_damping >= 0 && opt->assist_pitch_damping <= 1000)) {
+    nms_error_set(err, NMS_ERR_INPUT, "option --assist-pitch-damping: %g is not in [0, 1000] N m s/rad",
+                  opt->assist_pitch_damping);
+    return -1;
+  }
+  if ((opt->assist_pitch_moment_Nm != 0 || opt->assist_pitch_damping != 0) && !(opt->assist > 0)) {
+    nms_error_set(err, NMS_ERR_INPUT,
+                  "options --assist-pitch-moment, --assist-pitch-damping: the pitch hold is a part of "
+                  "the aid and needs --assist > 0");
+    return -1;
+  }
   if (!(opt->fall_tilt_deg >= 0 && opt->fall_tilt_deg <= 180)) {
     nms_error_set(err, NMS_ERR_INPUT, "option --fall-tilt: %g is not in [0, 180] deg", opt->fall_tilt_deg);
     return -1;
@@ -556,7 +575,7 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
   /* the stall criterion: the pelvis's x at the start of the window, and the window in steps */
   double stall_x = 0;
   const long stall_every = (long)floor(NMS_STALL_WINDOW_S / h + 0.5);
-  double assist_part_int[NMS_ASSIST_NPART] = {0};
+  double assist_part_int[NMS_ASSIST_NPART] = {0}, pitch_int = 0;
   double pair_on[NMS_NPAIR][2] = {{0}};
   long pair_switches[NMS_NPAIR] = {0};
   int pair_lead[NMS_NPAIR];
@@ -618,6 +637,7 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
         pair_lead[j] = lead;
       }
     for (int k = 0; k < NMS_ASSIST_NPART; k++) assist_part_int[k] += d->assist_part_load[k] * h;
+    pitch_int += d->assist_pitch_moment * h;
     /* the joint-limit load (passive.h: passive_limit_load), from this evaluation's passive
      * moments less their damping */
     {
@@ -645,6 +665,7 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
   res->assist_mean_load = t > 0 ? assist_int / t : 0.0;
   for (int k = 0; k < NMS_ASSIST_NPART; k++)
     res->assist_mean_part_load[k] = t > 0 ? assist_part_int[k] / t : 0.0;
+  res->assist_mean_pitch_moment_Nm = t > 0 ? pitch_int / t : 0.0;
   res->limit_mean_load = t > 0 ? limit_int / t : 0.0;
   for (int j = 0; j < NMS_NPAIR; j++) {
     for (int k = 0; k < 2; k++) res->pair_active[j][k] = t > 0 ? pair_on[j][k] / t : 0.0;

@@ -15,11 +15,13 @@
 set -u
 here=$(cd "$(dirname "$0")/.." && pwd)
 # The runs below test the recipe with the pull (NO_PULL=0) and the pelvis spring's pitch part
-# in one stage (PITCH_STEP empty), the defaults before session 11, except the sections "no
-# pull at all" and "the pitch part in steps", which test the defaults since (unset) too
+# in one stage (PITCH_STEP empty, PITCH_HOLD=0), the defaults before session 11, except the
+# sections "no pull at all", "the pitch part in steps" and "the pitch hold", which test the
+# defaults since (unset) too
 NO_PULL=0
 PITCH_STEP=
-export NO_PULL PITCH_STEP
+PITCH_HOLD=0
+export NO_PULL PITCH_STEP PITCH_HOLD
 tmp=$(mktemp -d)
 trap '[ -n "${KEEP_TMP:-}" ] || rm -rf "$tmp"' EXIT
 fails=0
@@ -78,8 +80,8 @@ elif [ "$cmd" = simulate ]; then
   # alpha_7 % of it (the transverse start's scan of alpha_7)
   t=$(awk -v d="$dur" -v w="${FAKE_A7_WALK:-5}" '$1 == "alpha_7" { a = $2 }
     END { print (a >= w ? d : d * a / 100) }' "$params")
-  printf '{\n\t"sim_time_s":\t%s,\n\t"specific_power":\t4.5,\n\t"tension_rate":\t5e16,\n\t"assist_mean_load":\t0.3\n}\n' \
-    "$t" > "$out/summary.json"
+  printf '{\n\t"sim_time_s":\t%s,\n\t"specific_power":\t4.5,\n\t"tension_rate":\t5e16,\n\t"assist_mean_load":\t0.3,\n\t"assist_mean_pitch_moment_Nm":\t%s\n}\n' \
+    "$t" "${FAKE_PITCH_M:-60}" > "$out/summary.json"
 fi
 exit 0
 FAKE
@@ -651,6 +653,93 @@ FAKE_LOG=$tmp/np2.log OUT=$tmp/np NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_FINA
   STALL=60 HIPS_STEP=0.5 env -u PITCH_STEP sh "$here/tools/acquire.sh" > "$tmp/np2.out" 2>&1
 [ $? -eq 0 ] && [ ! -f "$tmp/np/pitch_steps" ] && ! grep -q -- '/sagittal-p-' "$tmp/np2.log"
 report $? "a run whose sagittal-p stage began before is not marked and has no steps"
+
+echo "acquire flow: the pitch hold (PITCH_HOLD)"
+# the defaults (PITCH_HOLD, PITCH_STEP and NO_PULL unset): the pitch steps to 0.75 of the pitch
+# part; then the rest goes at once in sagittal-h-0, with a hold of that walker's mean pitch
+# moment (the stand-in's 60 N m) and 50 N m s/rad; then the hold in steps of 0.25,
+# sagittal-h-0.5 never walking
+start "$tmp/ph"
+FAKE_NOWALK_DIR="sagittal-h-0.5 sagittal-h-0.5-r" env -u NO_PULL -u PITCH_STEP -u PITCH_HOLD \
+  FAKE_LOG=$tmp/ph.log OUT=$tmp/ph NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_FINAL=5 LEVELS="0.5" \
+  STALL=3 HIPS_STEP=0.5 sh "$here/tools/acquire.sh" > "$tmp/ph.out" 2>&1
+check "the script ends with 0" [ $? -eq 0 ]
+stage_list "$tmp/ph.log" | sed -n '1,13p' > "$tmp/ph.stages"
+cat > "$tmp/ph.expect" <<'EXP'
+sagittal 1 sagittal pull
+sagittal-p-0.25 1 sagittal pelvis_pitch=0.25,pull
+sagittal-p-0.5 1 sagittal pelvis_pitch=0.5,pull
+sagittal-p-0.75 1 sagittal pelvis_pitch=0.75,pull
+sagittal-h-0 1 sagittal pelvis_pitch,pull
+sagittal-h-0.25 1 sagittal pelvis_pitch,pull
+sagittal-h-0.5 1 sagittal pelvis_pitch,pull
+sagittal-h-0.5-r 1 sagittal pelvis_pitch,pull
+sagittal-h-0.375 1 sagittal pelvis_pitch,pull
+sagittal-h-0.625 1 sagittal pelvis_pitch,pull
+sagittal-h-0.875 1 sagittal pelvis_pitch,pull
+sagittal-h-1 1 sagittal pelvis_pitch,pull
+frontal 1 frontal pelvis_pitch,pull
+EXP
+check "the pitch steps to 0.75, the rest at once, then the hold in steps of 0.25, the step halving after one that gives up" \
+  cmp -s "$tmp/ph.stages" "$tmp/ph.expect"
+diff "$tmp/ph.stages" "$tmp/ph.expect" | head -5
+# the hold of each step: the moment and the damper at 1 - CUT, none at 1
+hold_of() { grep "^optimize --params.*--out $tmp/ph/$1\$" "$tmp/ph.log" |
+  sed -n 's/.*--assist-pitch-moment \([^ ]*\) --assist-pitch-damping \([^ ]*\) .*/\1 \2/p'; }
+[ "$(hold_of sagittal-h-0)" = "60 50" ] && [ "$(hold_of sagittal-h-0.25)" = "45 37.5" ] &&
+  [ "$(hold_of sagittal-h-0.5-r)" = "30 25" ] && [ "$(hold_of sagittal-h-0.375)" = "37.5 31.25" ] &&
+  [ "$(hold_of sagittal-h-0.875)" = "7.5 6.25" ] && [ -z "$(hold_of sagittal-h-1)" ] &&
+  grep "^optimize --params.*--out $tmp/ph/sagittal-h-1\$" "$tmp/ph.log" | grep -q -v -- --assist-pitch &&
+  ! grep -- '--out [^ ]*/sagittal-p-' "$tmp/ph.log" | grep -q -- --assist-pitch &&
+  ! grep -- '--out [^ ]*/frontal$' "$tmp/ph.log" | grep -q -- --assist-pitch &&
+  [ "$(cat "$tmp/ph/sagittal-h-0.375/pitch_hold")" = "37.5 31.25" ]
+report $? "each step's hold is the measured moment and HOLD_DAMPING at 1 - CUT (none at 1, before and after), recorded in the stage"
+grep "^simulate --params $tmp/ph/sagittal-p-0.75/best.par " "$tmp/ph.log" |
+  grep -q -- '--assist-off pelvis_pitch=0.75,pull .*--fall-stall 0.25 .*--out [^ ]*/pitch_hold_run$' &&
+  [ "$(grep -c -- '--out [^ ]*/pitch_hold_run$' "$tmp/ph.log")" -eq 1 ] &&
+  [ "$(cat "$tmp/ph/pitch_hold_moment")" = 60 ] && [ "$(cat "$tmp/ph/pitch_hold")" = 0.75 ] &&
+  [ -f "$tmp/ph/pitch_steps" ] && ! grep -q -- '--out [^ ]*/sagittal-p-1$' "$tmp/ph.log" &&
+  grep -q "^optimize --params $tmp/ph/sagittal-p-0.75/best.par .*--out $tmp/ph/sagittal-h-0\$" "$tmp/ph.log" &&
+  grep -q "^optimize --params $tmp/ph/sagittal-h-0.25/best.par .*--out $tmp/ph/sagittal-h-0.375\$" "$tmp/ph.log"
+report $? "the moment is measured once on the 0.75 walker, as searched; the run is marked pitch_hold (0.75); each step starts from the last that walked"
+grep '^optimize --params' "$tmp/ph.log" | grep -- '--out [^ ]*/sagittal-h-' > "$tmp/ph.steps"
+[ "$(grep -c -- '--sigma 0.002 ' "$tmp/ph.steps")" -eq 8 ] &&
+  [ "$(grep -c -- '--fall-stall 0.25 ' "$tmp/ph.steps")" -eq 8 ] &&
+  [ "$(grep -c -- '--track-pelvis 10 ' "$tmp/ph.steps")" -eq 8 ]
+report $? "... each hold step with STEP_SIGMA, the stall criterion and the pelvis shaping"
+sh "$here/tools/save_state.sh" "$tmp/ph" "$tmp/saved-ph" > /dev/null
+[ "$(cat "$tmp/saved-ph/pitch_hold")" = 0.75 ] && [ "$(cat "$tmp/saved-ph/pitch_hold_moment")" = 60 ] &&
+  [ "$(cat "$tmp/saved-ph/sagittal-h-0.375/pitch_hold")" = "37.5 31.25" ]
+report $? "save_state keeps the marks and each stage's hold"
+# a run of the pitch steps switched to the hold from its step 0.25 (the run pt, cut back to
+# that step, with pitch_hold naming it): the moment is measured on that step's walker
+mkdir -p "$tmp/sw"
+cp "$tmp/pt"/*.par "$tmp/pt/no_pull" "$tmp/pt/fall_stall" "$tmp/pt/pitch_steps" "$tmp/sw/"
+cp -r "$tmp/pt/sagittal" "$tmp/pt/sagittal-p-0.25" "$tmp/sw/"
+echo 0.25 > "$tmp/sw/pitch_hold"
+FAKE_PITCH_M=70 env -u PITCH_HOLD -u PITCH_STEP FAKE_LOG=$tmp/sw.log OUT=$tmp/sw NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 \
+  GEN_FINAL=5 LEVELS="0.5" STALL=60 HIPS_STEP=0.5 sh "$here/tools/acquire.sh" > "$tmp/sw.out" 2>&1
+[ $? -eq 0 ] && ! grep -q -- '--out [^ ]*/sagittal-p-' "$tmp/sw.log" &&
+  grep "^simulate --params $tmp/sw/sagittal-p-0.25/best.par " "$tmp/sw.log" | grep -q -- '--assist-off pelvis_pitch=0.25,pull ' &&
+  grep "^optimize --params $tmp/sw/sagittal-p-0.25/best.par .*--out $tmp/sw/sagittal-h-0\$" "$tmp/sw.log" |
+    grep -q -- '--assist-pitch-moment 70 --assist-pitch-damping 50 '
+report $? "a pitch-steps run switched at its step 0.25 measures that walker and starts the hold from it"
+# PITCH_HOLD_AT=0: the hold from the sagittal walker, no pitch steps
+start "$tmp/ha"
+env -u NO_PULL -u PITCH_STEP -u PITCH_HOLD PITCH_HOLD_AT=0 FAKE_LOG=$tmp/ha.log OUT=$tmp/ha \
+  NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_FINAL=5 LEVELS="0.5" HIPS_STEP=0.5 \
+  sh "$here/tools/acquire.sh" > "$tmp/ha.out" 2>&1
+[ $? -eq 0 ] && [ "$(cat "$tmp/ha/pitch_hold")" = 0 ] && ! grep -q -- '--out [^ ]*/sagittal-p' "$tmp/ha.log" &&
+  grep "^simulate --params $tmp/ha/sagittal/best.par " "$tmp/ha.log" | grep -q -- '--assist-off pelvis_pitch=0,pull ' &&
+  grep -q "^optimize --params $tmp/ha/sagittal/best.par .*--out $tmp/ha/sagittal-h-0\$" "$tmp/ha.log"
+report $? "PITCH_HOLD_AT=0: the hold from the sagittal walker, no pitch steps"
+# PITCH_HOLD=0 keeps the pitch steps all the way
+start "$tmp/ph0"
+FAKE_LOG=$tmp/ph0.log OUT=$tmp/ph0 NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_FINAL=5 LEVELS="0.5" \
+  STALL=60 HIPS_STEP=0.5 env -u NO_PULL -u PITCH_STEP sh "$here/tools/acquire.sh" > "$tmp/ph0.out" 2>&1
+[ $? -eq 0 ] && [ -f "$tmp/ph0/pitch_steps" ] && [ ! -f "$tmp/ph0/pitch_hold" ] &&
+  grep -q -- '--out [^ ]*/sagittal-p-1$' "$tmp/ph0.log" && ! grep -q -- '/sagittal-h-' "$tmp/ph0.log"
+report $? "PITCH_HOLD=0: the pitch steps all the way, no hold"
 
 echo "acquire flow: the thorax steps (THORAX_STEP)"
 # a step that never walks: it restarts once, gives up, and the step halves; after a step that

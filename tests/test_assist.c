@@ -48,9 +48,15 @@ static void test_generalized_forces(void **st) {
       cut[k] = off >> k & 1u ? (trial >= 128 ? test_rand(&seed, 0, 1) : 1.0) : 0.0;
       lv[k] = level * (1.0 - cut[k]);
     }
+    /* the pitch hold in a quarter of the trials: a constant moment either way and a damper */
+    double m0 = 0, cp = 0;
+    if (trial % 4 == 3) {
+      m0 = test_rand(&seed, -100, 100);
+      cp = test_rand(&seed, 0, 80);
+    }
     body_set_state(M, d, q, qd);
     double qfrc[NMS_NQ] = {0};
-    assist_forces(M, d, level, cut, q, qd, qfrc);
+    assist_forces(M, d, level, cut, m0, cp, q, qd, qfrc);
 
     memcpy(d->mj->qpos, q, sizeof q);
     mj_kinematics(M->mj, d->mj);
@@ -61,6 +67,7 @@ static void test_generalized_forces(void **st) {
     const double C[2] = {NMS_ASSIST_PELVIS_C, NMS_ASSIST_THORAX_C};
     const double W = M->mass_kg * NMS_GRAVITY;
     double part[NMS_ASSIST_NPART] = {0}; /* the load by part, by hand */
+    double pitch_expect = 0;             /* the signed pitch moment on the pelvis */
     for (int b = 0; b < 2; b++) {
       double lb = b == 0 ? lv[NMS_ASSIST_pelvis] : lv[NMS_ASSIST_thorax];
       hand_torque(d->mj, bodies[b], qd, lb * K[b], lb * C[b], tau, jacr);
@@ -71,6 +78,13 @@ static void test_generalized_forces(void **st) {
         /* about the heading's forward axis (cos, sin, 0) and lateral axis (-sin, cos, 0) */
         roll = tau[0] * cos(psi) + tau[1] * sin(psi);
         pitch = (1.0 - cut[NMS_ASSIST_pelvis_pitch]) * (-tau[0] * sin(psi) + tau[1] * cos(psi));
+        double wx = 0, wy = 0; /* the pelvis's angular velocity, for the hold's damper */
+        for (int i = 0; i < NMS_NQ; i++) {
+          wx += jacr[i] * qd[i];
+          wy += jacr[NMS_NQ + i] * qd[i];
+        }
+        pitch += m0 - cp * (-wx * sin(psi) + wy * cos(psi));
+        pitch_expect = pitch;
         tau[0] = roll * cos(psi) - pitch * sin(psi);
         tau[1] = roll * sin(psi) + pitch * cos(psi);
         double wz = 0;
@@ -119,14 +133,16 @@ static void test_generalized_forces(void **st) {
     double total = 0;
     for (int k = 0; k < NMS_ASSIST_NPART; k++) {
       assert_close(d->assist_part_load[k], part[k], 1e-12 * (1 + part[k]));
-      if (lv[k] == 0.0) assert_true(d->assist_part_load[k] == 0.0);
+      if (lv[k] == 0.0 && !(k == NMS_ASSIST_pelvis_pitch && (m0 != 0 || cp != 0)))
+        assert_true(d->assist_part_load[k] == 0.0);
       total += part[k];
     }
     assert_close(d->assist_load, total, 1e-12 * (1 + total));
+    assert_close(d->assist_pitch_moment, pitch_expect, 1e-9 * (1 + fabs(pitch_expect)));
     /* no cut (NULL) is the same as all shares 0, to the bit */
-    if (off == 0) {
+    if (off == 0 && m0 == 0 && cp == 0) {
       double q0[NMS_NQ] = {0};
-      assist_forces(M, d, level, NULL, q, qd, q0);
+      assist_forces(M, d, level, NULL, 0, 0, q, qd, q0);
       assert_memory_equal(q0, qfrc, sizeof q0);
     }
   }

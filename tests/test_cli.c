@@ -325,6 +325,89 @@ static void test_fall_stall(void **st) {
   expect_input_error("simulate --fall-stall -1 --out x", "--fall-stall");
 }
 
+/* a number from a run's summary.json */
+static double summary_num(const char *dir, const char *key) {
+  char path[512], k[128];
+  snprintf(path, sizeof path, "%s/%s/summary.json", tmpdir, dir);
+  size_t len;
+  char *sum = slurp(path, &len);
+  snprintf(k, sizeof k, "\"%s\":", key);
+  char *p = strstr(sum, k);
+  if (!p) fail_msg("%s: no %s", path, key);
+  double v = strtod(p + strlen(k), NULL);
+  free(sum);
+  return v;
+}
+
+/* The pitch hold (--assist-pitch-moment, --assist-pitch-damping) in the sagittal plane.
+ * (1) With every spring of the aid off and no damper, the summary's mean pitch moment is the
+ * constant given, and its sign is the one documented: +150 N m leaves the pelvis tilted
+ * further forward at 0.3 s than no hold, and -150 further back.  (2) With half the tilt
+ * spring's pitch part, a damper and a moment, the summary's mean equals the one recomputed
+ * from the recorded pelvis tilt and its rate, sample by sample, as the spring and the hold are
+ * written in assist.h: -500 N m/rad sin(tilt) - (50 + 40) N m s/rad rate + 30 N m (in the
+ * sagittal plane the heading is 0 and the tilt is the pitch). */
+static void test_pitch_hold(void **st) {
+  (void)st;
+  char args[1024], err[4096], path[512];
+  const char *run0 = "simulate --params params/start_reference.par --assist 1 --hold sagittal "
+                     "--duration 0.3 --output-rate 2500";
+  const char *off = "thorax,pelvis,heading,harness,pull,hips";
+  const double m0[3] = {150, 0, -150};
+  const char *dirs[3] = {"hold+", "hold0", "hold-"};
+  double tilt[3];
+  for (int k = 0; k < 3; k++) {
+    snprintf(args, sizeof args, "%s --assist-off %s --assist-pitch-moment %g --out %s/%s", run0,
+             off, m0[k], tmpdir, dirs[k]);
+    assert_int_equal(run(args, err, sizeof err), 0);
+    assert_close(summary_num(dirs[k], "assist_mean_pitch_moment_Nm"), m0[k], 1e-9);
+    snprintf(path, sizeof path, "%s/%s/coordinates.sto", tmpdir, dirs[k]);
+    tilt[k] = sto_col(path, "pelvis_tilt", -1);
+  }
+  printf("  pelvis tilt at 0.3 s: %.2f deg with +150 N m, %.2f without, %.2f with -150\n",
+         tilt[0], tilt[1], tilt[2]);
+  assert_true(tilt[0] > tilt[1] + 0.5 && tilt[1] > tilt[2] + 0.5);
+
+  snprintf(args, sizeof args, "%s --assist-off thorax,harness,pull,hips,pelvis_pitch=0.5 "
+           "--assist-pitch-moment 30 --assist-pitch-damping 40 --out %s/hold2", run0, tmpdir);
+  assert_int_equal(run(args, err, sizeof err), 0);
+  int ncol, nsp;
+  char **names, **snames;
+  double *data, *sdata;
+  long n = read_coordinates("hold2", &ncol, &names, &data);
+  nms_error e;
+  snprintf(path, sizeof path, "%s/hold2/speeds.sto", tmpdir);
+  long ns = sto_read(path, &nsp, &snames, &sdata, &e);
+  assert_int_equal(ns, n);
+  int ca = -1, cw = -1;
+  for (int c = 0; c < ncol; c++)
+    if (!strcmp(names[c], "pelvis_tilt")) ca = c;
+  for (int c = 0; c < nsp; c++)
+    if (!strcmp(snames[c], "pelvis_tilt")) cw = c;
+  assert_true(ca >= 0 && cw >= 0);
+  double sum = 0, amax = 0;
+  for (long r = 0; r < n - 1; r++) { /* each step's moment, from the sample at its start */
+    double a = data[r * ncol + ca] * M_PI / 180, w = sdata[r * nsp + cw] * M_PI / 180;
+    sum += -500 * sin(a) - 90 * w + 30;
+    amax = fmax(amax, fabs(a));
+  }
+  double expect = sum / (double)(n - 1), got = summary_num("hold2", "assist_mean_pitch_moment_Nm");
+  printf("  half the pitch spring, 40 N m s/rad and 30 N m: mean %.3f N m, from the samples "
+         "%.3f (tilt up to %.1f deg)\n", got, expect, amax * 180 / M_PI);
+  assert_true(amax > 2 * M_PI / 180); /* the spring is exercised */
+  assert_close(got, expect, 0.02 * fabs(expect) + 0.2);
+  sto_free_names(names, ncol);
+  sto_free_names(snames, nsp);
+  free(data);
+  free(sdata);
+  expect_input_error("simulate --assist-pitch-moment 10 --out x", "needs --assist > 0");
+  expect_input_error("simulate --assist 1 --assist-pitch-damping -1 --out x",
+                     "--assist-pitch-damping");
+  expect_input_error("optimize --assist-pitch-moment 10 --out x", "needs --assist > 0");
+  expect_input_error("optimize --assist 1 --assist-pitch-moment 2000 --out x",
+                     "--assist-pitch-moment");
+}
+
 /* the push protocol on a set that does not walk: it says so and writes perturb.json */
 static void test_perturb_needs_a_walker(void **st) {
   char args[1024], err[4096], path[512];
@@ -351,6 +434,7 @@ int main(void) {
       cmocka_unit_test(test_fall_pelvis),
       cmocka_unit_test(test_fall_twist),
       cmocka_unit_test(test_fall_stall),
+      cmocka_unit_test(test_pitch_hold),
       cmocka_unit_test(test_perturb_needs_a_walker),
   };
   int rc = cmocka_run_group_tests_name("cli", tests, NULL, NULL);

@@ -727,6 +727,26 @@ static void test_checkpoint_v4(void **st) {
   check_old_options(&o, 30.0, 12.0, 5.0);
 }
 
+/* A version-5 checkpoint (tests/data/checkpoint-v5: written by the build of session 11,
+ * before the pitch hold; as checkpoint-v4, with the stall criterion 0.1 m/s as well): its
+ * options read as given (the stall criterion, just before the new fields, and the fall
+ * height, just after them, included), the pitch hold off, and generation 3 is the session-11
+ * build's. */
+static void test_checkpoint_v5(void **st) {
+  (void)st;
+  nms_optimize_options o;
+  resume_old_checkpoint("v5", &o,
+                        "3,12,0.357393676462,0.293609070318,0.357393676462,0,0.137784204905,"
+                        "0.1212,6.15019235165,1.16599152366e+17,8.57638715415e-08,"
+                        "0.00948294049571,");
+  nms_optimize_options s = o;
+  s.walk.sim.fall_stall_mps = 0.0; /* the rest as check_old_options expects */
+  check_old_options(&s, 30.0, 12.0, 5.0);
+  assert_close(o.walk.sim.fall_stall_mps, 0.1, 0);
+  assert_close(o.walk.sim.assist_pitch_moment_Nm, 0.0, 0);
+  assert_close(o.walk.sim.assist_pitch_damping, 0.0, 0);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_threads),
@@ -738,6 +758,7 @@ int main(void) {
       cmocka_unit_test(test_checkpoint_v2),
       cmocka_unit_test(test_checkpoint_v3),
       cmocka_unit_test(test_checkpoint_v4),
+      cmocka_unit_test(test_checkpoint_v5),
       cmocka_unit_test(test_cli_run),
       cmocka_unit_test(test_mpi),
   };

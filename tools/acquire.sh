@@ -103,7 +103,12 @@
 # FALL_STALL from the first stage on, in the runs begun with it, below; 0: the pull, as
 # before), PITCH_STEP (0.25; empty for one stage: the pelvis spring's pitch part goes in
 # steps of this in the sagittal plane, in the runs whose sagittal-p stage has not begun,
-# below) and PITCH_MIN_STEP (0.0625), NMS (the binary, build/nmsgait).
+# below) and PITCH_MIN_STEP (0.0625), PITCH_HOLD (1, since session 12: the pitch steps go
+# only to PITCH_HOLD_AT (0.75) of the pitch part, the rest goes at once and a pitch hold of
+# the walker's own mean pitch moment and a damper takes its place, then goes in steps, in the
+# runs begun with it, below; 0: the pitch steps all the way), HOLD_STEP (0.25),
+# HOLD_MIN_STEP (0.0625), HOLD_DAMPING (50 N m s/rad, the hold's damper at its start), NMS
+# (the binary, build/nmsgait).
 set -e
 cd "$(dirname "$0")/.."
 LEVELS=${LEVELS:-"0.7 0.5 0.35 0.25 0.15 0.08 0.04"}
@@ -142,6 +147,7 @@ CYCLE_REF=${CYCLE_REF-3}  # set but empty: off
 SIGMA=${SIGMA:-0.01}
 STEP_SIGMA=${STEP_SIGMA:-0.002}
 stage_sigma=$SIGMA  # the initial step of the stages started from here on
+stage_hold=        # the pitch hold of the stages started from here on ("MOMENT DAMPING")
 MAX_TIME=${MAX_TIME:-12}
 THORAX_STEP=${THORAX_STEP-0.25}  # set but empty: off
 FALL_PELVIS=${FALL_PELVIS-30}  # set but empty: off
@@ -155,6 +161,11 @@ FALL_STALL=${FALL_STALL-0.25}  # set but empty: off
 NO_PULL=${NO_PULL:-1}
 PITCH_STEP=${PITCH_STEP-0.25}  # set but empty: the pitch part in one stage, sagittal-p
 PITCH_MIN_STEP=${PITCH_MIN_STEP:-0.0625}
+PITCH_HOLD=${PITCH_HOLD:-1}
+PITCH_HOLD_AT=${PITCH_HOLD_AT:-0.75}
+HOLD_STEP=${HOLD_STEP:-0.25}
+HOLD_MIN_STEP=${HOLD_MIN_STEP:-0.0625}
+HOLD_DAMPING=${HOLD_DAMPING:-50}
 pull_off=  # 1 once the pull steps of the sagittal plane are behind, or with NO_PULL (below)
 THORAX_MIN_STEP=${THORAX_MIN_STEP:-0.0625}
 NMS=${NMS:-./build/nmsgait}  # a frozen copy keeps a long run on one binary
@@ -199,6 +210,9 @@ fall_opts() {
   [ -f "$1/fall_pelvis" ] && echo "--fall-pelvis $(cat "$1/fall_pelvis")"
   [ -f "$1/fall_twist" ] && echo "--fall-twist $(cat "$1/fall_twist")"
   [ -f "$1/fall_stall" ] && echo "--fall-stall $(cat "$1/fall_stall")"
+  # and its pitch hold (the file pitch_hold: the moment and the damper)
+  [ -f "$1/pitch_hold" ] &&
+    echo "--assist-pitch-moment $(cut -d' ' -f1 "$1/pitch_hold") --assist-pitch-damping $(cut -d' ' -f2 "$1/pitch_hold")"
   return 0
 }
 
@@ -261,6 +275,8 @@ stage() {
     if [ -n "$fall_twist" ]; then mkdir -p "$dir"; echo "$fall_twist" > "$dir/fall_twist"; fi
     # and the stall criterion from the pull steps on, in a run whose pull steps began with it
     if [ -n "$fall_stall" ]; then mkdir -p "$dir"; echo "$fall_stall" > "$dir/fall_stall"; fi
+    # and the pitch hold of the hold steps (stage_hold: "MOMENT DAMPING")
+    if [ -n "$stage_hold" ]; then mkdir -p "$dir"; echo "$stage_hold" > "$dir/pitch_hold"; fi
     first=$CHUNK
     [ "$first" -gt "$4" ] && first=$4
     $NMS optimize --params "$2" --algorithm cmaes --sigma "$stage_sigma" --assist "$3" --stage "${6:-3d}" \
@@ -270,6 +286,7 @@ stage() {
       ${hips:+--track-hips "$hips"} ${pelv:+--track-pelvis "$pelv"} ${trk:+--track-trunk "$trk"} \
       ${fall_pelvis:+--fall-pelvis "$fall_pelvis"} ${fall_twist:+--fall-twist "$fall_twist"} \
       ${fall_stall:+--fall-stall "$fall_stall"} \
+      ${stage_hold:+--assist-pitch-moment "${stage_hold% *}" --assist-pitch-damping "${stage_hold#* }"} \
       ${CYCLE_REF:+--rank-cycle "$CYCLE_REF"} --starts 3 \
       ${7:+--population "$7"} --seed "$SEED" --generations "$first" --threads "$THREADS" \
       --out "$dir" || { echo "acquire: stage $1 failed to start"; exit 1; }
@@ -322,15 +339,22 @@ stage() {
 }
 
 # cut_steps NAME MAX_STEP MIN_STEP PARTS_FN WHAT [BEFORE_FN]: takes a share of the aid away in
-# steps, from the share `reached` to 1, each step a stage NAME-CUT (mode 3, held DOF as
+# steps, from the share `reached` to 1 (or to `cut_until`, if set), each step a stage NAME-CUT
+# (mode 3, held DOF as
 # `cut_mode`: 3d unless set) from `prev` with
 # the parts `PARTS_FN CUT` off (BEFORE_FN runs before each, with `cut` set); after a step that
 # walked, `prev` is its best, `reached` its cut and the step doubles (up to MAX_STEP); after
 # one that gave up, the step halves, and below MIN_STEP the script stops, naming WHAT.
 cut_steps() {
   step=$2
-  while awk -v r="$reached" 'BEGIN { exit !(r < 1) }'; do
-    cut=$(awk -v r="$reached" -v s="$step" 'BEGIN { c = r + s; if (c > 0.999) c = 1; printf "%g", c }')
+  if ! awk -v s="$step" 'BEGIN { exit !(s > 0) }'; then
+    echo "acquire: $5: the step '$step' is not a share > 0"
+    exit 1
+  fi
+  cs_until=${cut_until:-1}
+  while awk -v r="$reached" -v u="$cs_until" 'BEGIN { exit !(r < u) }'; do
+    cut=$(awk -v r="$reached" -v s="$step" -v u="$cs_until" \
+      'BEGIN { c = r + s; if (c > u - 0.001) c = u; printf "%g", c }')
     [ -n "${6:-}" ] && "$6"
     if stage "$1-$cut" "$prev" 1 "$GEN_STAGE" 3 "${cut_mode:-3d}" "" "$("$4" "$cut")"; then
       prev=$STAGE_DIR/best.par
@@ -522,12 +546,77 @@ stage sagittal "$OUT/start_sagittal.par" 1 "$GEN_STAGE" 1 sagittal "" \
 # of it cut, one with half, none with three quarters (4.0 s at most), and without it all fall
 # within 0.7 s, and its sagittal-p stage found no walk in 156 generations (docs/
 # acquisition.md, "Session 11").
+# With PITCH_HOLD (1, since session 12) the pitch steps go only to PITCH_HOLD_AT of the
+# pitch part; then the rest of it goes at once, and in its place a pitch hold
+# (--assist-pitch-moment, --assist-pitch-damping): a constant moment, the walker's own mean
+# pitch moment from the pitch part (measured once, the file pitch_hold_moment), and a damper
+# of HOLD_DAMPING, in the stage sagittal-h-0; then the hold goes in steps (stages
+# sagittal-h-CUT, the moment and the damper at 1 - CUT, the step halving down to
+# HOLD_MIN_STEP after a step that gives up).  The spring's stiffness let the walkers lean
+# back onto it as it went: acq66's and acq67's sagittal walkers leaned back from 3 to 14 deg
+# over the pitch steps and drew 57-85 N m from it at each (a static moment: its mean is its
+# mean magnitude), and without its last quarter they tip back within 1.5 s.  acq67's with a
+# quarter left walks 12 s from its three starts on a hold of 59 N m and 50 N m s/rad and no
+# spring, and the time its starts last grows with the moment; its sagittal walker, with the
+# whole spring, lasts 4-9 s on its hold, acq66's 1-2 s (docs/acquisition.md, "Session 12").
+# The file pitch_hold holds the share of the pitch part the steps go to, in the runs begun
+# with it (PITCH_HOLD_AT); a run of the pitch steps switches to the hold from a step by
+# writing that step's share there.
+if [ "$PELVIS_PITCH_OFF" = 1 ] && [ "$PITCH_HOLD" = 1 ] && [ -n "$PITCH_STEP" ] &&
+   [ ! -d "$OUT/sagittal-p" ] && [ ! -f "$OUT/pitch_steps" ] && [ ! -f "$OUT/start_frontal.par" ] &&
+   [ ! -f "$OUT/pitch_hold" ]; then
+  echo "$PITCH_HOLD_AT" > "$OUT/pitch_hold"
+fi
 if [ "$PELVIS_PITCH_OFF" = 1 ] && [ -n "$PITCH_STEP" ] && [ ! -d "$OUT/sagittal-p" ] &&
    [ ! -f "$OUT/start_frontal.par" ]; then
   touch "$OUT/pitch_steps"
 fi
 pitch_parts() { pp "pelvis_pitch=$1"; }
-if [ "$PELVIS_PITCH_OFF" = 1 ] && [ -f "$OUT/pitch_steps" ]; then
+hold_parts() { pp pelvis_pitch; }
+# the hold at the share cut of the step about to start (cut_steps' cut): none at 1
+hold_at() {
+  stage_hold=$(awk -v m="$hold_moment" -v c="$HOLD_DAMPING" -v s="$cut" \
+    'BEGIN { if (s < 1) printf "%.6g %.6g", m * (1 - s), c * (1 - s) }')
+}
+if [ "$PELVIS_PITCH_OFF" = 1 ] && [ -f "$OUT/pitch_hold" ]; then
+  hold_from=$(cat "$OUT/pitch_hold")
+  if [ "$hold_from" != 0 ]; then
+    # the pitch steps up to that share (done already in a run switched to the hold)
+    prev=$STAGE_DIR/best.par
+    reached=0
+    stage_sigma=$STEP_SIGMA
+    cut_mode=sagittal
+    cut_until=$hold_from
+    # (PITCH_STEP empty: one step to that share)
+    cut_steps sagittal-p "${PITCH_STEP:-$hold_from}" "$PITCH_MIN_STEP" pitch_parts \
+      "the pelvis spring's pitch part"
+    cut_until=
+    cut_mode=
+  fi
+  if [ ! -f "$OUT/pitch_hold_moment" ]; then
+    search_run "$STAGE_DIR/best.par" 1 sagittal "$(pitch_parts "$hold_from")" "$OUT/pitch_hold_run" \
+      $(fall_opts "$STAGE_DIR") || true
+    hold_moment=$(json_field "$OUT/pitch_hold_run/summary.json" assist_mean_pitch_moment_Nm)
+    if [ -z "$hold_moment" ]; then
+      echo "acquire: could not measure the pitch moment of $STAGE_DIR/best.par"
+      exit 1
+    fi
+    echo "$hold_moment" > "$OUT/pitch_hold_moment"
+  fi
+  hold_moment=$(cat "$OUT/pitch_hold_moment")
+  echo "acquire: the pitch hold: $hold_moment N m and $HOLD_DAMPING N m s/rad from $STAGE_DIR"
+  stage_sigma=$STEP_SIGMA
+  cut=0
+  hold_at
+  stage sagittal-h-0 "$STAGE_DIR/best.par" 1 "$GEN_STAGE" 1 sagittal "" "$(hold_parts)"
+  prev=$STAGE_DIR/best.par
+  reached=0
+  cut_mode=sagittal
+  cut_steps sagittal-h "$HOLD_STEP" "$HOLD_MIN_STEP" hold_parts "the pitch hold" hold_at
+  cut_mode=
+  stage_hold=
+  stage_sigma=$SIGMA
+elif [ "$PELVIS_PITCH_OFF" = 1 ] && [ -f "$OUT/pitch_steps" ]; then
   prev=$STAGE_DIR/best.par
   reached=0
   stage_sigma=$STEP_SIGMA

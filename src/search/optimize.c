@@ -25,7 +25,7 @@
 /* 5 since session 10 (fall_stall_mps), 4 since session 9 (fall_twist_deg), 3 since session 8
  * (fall_pelvis_deg), 2 since session 7 (the aid's part pelvis_pitch); 1: one part fewer; all
  * read still */
-#define CKPT_VERSION 5u
+#define CKPT_VERSION 6u
 #define MSG_CAP 256
 
 void nms_optimize_options_default(nms_optimize_options *o) {
@@ -193,8 +193,10 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
    * joint-limit shaping (session 4), the hip shaping and the limit-cycle rank (session 5),
    * the pelvis shaping (session 7), the trunk shaping (session 8);
    * and they lack fields inserted inside nms_options since, all of them just before
-   * fall_height_frac: in version 4 (sessions 9 and 10) fall_stall_mps (one double), in
-   * version 3 (sessions 8 and 9) also fall_twist_deg, in version 2 (sessions 7 and 8) also
+   * fall_height_frac: in version 5 (sessions 10 to 12) the pitch hold (two doubles,
+   * assist_pitch_moment_Nm and assist_pitch_damping), in version 4 (sessions 9 and 10) also
+   * fall_stall_mps, in version 3 (sessions 8 and 9) also fall_twist_deg, in version 2
+   * (sessions 7 and 8) also
    * fall_pelvis_deg, and in version 1 (before session 7) also the aid's last part
    * (pelvis_pitch, the last double of assist_cut): a gap of that size there, read as 0 (the
    * new part not cut, the new criteria off).  The size alone cannot tell the
@@ -213,9 +215,14 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
                      offsetof(nms_options, fall_twist_deg) + sizeof(double) ==
                          offsetof(nms_options, fall_stall_mps) &&
                      offsetof(nms_options, fall_stall_mps) + sizeof(double) ==
+                         offsetof(nms_options, assist_pitch_moment_Nm) &&
+                     offsetof(nms_options, assist_pitch_moment_Nm) + sizeof(double) ==
+                         offsetof(nms_options, assist_pitch_damping) &&
+                     offsetof(nms_options, assist_pitch_damping) + sizeof(double) ==
                          offsetof(nms_options, fall_height_frac),
                  "the fields older checkpoints lack are contiguous, before fall_height_frac");
   size_t gap = 0;
+  if (ver <= 5) gap += sizeof w->sim.assist_pitch_moment_Nm + sizeof w->sim.assist_pitch_damping;
   if (ver <= 4) gap += sizeof w->sim.fall_stall_mps;
   if (ver <= 3) gap += sizeof w->sim.fall_twist_deg;
   if (ver <= 2) gap += sizeof w->sim.fall_pelvis_deg;
