@@ -578,52 +578,48 @@ hold_at() {
   stage_hold=$(awk -v m="$hold_moment" -v c="$HOLD_DAMPING" -v s="$cut" \
     'BEGIN { if (s < 1) printf "%.6g %.6g", m * (1 - s), c * (1 - s) }')
 }
-if [ "$PELVIS_PITCH_OFF" = 1 ] && [ -f "$OUT/pitch_hold" ]; then
-  hold_from=$(cat "$OUT/pitch_hold")
-  if [ "$hold_from" != 0 ]; then
-    # the pitch steps up to that share (done already in a run switched to the hold)
+# the share the pitch steps go to: that of pitch_hold in a run with the hold, else all of it
+hold_from=
+[ "$PELVIS_PITCH_OFF" = 1 ] && [ -f "$OUT/pitch_hold" ] && hold_from=$(cat "$OUT/pitch_hold")
+if [ "$PELVIS_PITCH_OFF" = 1 ] && { [ -f "$OUT/pitch_steps" ] || [ -n "$hold_from" ]; }; then
+  if [ "${hold_from:-1}" != 0 ]; then
+    # (done already in a run switched to the hold; PITCH_STEP empty there: one step)
     prev=$STAGE_DIR/best.par
     reached=0
     stage_sigma=$STEP_SIGMA
     cut_mode=sagittal
     cut_until=$hold_from
-    # (PITCH_STEP empty: one step to that share)
     cut_steps sagittal-p "${PITCH_STEP:-$hold_from}" "$PITCH_MIN_STEP" pitch_parts \
       "the pelvis spring's pitch part"
     cut_until=
     cut_mode=
+    stage_sigma=$SIGMA
   fi
-  if [ ! -f "$OUT/pitch_hold_moment" ]; then
-    search_run "$STAGE_DIR/best.par" 1 sagittal "$(pitch_parts "$hold_from")" "$OUT/pitch_hold_run" \
-      $(fall_opts "$STAGE_DIR") || true
-    hold_moment=$(json_field "$OUT/pitch_hold_run/summary.json" assist_mean_pitch_moment_Nm)
-    if [ -z "$hold_moment" ]; then
-      echo "acquire: could not measure the pitch moment of $STAGE_DIR/best.par"
-      exit 1
+  if [ -n "$hold_from" ]; then
+    if [ ! -f "$OUT/pitch_hold_moment" ]; then
+      search_run "$STAGE_DIR/best.par" 1 sagittal "$(pitch_parts "$hold_from")" "$OUT/pitch_hold_run" \
+        $(fall_opts "$STAGE_DIR") || true
+      hold_moment=$(json_field "$OUT/pitch_hold_run/summary.json" assist_mean_pitch_moment_Nm)
+      if [ -z "$hold_moment" ]; then
+        echo "acquire: could not measure the pitch moment of $STAGE_DIR/best.par"
+        exit 1
+      fi
+      echo "$hold_moment" > "$OUT/pitch_hold_moment"
     fi
-    echo "$hold_moment" > "$OUT/pitch_hold_moment"
+    hold_moment=$(cat "$OUT/pitch_hold_moment")
+    echo "acquire: the pitch hold: $hold_moment N m and $HOLD_DAMPING N m s/rad from $STAGE_DIR"
+    stage_sigma=$STEP_SIGMA
+    cut=0
+    hold_at
+    stage sagittal-h-0 "$STAGE_DIR/best.par" 1 "$GEN_STAGE" 1 sagittal "" "$(hold_parts)"
+    prev=$STAGE_DIR/best.par
+    reached=0
+    cut_mode=sagittal
+    cut_steps sagittal-h "$HOLD_STEP" "$HOLD_MIN_STEP" hold_parts "the pitch hold" hold_at
+    cut_mode=
+    stage_hold=
+    stage_sigma=$SIGMA
   fi
-  hold_moment=$(cat "$OUT/pitch_hold_moment")
-  echo "acquire: the pitch hold: $hold_moment N m and $HOLD_DAMPING N m s/rad from $STAGE_DIR"
-  stage_sigma=$STEP_SIGMA
-  cut=0
-  hold_at
-  stage sagittal-h-0 "$STAGE_DIR/best.par" 1 "$GEN_STAGE" 1 sagittal "" "$(hold_parts)"
-  prev=$STAGE_DIR/best.par
-  reached=0
-  cut_mode=sagittal
-  cut_steps sagittal-h "$HOLD_STEP" "$HOLD_MIN_STEP" hold_parts "the pitch hold" hold_at
-  cut_mode=
-  stage_hold=
-  stage_sigma=$SIGMA
-elif [ "$PELVIS_PITCH_OFF" = 1 ] && [ -f "$OUT/pitch_steps" ]; then
-  prev=$STAGE_DIR/best.par
-  reached=0
-  stage_sigma=$STEP_SIGMA
-  cut_mode=sagittal
-  cut_steps sagittal-p "$PITCH_STEP" "$PITCH_MIN_STEP" pitch_parts "the pelvis spring's pitch part"
-  cut_mode=
-  stage_sigma=$SIGMA
 elif [ "$PELVIS_PITCH_OFF" = 1 ] && { [ -d "$OUT/sagittal-p" ] || [ ! -f "$OUT/start_frontal.par" ]; }; then
   stage_sigma=$STEP_SIGMA
   stage sagittal-p "$STAGE_DIR/best.par" 1 "$GEN_STAGE" 1 sagittal "" "$(pp none)"
