@@ -70,6 +70,10 @@ static void optimize_usage(FILE *f) {
         "                 stride-to-stride change (summary's stride_change_deg; off)\n"
         "  --starts K     evaluate each candidate from K initial speeds (x1, 1.1, 0.9, ...) and\n"
         "                 score the mean; a walk must walk from all (default 1)\n"
+        "  --start-pitch-spread NM  with --starts K >= 2 and the aid on, start k adds 0, +NM,\n"
+        "                 -NM, +2 NM, -2 NM, ... to the pitch hold (--assist-pitch-moment), the\n"
+        "                 faster starts the stronger hold: a walk must walk on a hold a little\n"
+        "                 stronger and weaker too (in (0, 100] N m; off)\n"
         "  --sigma        initial step (CMA-ES), or spread and mutation step (GA), in normalized\n"
         "                 units (default 0.01)\n"
         "  --out DIR      writes DIR/best.par, DIR/history.csv, DIR/checkpoint every generation\n"
@@ -217,7 +221,7 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                         "--fall-flight", "--track", "--track-cycle",
                                         "--track-weight", "--track-sigma", "--track-limit",
                                         "--track-hips", "--track-pelvis", "--track-trunk",
-                                        "--rank-cycle", "--starts",
+                                        "--rank-cycle", "--starts", "--start-pitch-spread",
                                         "--assist-off", "--assist-pitch-moment",
                                         "--assist-pitch-damping"};
     int ok = 0;
@@ -321,6 +325,9 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     } else if (!strcmp(a, "--starts")) {
       if (parse_long(a, v, 1, 9, &x)) return NMS_ERR_INPUT;
       o.walk.starts = (int)x;
+    } else if (!strcmp(a, "--start-pitch-spread")) {
+      if (parse_pos(a, v, 100, &d)) return NMS_ERR_INPUT;
+      o.walk.start_pitch_spread_Nm = d;
     } else if (!strcmp(a, "--track-cycle")) {
       if (parse_pos(a, v, 10, &d)) return NMS_ERR_INPUT;
       o.walk.track.cycle_s = d;
@@ -362,6 +369,18 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     fprintf(stderr, "nmsgait optimize: options --assist-pitch-moment, --assist-pitch-damping: the "
                     "pitch hold is a part of the aid and needs --assist > 0\n");
     return NMS_ERR_INPUT;
+  }
+  if (o.walk.start_pitch_spread_Nm > 0) {
+    /* the hold the last start gets must be one the simulator takes (|moment| <= 1000) */
+    int K = o.walk.starts;
+    double top = fabs(o.walk.sim.assist_pitch_moment_Nm) + (K / 2) * o.walk.start_pitch_spread_Nm;
+    if (K < 2 || !(o.walk.sim.assist > 0) || top > 1000) {
+      fprintf(stderr, "nmsgait optimize: option --start-pitch-spread: %s\n",
+              K < 2 ? "it shifts the pitch hold of the starts after the first and needs --starts >= 2"
+              : !(o.walk.sim.assist > 0) ? "the pitch hold is a part of the aid and needs --assist > 0"
+                                         : "the starts' pitch hold would exceed 1000 N m");
+      return NMS_ERR_INPUT;
+    }
   }
   {
     /* a walk's minimum distance and duration scale with the steps asked for, at the default

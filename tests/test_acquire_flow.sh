@@ -711,6 +711,29 @@ sh "$here/tools/save_state.sh" "$tmp/ph" "$tmp/saved-ph" > /dev/null
 [ "$(cat "$tmp/saved-ph/pitch_hold")" = 0.75 ] && [ "$(cat "$tmp/saved-ph/pitch_hold_moment")" = 60 ] &&
   [ "$(cat "$tmp/saved-ph/sagittal-h-0.375/pitch_hold")" = "37.5 31.25" ]
 report $? "save_state keeps the marks and each stage's hold"
+! grep -q -- '--start-pitch-spread' "$tmp/ph.log" && [ ! -f "$tmp/ph/hold_spread" ]
+report $? "without HOLD_SPREAD no stage spreads its starts' hold"
+# HOLD_SPREAD=1: the hold steps' starts on 0, +D, -D about the step's hold, D the moment the
+# step takes away (the same run as ph)
+start "$tmp/hs"
+FAKE_NOWALK_DIR="sagittal-h-0.5 sagittal-h-0.5-r" env -u NO_PULL -u PITCH_STEP -u PITCH_HOLD \
+  HOLD_SPREAD=1 FAKE_LOG=$tmp/hs.log OUT=$tmp/hs NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 \
+  GEN_FINAL=5 LEVELS="0.5" STALL=3 HIPS_STEP=0.5 sh "$here/tools/acquire.sh" > "$tmp/hs.out" 2>&1
+hs_rc=$?
+spread_of() { grep "^optimize --params.*--out $tmp/hs/$1\$" "$tmp/hs.log" |
+  sed -n 's/.*--start-pitch-spread \([^ ]*\) .*/\1/p'; }
+[ $hs_rc -eq 0 ] && [ -z "$(spread_of sagittal-h-0)" ] && [ "$(spread_of sagittal-h-0.25)" = 15 ] &&
+  [ "$(spread_of sagittal-h-0.5-r)" = 15 ] && [ "$(spread_of sagittal-h-0.375)" = 7.5 ] &&
+  [ "$(spread_of sagittal-h-0.625)" = 15 ] && [ "$(spread_of sagittal-h-1)" = 7.5 ] &&
+  [ "$(grep "^optimize --params.*--out $tmp/hs/sagittal-h-1\$" "$tmp/hs.log" | grep -c -- --assist-pitch)" -eq 0 ] &&
+  ! grep -- '--out [^ ]*/frontal$' "$tmp/hs.log" | grep -q -- --start-pitch-spread &&
+  ! grep -- '--out [^ ]*/sagittal-p-' "$tmp/hs.log" | grep -q -- --start-pitch-spread &&
+  [ "$(cat "$tmp/hs/hold_spread")" = 1 ] && [ "$(cat "$tmp/hs/sagittal-h-0.375/start_pitch_spread")" = 7.5 ]
+report $? "HOLD_SPREAD=1: each hold step spreads its starts by the moment it takes away (none in sagittal-h-0, before or after), recorded in the run and the stage"
+sh "$here/tools/save_state.sh" "$tmp/hs" "$tmp/saved-hs" > /dev/null
+[ "$(cat "$tmp/saved-hs/hold_spread")" = 1 ] &&
+  [ "$(cat "$tmp/saved-hs/sagittal-h-0.375/start_pitch_spread")" = 7.5 ]
+report $? "save_state keeps the spread marks"
 # a run of the pitch steps switched to the hold from its step 0.25 (the run pt, cut back to
 # that step, with pitch_hold naming it): the moment is measured on that step's walker
 mkdir -p "$tmp/sw"

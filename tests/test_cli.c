@@ -406,6 +406,17 @@ static void test_pitch_hold(void **st) {
   expect_input_error("optimize --assist-pitch-moment 10 --out x", "needs --assist > 0");
   expect_input_error("optimize --assist 1 --assist-pitch-moment 2000 --out x",
                      "--assist-pitch-moment");
+  /* the starts' pitch spread: a number in (0, 100], with two starts or more and the aid, and
+   * a last start's hold the simulator takes */
+  expect_input_error("optimize --assist 1 --starts 3 --start-pitch-spread 0 --out x",
+                     "--start-pitch-spread");
+  expect_input_error("optimize --assist 1 --starts 3 --start-pitch-spread 101 --out x",
+                     "--start-pitch-spread");
+  expect_input_error("optimize --assist 1 --start-pitch-spread 5 --out x", "needs --starts >= 2");
+  expect_input_error("optimize --starts 3 --start-pitch-spread 5 --out x", "needs --assist > 0");
+  expect_input_error("optimize --assist 1 --assist-pitch-moment -700 --starts 9 "
+                     "--start-pitch-spread 80 --out x",
+                     "would exceed 1000 N m");
 }
 
 /* the push protocol on a set that does not walk: it says so and writes perturb.json */

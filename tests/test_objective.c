@@ -468,12 +468,53 @@ static void test_starts(void **st) {
   nms_model_free(m);
 }
 
+/* The starts' pitch spread: start k runs on the hold shifted by 0, +s, -s (the aid on, a
+ * hold of 10 N m, s = 20 N m); the score is the mean of the three single evaluations, each
+ * computed here with its speeds scaled and its hold set by hand. */
+static void test_start_pitch_spread(void **st) {
+  nms_error err;
+  nms_model *m = nms_model_load(TEST_MODEL, &err);
+  nms_params p;
+  assert_int_equal(nms_params_read("params/start_reference.par", &p, &err), 0);
+  nms_walk_options o;
+  nms_walk_options_default(&o);
+  o.max_time_s = 1.0;
+  o.sim.assist = 1.0;
+  o.sim.assist_pitch_moment_Nm = 10.0;
+  o.start_pitch_spread_Nm = 20.0;
+  const double shift[5] = {0.0, 20.0, -20.0, 40.0, -40.0};
+  for (int k = 0; k < 5; k++) assert_close(nms_walk_start_pitch(&o, k), shift[k], 0.0);
+  nms_walk_eval e3, e[3], plain;
+  double sum = 0;
+  for (int k = 0; k < 3; k++) {
+    nms_params q = p;
+    for (int i = 1; i <= NMS_NQ; i++) q.init_qd[i] *= nms_walk_start_factor(k);
+    nms_walk_options o1 = o;
+    o1.start_pitch_spread_Nm = 0.0;
+    o1.sim.assist_pitch_moment_Nm = 10.0 + shift[k];
+    assert_int_equal(nms_walk_evaluate(m, &q, &o1, &e[k], &err), 0);
+    sum += e[k].score;
+    if (k == 1) {
+      /* the same start on the stage's own hold scores otherwise: the shift is felt */
+      o1.sim.assist_pitch_moment_Nm = 10.0;
+      assert_int_equal(nms_walk_evaluate(m, &q, &o1, &plain, &err), 0);
+      assert_true(plain.score != e[k].score);
+    }
+  }
+  o.starts = 3;
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &e3, &err), 0);
+  assert_close(e3.score, sum / 3, 1e-12);
+  assert_true(e3.time_s == e[0].time_s && e3.distance_m == e[0].distance_m);
+  nms_model_free(m);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_fall_score),
       cmocka_unit_test(test_tracking),
       cmocka_unit_test(test_assisted_rank),
       cmocka_unit_test(test_starts),
+      cmocka_unit_test(test_start_pitch_spread),
       cmocka_unit_test(test_track_limit),
       cmocka_unit_test(test_track_hips),
       cmocka_unit_test(test_track_pelvis),

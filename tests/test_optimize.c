@@ -747,6 +747,26 @@ static void test_checkpoint_v5(void **st) {
   assert_close(o.walk.sim.assist_pitch_damping, 0.0, 0);
 }
 
+/* A version-6 checkpoint of session 12's layout (tests/data/checkpoint-v6: written by the
+ * build of session 12, before the starts' pitch spread; as checkpoint-v5, with the pitch hold
+ * 20 N m and 10 N m s/rad as well): its options read as given, the spread off, and generation
+ * 3 is the session-12 build's. */
+static void test_checkpoint_v6(void **st) {
+  (void)st;
+  nms_optimize_options o;
+  resume_old_checkpoint("v6", &o,
+                        "3,12,0.370938950925,0.28813244988,0.370938950925,0,0.17132540021,"
+                        "0.1992,7.52784347385,5.00504552528e+16,1.99798081935e-07,"
+                        "0.00948847715834,");
+  nms_optimize_options s = o;
+  s.walk.sim.fall_stall_mps = 0.0; /* the rest as check_old_options expects */
+  check_old_options(&s, 30.0, 12.0, 5.0);
+  assert_close(o.walk.sim.fall_stall_mps, 0.1, 0);
+  assert_close(o.walk.sim.assist_pitch_moment_Nm, 20.0, 0);
+  assert_close(o.walk.sim.assist_pitch_damping, 10.0, 0);
+  assert_close(o.walk.start_pitch_spread_Nm, 0.0, 0);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_threads),
@@ -759,6 +779,7 @@ int main(void) {
       cmocka_unit_test(test_checkpoint_v3),
       cmocka_unit_test(test_checkpoint_v4),
       cmocka_unit_test(test_checkpoint_v5),
+      cmocka_unit_test(test_checkpoint_v6),
       cmocka_unit_test(test_cli_run),
       cmocka_unit_test(test_mpi),
   };

@@ -148,6 +148,7 @@ SIGMA=${SIGMA:-0.01}
 STEP_SIGMA=${STEP_SIGMA:-0.002}
 stage_sigma=$SIGMA  # the initial step of the stages started from here on
 stage_hold=        # the pitch hold of the stages started from here on ("MOMENT DAMPING")
+stage_spread=      # and the starts' spread about it (N m, --start-pitch-spread; empty: none)
 MAX_TIME=${MAX_TIME:-12}
 THORAX_STEP=${THORAX_STEP-0.25}  # set but empty: off
 FALL_PELVIS=${FALL_PELVIS-30}  # set but empty: off
@@ -166,6 +167,7 @@ PITCH_HOLD_AT=${PITCH_HOLD_AT:-0.75}
 HOLD_STEP=${HOLD_STEP:-0.25}
 HOLD_MIN_STEP=${HOLD_MIN_STEP:-0.0625}
 HOLD_DAMPING=${HOLD_DAMPING:-50}
+HOLD_SPREAD=${HOLD_SPREAD-}  # set: the hold steps' starts on a spread of holds (below); empty: off
 pull_off=  # 1 once the pull steps of the sagittal plane are behind, or with NO_PULL (below)
 THORAX_MIN_STEP=${THORAX_MIN_STEP:-0.0625}
 NMS=${NMS:-./build/nmsgait}  # a frozen copy keeps a long run on one binary
@@ -277,6 +279,8 @@ stage() {
     if [ -n "$fall_stall" ]; then mkdir -p "$dir"; echo "$fall_stall" > "$dir/fall_stall"; fi
     # and the pitch hold of the hold steps (stage_hold: "MOMENT DAMPING")
     if [ -n "$stage_hold" ]; then mkdir -p "$dir"; echo "$stage_hold" > "$dir/pitch_hold"; fi
+    # and the starts' spread about it (HOLD_SPREAD)
+    if [ -n "$stage_spread" ]; then mkdir -p "$dir"; echo "$stage_spread" > "$dir/start_pitch_spread"; fi
     first=$CHUNK
     [ "$first" -gt "$4" ] && first=$4
     $NMS optimize --params "$2" --algorithm cmaes --sigma "$stage_sigma" --assist "$3" --stage "${6:-3d}" \
@@ -287,6 +291,7 @@ stage() {
       ${fall_pelvis:+--fall-pelvis "$fall_pelvis"} ${fall_twist:+--fall-twist "$fall_twist"} \
       ${fall_stall:+--fall-stall "$fall_stall"} \
       ${stage_hold:+--assist-pitch-moment "${stage_hold% *}" --assist-pitch-damping "${stage_hold#* }"} \
+      ${stage_spread:+--start-pitch-spread "$stage_spread"} \
       ${CYCLE_REF:+--rank-cycle "$CYCLE_REF"} --starts 3 \
       ${7:+--population "$7"} --seed "$SEED" --generations "$first" --threads "$THREADS" \
       --out "$dir" || { echo "acquire: stage $1 failed to start"; exit 1; }
@@ -573,14 +578,32 @@ if [ "$PELVIS_PITCH_OFF" = 1 ] && [ -n "$PITCH_STEP" ] && [ ! -d "$OUT/sagittal-
 fi
 pitch_parts() { pp "pelvis_pitch=$1"; }
 hold_parts() { pp pelvis_pitch; }
-# the hold at the share cut of the step about to start (cut_steps' cut): none at 1
+# the hold at the share cut of the step about to start (cut_steps' cut): none at 1; and, in a
+# run with the spread (the file hold_spread), the starts' spread about it: that share of the
+# moment this step takes away (cut - reached)
 hold_at() {
   stage_hold=$(awk -v m="$hold_moment" -v c="$HOLD_DAMPING" -v s="$cut" \
     'BEGIN { if (s < 1) printf "%.6g %.6g", m * (1 - s), c * (1 - s) }')
+  stage_spread=
+  [ -n "$hold_spread" ] && stage_spread=$(awk -v f="$hold_spread" -v m="$hold_moment" -v s="$cut" \
+    -v r="$reached" 'BEGIN { d = f * m * (s - r); if (d > 0) printf "%.6g", d }')
+  return 0
 }
 # the share the pitch steps go to: that of pitch_hold in a run with the hold, else all of it
 hold_from=
 [ "$PELVIS_PITCH_OFF" = 1 ] && [ -f "$OUT/pitch_hold" ] && hold_from=$(cat "$OUT/pitch_hold")
+# With HOLD_SPREAD (a share; off by default) the hold steps begun from then on evaluate their
+# starts on a spread of holds (--start-pitch-spread): 0, +D and -D N m about the step's
+# moment, D = HOLD_SPREAD times the moment the step takes away, so that a step's walker walks
+# on a hold a little weaker and stronger too.  The hold walkers of session 12 were tuned to
+# their aid: acq69's 0.875 walker (7.3 N m) walks 12 s from its three starts, but on 3.7 N m
+# for 2.1-7.3 s and on 11 N m one start falls at 5.8 s (docs/acquisition.md, "Session 13").
+# The file hold_spread keeps it for the run.
+if [ -n "$hold_from" ] && [ -n "$HOLD_SPREAD" ] && [ ! -f "$OUT/hold_spread" ]; then
+  echo "$HOLD_SPREAD" > "$OUT/hold_spread"
+fi
+hold_spread=
+[ -f "$OUT/hold_spread" ] && hold_spread=$(cat "$OUT/hold_spread")
 if [ "$PELVIS_PITCH_OFF" = 1 ] && { [ -f "$OUT/pitch_steps" ] || [ -n "$hold_from" ]; }; then
   if [ "${hold_from:-1}" != 0 ]; then
     # (done already in a run switched to the hold; PITCH_STEP empty there: one step)
@@ -611,6 +634,7 @@ if [ "$PELVIS_PITCH_OFF" = 1 ] && { [ -f "$OUT/pitch_steps" ] || [ -n "$hold_fro
     stage_sigma=$STEP_SIGMA
     cut=0
     hold_at
+    stage_spread=  # (the whole hold: nothing taken away yet)
     stage sagittal-h-0 "$STAGE_DIR/best.par" 1 "$GEN_STAGE" 1 sagittal "" "$(hold_parts)"
     prev=$STAGE_DIR/best.par
     reached=0
@@ -618,6 +642,7 @@ if [ "$PELVIS_PITCH_OFF" = 1 ] && { [ -f "$OUT/pitch_steps" ] || [ -n "$hold_fro
     cut_steps sagittal-h "$HOLD_STEP" "$HOLD_MIN_STEP" hold_parts "the pitch hold" hold_at
     cut_mode=
     stage_hold=
+    stage_spread=
     stage_sigma=$SIGMA
   fi
 elif [ "$PELVIS_PITCH_OFF" = 1 ] && { [ -d "$OUT/sagittal-p" ] || [ ! -f "$OUT/start_frontal.par" ]; }; then

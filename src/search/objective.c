@@ -189,12 +189,14 @@ static void track_sample(void *ctx, double t, const double *x, int n) {
   c->sum += credit;
 }
 
+/* pitch_extra_Nm: added to the aid's pitch hold (a start's share of start_pitch_spread_Nm) */
 static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk_options *o,
-                         nms_walk_eval *ev, nms_error *err) {
+                         double pitch_extra_Nm, nms_walk_eval *ev, nms_error *err) {
   memset(ev, 0, sizeof *ev);
   nms_controller c;
   if (nms_controller_make(p, &c, err)) return -1;
   nms_options opt = o->sim;
+  opt.assist_pitch_moment_Nm += pitch_extra_Nm;
   opt.duration_s = o->max_time_s;
   /* the run goes on to max_time_s even after the steps: a walk that falls right after its
    * sixth step (a dive, as a 3-D candidate did) is not a walk */
@@ -277,13 +279,20 @@ double nms_walk_start_factor(int k) {
   return 1.0 + (k % 2 ? 0.1 : -0.1) * j;
 }
 
+/* The pitch moment start k adds to the hold: 0, +s, -s, +2s, -2s, ... */
+double nms_walk_start_pitch(const nms_walk_options *o, int k) {
+  int j = (k + 1) / 2;
+  return (k % 2 ? 1.0 : -1.0) * j * o->start_pitch_spread_Nm;
+}
+
 int nms_walk_evaluate(const nms_model *m, const nms_params *p, const nms_walk_options *o,
                       nms_walk_eval *ev, nms_error *err) {
-  if (evaluate_once(m, p, o, ev, err)) return -1;
+  if (evaluate_once(m, p, o, 0.0, ev, err)) return -1;
   int K = o->starts > 1 ? o->starts : 1;
   if (K == 1) return 0;
-  /* more starts: the same parameters from the initial state with its velocities scaled; the
-   * score is the mean (a walk from only some starts ranks between walks and falls), and a
+  /* more starts: the same parameters from the initial state with its velocities scaled (and
+   * with start_pitch_spread_Nm, the pitch hold shifted, the faster starts' up); the score is
+   * the mean (a walk from only some starts ranks between walks and falls), and a
    * walk must walk from every start; the figures reported are the first start's */
   double sum = ev->score;
   int all = ev->walked;
@@ -297,7 +306,7 @@ int nms_walk_evaluate(const nms_model *m, const nms_params *p, const nms_walk_op
     double f = nms_walk_start_factor(k);
     for (int i = 1; i <= NMS_NQ; i++) q->init_qd[i] *= f;
     nms_walk_eval e;
-    if (evaluate_once(m, q, o, &e, err)) {
+    if (evaluate_once(m, q, o, nms_walk_start_pitch(o, k), &e, err)) {
       free(q);
       return -1;
     }

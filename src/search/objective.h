@@ -136,12 +136,23 @@ typedef struct {
                            reads with it off */
   nms_track_pelvis track_pelvis; /* pelvis shaping (with track on); weight 0 = off.  A
                            checkpoint of a build without it reads with it off */
-  nms_track_trunk track_trunk; /* trunk shaping (with track on); weight 0 = off.  Last in the
-                           struct: a checkpoint of a build without it reads with it off */
+  nms_track_trunk track_trunk; /* trunk shaping (with track on); weight 0 = off.  A
+                           checkpoint of a build without it reads with it off */
+  double start_pitch_spread_Nm; /* with starts > 1 and the aid on: start k adds
+                           nms_walk_start_pitch(o, k) N m to the pitch hold
+                           (sim.assist_pitch_moment_Nm): a walk must walk on a hold a little
+                           stronger and a little weaker than the stage's too (the hold walkers
+                           of session 12 fell within 12 s when their moment changed by 3.7 N
+                           m either way, docs/acquisition.md, "Session 13"); 0 = off.  Last in
+                           the struct: a checkpoint of a build without it reads with it off */
 } nms_walk_options;
 
 /* 1, 1.1, 0.9, 1.2, 0.8, ... for k = 0, 1, 2, ... */
 double nms_walk_start_factor(int k);
+
+/* The pitch moment start k adds to the hold (N m): 0, +s, -s, +2s, -2s, ... for k = 0, 1, 2,
+ * 3, 4, ..., s = o->start_pitch_spread_Nm: the faster starts get the stronger hold. */
+double nms_walk_start_pitch(const nms_walk_options *o, int k);
 
 void nms_walk_options_default(nms_walk_options *o);
 
