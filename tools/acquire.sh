@@ -107,8 +107,10 @@
 # only to PITCH_HOLD_AT (0.75) of the pitch part, the rest goes at once and a pitch hold of
 # the walker's own mean pitch moment and a damper takes its place, then goes in steps, in the
 # runs begun with it, below; 0: the pitch steps all the way), HOLD_STEP (0.25),
-# HOLD_MIN_STEP (0.0625), HOLD_DAMPING (50 N m s/rad, the hold's damper at its start), NMS
-# (the binary, build/nmsgait).
+# HOLD_MIN_STEP (0.0625), HOLD_DAMPING (50 N m s/rad, the hold's damper at its start),
+# HOLD_SPREAD (empty: off; a share, since session 13: each hold step's starts on holds spread
+# by that share of the moment the step takes away, --start-pitch-spread, below), NMS (the
+# binary, build/nmsgait).
 set -e
 cd "$(dirname "$0")/.."
 LEVELS=${LEVELS:-"0.7 0.5 0.35 0.25 0.15 0.08 0.04"}
