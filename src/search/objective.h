@@ -142,8 +142,8 @@ typedef struct {
                            nms_walk_start_pitch(o, k) N m to the pitch hold
                            (sim.assist_pitch_moment_Nm): a walk must walk on a hold a little
                            stronger and a little weaker than the stage's too (the hold walkers
-                           of session 12 fell within 12 s when their moment changed by 3.7 N
-                           m either way, docs/acquisition.md, "Session 13"); 0 = off.  Last in
+                           fell within 12 s when their moment changed by 3.7 N m either way,
+                           docs/acquisition.md, "Session 13"); 0 = off.  Last in
                            the struct: a checkpoint of a build without it reads with it off */
 } nms_walk_options;
 
