@@ -777,6 +777,24 @@ check "trunk-0.5 gives up after its restart; then 0.375, and steps of 0.25 again
 cat "$tmp/t.trunk"; echo
 check "trunk-0.375 starts from trunk-0.25's best" \
   grep -q "^optimize --params $tmp/t/trunk-0.25/best.par .*thorax=0.375,.*--out $tmp/t/trunk-0.375\$" "$tmp/t.log"
+# the last share given up (after its restart), the half step, then the last share again, from
+# nearer, under another name
+start "$tmp/tl"
+FAKE_NOWALK_DIR="trunk-1 trunk-1-r" FAKE_LOG=$tmp/tl.log OUT=$tmp/tl NMS=$tmp/nmsgait EXTRA=2 \
+  GEN_STAGE=20 GEN_FINAL=5 LEVELS="0.5" STALL=3 HIPS_STEP=0.5 sh "$here/tools/acquire.sh" > "$tmp/tl.out" 2>&1
+tl_rc=$?
+grep '^optimize --params' "$tmp/tl.log" | sed -n 's/.*--out .*\/\(trunk[^/ ]*\)$/\1/p' | tr '\n' ' ' > "$tmp/tl.trunk"
+[ $tl_rc -eq 0 ] &&
+  [ "$(cat "$tmp/tl.trunk")" = "trunk-0.25 trunk-0.5 trunk-0.75 trunk-1 trunk-1-r trunk-0.875 trunk-1-from-0.875 " ] &&
+  grep -q "^optimize --params $tmp/tl/trunk-0.875/best.par .*--out $tmp/tl/trunk-1-from-0.875\$" "$tmp/tl.log" &&
+  grep -q -- "--out $tmp/tl/hips-" "$tmp/tl.log"
+report $? "a last share that gave up is tried again from the half step, as trunk-1-from-0.875, and the chain goes on"
+cat "$tmp/tl.trunk"; echo
+# a stage marked given up by hand (no history) is state too
+mkdir -p "$tmp/tl/trunk-2"; echo "by hand" > "$tmp/tl/trunk-2/gave_up"
+sh "$here/tools/save_state.sh" "$tmp/tl" "$tmp/saved-tl" > /dev/null
+[ "$(cat "$tmp/saved-tl/trunk-2/gave_up")" = "by hand" ] && [ -f "$tmp/saved-tl/trunk-1-r/gave_up" ]
+report $? "save_state keeps a stage marked given up by hand"
 # below THORAX_MIN_STEP the script stops, naming the spring
 start "$tmp/t2"
 FAKE_NOWALK_DIR="trunk-0.25 trunk-0.25-r trunk-0.125 trunk-0.125-r" FAKE_LOG=$tmp/t2.log OUT=$tmp/t2 \

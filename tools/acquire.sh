@@ -359,11 +359,19 @@ cut_steps() {
     exit 1
   fi
   cs_until=${cut_until:-1}
+  cs_seen=
   while awk -v r="$reached" -v u="$cs_until" 'BEGIN { exit !(r < u) }'; do
     cut=$(awk -v r="$reached" -v s="$step" -v u="$cs_until" \
       'BEGIN { c = r + s; if (c > u - 0.001) c = u; printf "%g", c }')
     [ -n "${6:-}" ] && "$6"
-    if stage "$1-$cut" "$prev" 1 "$GEN_STAGE" 3 "${cut_mode:-3d}" "" "$("$4" "$cut")"; then
+    # a share the steps come to again (a step halves after a give-up, so only the last share,
+    # cs_until, comes again, and only from further on) is tried again under another name: it
+    # would otherwise stay given up, and a run that had once failed the whole last step could
+    # never reach it.  A rerun replays the same shares in the same order (cs_seen).
+    cs_name=$1-$cut
+    case " $cs_seen " in *" $cs_name "*) cs_name=$1-$cut-from-$reached ;; esac
+    cs_seen="$cs_seen $1-$cut"
+    if stage "$cs_name" "$prev" 1 "$GEN_STAGE" 3 "${cut_mode:-3d}" "" "$("$4" "$cut")"; then
       prev=$STAGE_DIR/best.par
       reached=$cut
       step=$(awk -v s="$step" -v m="$2" 'BEGIN { s *= 2; if (s > m) s = m; printf "%g", s }')

@@ -2,7 +2,8 @@
 # Copies an acquisition's resumable state (tools/acquire.sh's OUT) into the repository's
 # search-state/: the top-level .par files and, for each stage, best.par, checkpoint,
 # history.csv and the markers done, gave_up, restarted_to, track_hips, fall_pelvis,
-# fall_twist, fall_stall, pitch_hold, start_pitch_spread (and the run's own fall_pelvis,
+# fall_twist, fall_stall, pitch_hold, start_pitch_spread (a stage marked gave_up by hand, with
+# no history, too; and the run's own fall_pelvis,
 # fall_twist, fall_stall, pull_sagittal, no_pull, pitch_steps, pitch_hold, pitch_hold_moment,
 # hold_spread and a branch's note BRANCH); not the re-runs
 # (best-run, pitch_hold_run) nor the lock.  To resume:
@@ -19,7 +20,8 @@ for f in "$src"/*.par "$src/fall_pelvis" "$src/fall_twist" "$src/fall_stall" "$s
   [ -f "$f" ] && cp "$f" "$dst/"
 done
 for d in "$src"/*/; do
-  [ -f "$d/history.csv" ] || continue
+  # (and a stage marked given up by hand, which has no history)
+  [ -f "$d/history.csv" ] || [ -f "$d/gave_up" ] || continue
   n=$(basename "$d")
   mkdir -p "$dst/$n"
   for f in best.par checkpoint history.csv done gave_up restarted_to track_hips fall_pelvis fall_twist \
