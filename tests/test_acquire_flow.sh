@@ -790,6 +790,19 @@ grep '^optimize --params' "$tmp/tl.log" | sed -n 's/.*--out .*\/\(trunk[^/ ]*\)$
   grep -q -- "--out $tmp/tl/hips-" "$tmp/tl.log"
 report $? "a last share that gave up is tried again from the half step, as trunk-1-from-0.875, and the chain goes on"
 cat "$tmp/tl.trunk"; echo
+# the last share first come to from 0.875 (a capped step) and given up: the half step from
+# there comes to it again from the same share, which is the same stage, given up; then 0.9375
+# and the last share again from there
+start "$tmp/tc"
+FAKE_NOWALK_DIR="trunk-0.75 trunk-0.75-r trunk-1 trunk-1-r" FAKE_LOG=$tmp/tc.log OUT=$tmp/tc \
+  NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_FINAL=5 LEVELS="0.5" STALL=3 HIPS_STEP=0.5 \
+  sh "$here/tools/acquire.sh" > "$tmp/tc.out" 2>&1
+tc_rc=$?
+grep '^optimize --params' "$tmp/tc.log" | sed -n 's/.*--out .*\/\(trunk[^/ ]*\)$/\1/p' | tr '\n' ' ' > "$tmp/tc.trunk"
+[ $tc_rc -eq 0 ] &&
+  [ "$(cat "$tmp/tc.trunk")" = "trunk-0.25 trunk-0.5 trunk-0.75 trunk-0.75-r trunk-0.625 trunk-0.875 trunk-1 trunk-1-r trunk-0.9375 trunk-1-from-0.9375 " ]
+report $? "a last share given up is not tried again from the same share, only from further on"
+cat "$tmp/tc.trunk"; echo
 # a stage marked given up by hand (no history) is state too
 mkdir -p "$tmp/tl/trunk-2"; echo "by hand" > "$tmp/tl/trunk-2/gave_up"
 sh "$here/tools/save_state.sh" "$tmp/tl" "$tmp/saved-tl" > /dev/null

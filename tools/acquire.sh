@@ -364,13 +364,17 @@ cut_steps() {
     cut=$(awk -v r="$reached" -v s="$step" -v u="$cs_until" \
       'BEGIN { c = r + s; if (c > u - 0.001) c = u; printf "%g", c }')
     [ -n "${6:-}" ] && "$6"
-    # a share the steps come to again (a step halves after a give-up, so only the last share,
-    # cs_until, comes again, and only from further on) is tried again under another name: it
-    # would otherwise stay given up, and a run that had once failed the whole last step could
-    # never reach it.  A rerun replays the same shares in the same order (cs_seen).
+    # a share the steps come to again from further on (a step halves after a give-up, so only
+    # the last share, cs_until, comes again) is tried again under another name: it would
+    # otherwise stay given up, and a run that had once failed the whole last step could never
+    # reach it.  From the same share as before (a capped step halved) it is the same stage,
+    # given up.  A rerun replays the same shares in the same order (cs_seen: SHARE@REACHED).
     cs_name=$1-$cut
-    case " $cs_seen " in *" $cs_name "*) cs_name=$1-$cut-from-$reached ;; esac
-    cs_seen="$cs_seen $1-$cut"
+    case " $cs_seen " in
+      *" $1-$cut@$reached "*) ;;
+      *" $1-$cut@"*) cs_name=$1-$cut-from-$reached ;;
+    esac
+    cs_seen="$cs_seen $1-$cut@$reached"
     if stage "$cs_name" "$prev" 1 "$GEN_STAGE" 3 "${cut_mode:-3d}" "" "$("$4" "$cut")"; then
       prev=$STAGE_DIR/best.par
       reached=$cut
