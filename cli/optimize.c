@@ -371,9 +371,10 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     return NMS_ERR_INPUT;
   }
   if (o.walk.start_pitch_spread_Nm > 0) {
-    /* the hold the last start gets must be one the simulator takes (|moment| <= 1000) */
+    /* the hold the last start gets (the largest shift) must be one the simulator takes
+     * (|moment| <= 1000) */
     int K = o.walk.starts;
-    double top = fabs(o.walk.sim.assist_pitch_moment_Nm) + (K / 2) * o.walk.start_pitch_spread_Nm;
+    double top = fabs(o.walk.sim.assist_pitch_moment_Nm) + fabs(nms_walk_start_pitch(&o.walk, K - 1));
     if (K < 2 || !(o.walk.sim.assist > 0) || top > 1000) {
       fprintf(stderr, "nmsgait optimize: option --start-pitch-spread: %s\n",
               K < 2 ? "it shifts the pitch hold of the starts after the first and needs --starts >= 2"

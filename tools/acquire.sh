@@ -647,11 +647,10 @@ if [ "$PELVIS_PITCH_OFF" = 1 ] && { [ -f "$OUT/pitch_steps" ] || [ -n "$hold_fro
     echo "acquire: the pitch hold: $hold_moment N m and $HOLD_DAMPING N m s/rad from $STAGE_DIR"
     stage_sigma=$STEP_SIGMA
     cut=0
+    reached=0  # (the whole hold: nothing taken away yet, so no spread)
     hold_at
-    stage_spread=  # (the whole hold: nothing taken away yet)
     stage sagittal-h-0 "$STAGE_DIR/best.par" 1 "$GEN_STAGE" 1 sagittal "" "$(hold_parts)"
     prev=$STAGE_DIR/best.par
-    reached=0
     cut_mode=sagittal
     cut_steps sagittal-h "$HOLD_STEP" "$HOLD_MIN_STEP" hold_parts "the pitch hold" hold_at
     cut_mode=

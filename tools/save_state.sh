@@ -3,10 +3,9 @@
 # search-state/: the top-level .par files and, for each stage, best.par, checkpoint,
 # history.csv and the markers done, gave_up, restarted_to, track_hips, fall_pelvis,
 # fall_twist, fall_stall, pitch_hold, start_pitch_spread (a stage marked gave_up by hand, with
-# no history, too; and the run's own fall_pelvis,
-# fall_twist, fall_stall, pull_sagittal, no_pull, pitch_steps, pitch_hold, pitch_hold_moment,
-# hold_spread and a branch's note BRANCH); not the re-runs
-# (best-run, pitch_hold_run) nor the lock.  To resume:
+# no history, too), and the run's own fall_pelvis, fall_twist, fall_stall, pull_sagittal,
+# no_pull, pitch_steps, pitch_hold, pitch_hold_moment, hold_spread and a branch's note BRANCH;
+# not the re-runs (best-run, pitch_hold_run) nor the lock.  To resume:
 #   cp -r search-state/NAME runs/NAME && OUT=runs/NAME tools/acquire.sh
 #   tools/save_state.sh runs/acq41 search-state/acq41
 set -e
