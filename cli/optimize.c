@@ -74,6 +74,10 @@ static void optimize_usage(FILE *f) {
         "                 -NM, +2 NM, -2 NM, ... to the pitch hold (--assist-pitch-moment), the\n"
         "                 faster starts the stronger hold: a walk must walk on a hold a little\n"
         "                 stronger and weaker too (in (0, 100] N m; off)\n"
+        "  --push SPEC    a push in every evaluation, from every start, as simulate's --push\n"
+        "                 (t, dur, fx, fy, fz, body; e.g. \"t=4,dur=0.2,fx=-60\"; repeatable,\n"
+        "                 at most 16; each must start before --max-time): a walk must also\n"
+        "                 walk through the pushes (off)\n"
         "  --sigma        initial step (CMA-ES), or spread and mutation step (GA), in normalized\n"
         "                 units (default 0.01)\n"
         "  --out DIR      writes DIR/best.par, DIR/history.csv, DIR/checkpoint every generation\n"
@@ -98,6 +102,28 @@ static int needs_track(const nms_optimize_options *o, const char *opt, const cha
 static int read_fail(const char *opt, const nms_error *e) {
   fprintf(stderr, "nmsgait optimize: option %s: %s\n", opt, e->msg);
   return NMS_ERR_INPUT;
+}
+
+/* the --push specs on the model's bodies into w->sim.push; each must act within the
+ * evaluations (start before max_time_s): on error the message, naming the push, and -1 */
+static int parse_pushes(const nms_model *m, const char *const *spec, int n, nms_walk_options *w) {
+  w->sim.npush = n;
+  for (int i = 0; i < n; i++) {
+    char where[64];
+    nms_error perr = {0};
+    snprintf(where, sizeof where, "option --push #%d", i + 1);
+    if (nms_push_parse(m, spec[i], where, &w->sim.push[i], &perr)) {
+      fprintf(stderr, "nmsgait optimize: %s\n", perr.msg);
+      return -1;
+    }
+    if (!(w->sim.push[i].t_s < w->max_time_s)) {
+      fprintf(stderr, "nmsgait optimize: %s: field 't': %g s is not before the evaluations' end "
+                      "(--max-time %g s): the push would never act\n",
+              where, w->sim.push[i].t_s, w->max_time_s);
+      return -1;
+    }
+  }
+  return 0;
 }
 
 static int parse_long(const char *opt, const char *v, long lo, long hi, long *out) {
@@ -206,6 +232,8 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
   const char *track_csv = NULL;    /* --track, read again for --track-hips */
   double track_hips = 0.0, track_pelvis = 0.0, track_trunk = 0.0;
   long generations = 0, threads = 0;
+  const char *push_spec[NMS_MAX_PUSH]; /* --push, parsed once the model is loaded */
+  int npush = 0;
   for (int i = 2; i < argc; i++) {
     const char *a = argv[i];
     if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
@@ -223,7 +251,7 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                         "--track-hips", "--track-pelvis", "--track-trunk",
                                         "--rank-cycle", "--starts", "--start-pitch-spread",
                                         "--assist-off", "--assist-pitch-moment",
-                                        "--assist-pitch-damping"};
+                                        "--assist-pitch-damping", "--push"};
     int ok = 0;
     for (size_t k = 0; k < sizeof known / sizeof *known; k++) ok |= !strcmp(a, known[k]);
     if (!ok) {
@@ -325,6 +353,9 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     } else if (!strcmp(a, "--starts")) {
       if (parse_long(a, v, 1, 9, &x)) return NMS_ERR_INPUT;
       o.walk.starts = (int)x;
+    } else if (!strcmp(a, "--push")) {
+      if (npush == NMS_MAX_PUSH) return opt_fail(a, v, "is one push too many (at most 16)");
+      push_spec[npush++] = v;
     } else if (!strcmp(a, "--start-pitch-spread")) {
       if (parse_pos(a, v, 100, &d)) return NMS_ERR_INPUT;
       o.walk.start_pitch_spread_Nm = d;
@@ -484,6 +515,11 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     fprintf(stderr, "nmsgait optimize: %s\n", err.msg);
     free(start);
     return err.code ? err.code : NMS_ERR_INPUT;
+  }
+  if (parse_pushes(m, push_spec, npush, &o.walk)) {
+    nms_model_free(m);
+    free(start);
+    return NMS_ERR_INPUT;
   }
   store_path(o.model_path, sizeof o.model_path, model_path);
   store_path(o.params_path, sizeof o.params_path, params_path);

@@ -419,6 +419,59 @@ static void test_pitch_hold(void **st) {
                      "would exceed 1000 N m");
 }
 
+/* optimize --push: the pushes act in every evaluation.  The best candidate's recorded fall
+ * time (history.csv, best_time_s) is the one `simulate` gives its best.par with the same push
+ * and the search's fall criteria, a second path through the simulator; without the push the
+ * same set falls at another time, so the number shows the push was there. */
+static double history_field(const char *dir, int col) {
+  char path[512];
+  snprintf(path, sizeof path, "%s/%s/history.csv", tmpdir, dir);
+  size_t len;
+  char *h = slurp(path, &len);
+  char *row = strchr(h, '\n');
+  if (!row) fail_msg("%s: no generation row", path);
+  char *p = row + 1;
+  for (int c = 0; c < col; c++) {
+    p = strchr(p, ',');
+    if (!p) fail_msg("%s: row has no column %d", path, col);
+    p++;
+  }
+  double v = strtod(p, NULL);
+  free(h);
+  return v;
+}
+
+static void test_optimize_push(void **st) {
+  (void)st;
+  char args[1024], err[4096];
+  const char *push = "t=0.1,dur=0.3,fx=-1500";
+  const char *crit = "--fall-height 0.8 --fall-tilt 45 --fall-yaw 45 --fall-flight 0.05";
+  snprintf(args, sizeof args, "optimize --params params/default.par --assist 1 --stage sagittal "
+           "--population 4 --generations 1 --seed 3 --max-time 1 --threads 1 --push %s --out %s/optpush",
+           push, tmpdir);
+  assert_int_equal(run(args, err, sizeof err), 0);
+  double t_eval = history_field("optpush", 7); /* best_time_s */
+  double t_with = 0, t_without = 0;
+  for (int k = 0; k < 2; k++) {
+    snprintf(args, sizeof args, "simulate --params %s/optpush/best.par --assist 1 --hold sagittal "
+             "--duration 1 %s %s%s --out %s/optpush-sim%d", tmpdir, crit, k ? "" : "--push ",
+             k ? "" : push, tmpdir, k);
+    assert_int_equal(run(args, err, sizeof err), 0);
+    snprintf(args, sizeof args, "optpush-sim%d", k);
+    *(k ? &t_without : &t_with) = summary_num(args, "sim_time_s");
+  }
+  printf("  the best's evaluation ends at %.4f s; simulate with the push %.4f s, without %.4f s\n",
+         t_eval, t_with, t_without);
+  assert_close(t_eval, t_with, 1e-9);
+  assert_true(fabs(t_without - t_with) > 0.05);
+  /* bad pushes: named, exit 2; a push after the evaluations' end could never act */
+  expect_input_error("optimize --push t=1,dur=0.2,fq=3 --out x", "option --push #1: field 'fq'");
+  expect_input_error("optimize --max-time 2 --push t=1,dur=0.2,fx=5 --push t=2,dur=0.2,fx=5 "
+                     "--out x", "option --push #2: field 't'");
+  snprintf(args, sizeof args, "optimize --resume %s/optpush --push t=0.1,dur=0.2,fx=5", tmpdir);
+  expect_input_error(args, "cannot be combined with --resume");
+}
+
 /* the push protocol on a set that does not walk: it says so and writes perturb.json */
 static void test_perturb_needs_a_walker(void **st) {
   char args[1024], err[4096], path[512];
@@ -446,6 +499,7 @@ int main(void) {
       cmocka_unit_test(test_fall_twist),
       cmocka_unit_test(test_fall_stall),
       cmocka_unit_test(test_pitch_hold),
+      cmocka_unit_test(test_optimize_push),
       cmocka_unit_test(test_perturb_needs_a_walker),
   };
   int rc = cmocka_run_group_tests_name("cli", tests, NULL, NULL);
