@@ -74,6 +74,11 @@ static void optimize_usage(FILE *f) {
         "                 -NM, +2 NM, -2 NM, ... to the pitch hold (--assist-pitch-moment), the\n"
         "                 faster starts the stronger hold: a walk must walk on a hold a little\n"
         "                 stronger and weaker too (in (0, 100] N m; off)\n"
+        "  --twin W       stability shaping: the first start runs again with every initial\n"
+        "                 speed changed by 1e-6; twin_s, the time until the two runs differ by\n"
+        "                 1 deg RMS, earns W per second in a fall's score and half of an\n"
+        "                 assisted walk's rank (twin_s / max time): a stable gait keeps its\n"
+        "                 twin, a chaotic one loses it within seconds (in (0, 100]; off)\n"
         "  --push SPEC    a push in every evaluation, from every start, as simulate's --push\n"
         "                 (t, dur, fx, fy, fz, body; e.g. \"t=4,dur=0.2,fx=-60\"; repeatable,\n"
         "                 at most 16; each must start before --max-time): a walk must also\n"
@@ -251,7 +256,7 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                         "--track-hips", "--track-pelvis", "--track-trunk",
                                         "--rank-cycle", "--starts", "--start-pitch-spread",
                                         "--assist-off", "--assist-pitch-moment",
-                                        "--assist-pitch-damping", "--push"};
+                                        "--assist-pitch-damping", "--push", "--twin"};
     int ok = 0;
     for (size_t k = 0; k < sizeof known / sizeof *known; k++) ok |= !strcmp(a, known[k]);
     if (!ok) {
@@ -353,6 +358,9 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     } else if (!strcmp(a, "--starts")) {
       if (parse_long(a, v, 1, 9, &x)) return NMS_ERR_INPUT;
       o.walk.starts = (int)x;
+    } else if (!strcmp(a, "--twin")) {
+      if (parse_pos(a, v, 100, &d)) return NMS_ERR_INPUT;
+      o.walk.twin.weight = d;
     } else if (!strcmp(a, "--push")) {
       if (npush == NMS_MAX_PUSH) return opt_fail(a, v, "is one push too many (at most 16)");
       push_spec[npush++] = v;

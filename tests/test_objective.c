@@ -508,6 +508,121 @@ static void test_start_pitch_spread(void **st) {
   nms_model_free(m);
 }
 
+/* The twin (nms_twin), recomputed by hand: the same two runs made with nms_simulate, their
+ * rotational coordinates compared sample by sample; twin_s is the first sample time at which
+ * the RMS difference exceeds the threshold, else the last sample compared.  A fall earns
+ * weight * twin_s on top of its score, an assisted walk's rank becomes (r + twin_s / T) / 2. */
+#define REC_N 1200
+typedef struct {
+  const nms_model *m;
+  double a[REC_N][NMS_TWIN_NANG], t[REC_N];
+  long n;
+} rec_t;
+
+static void rec_sample(void *ctx, double t, const double *x, int n) {
+  (void)n;
+  rec_t *r = ctx;
+  if (r->n >= REC_N) return;
+  for (int i = 0; i < NMS_TWIN_NANG; i++) r->a[r->n][i] = x[r->m->coord[i].qpos];
+  r->t[r->n++] = t;
+}
+
+/* the run of evaluate_once for p under o (first start), to duration_s, recorded into r */
+static double run_recorded(const nms_model *m, const nms_params *p, const nms_walk_options *o,
+                           double duration_s, rec_t *r) {
+  nms_error err;
+  nms_controller c;
+  assert_int_equal(nms_controller_make(p, &c, &err), 0);
+  nms_options opt = o->sim;
+  opt.duration_s = duration_s;
+  opt.stop_after_steps = 0;
+  opt.on_sample = rec_sample;
+  opt.on_sample_ctx = r;
+  r->m = m;
+  r->n = 0;
+  nms_result res;
+  assert_int_equal(nms_simulate(m, &c, &opt, NULL, &res, &err), 0);
+  return res.sim_time_s;
+}
+
+static double twin_by_hand(const nms_model *m, const nms_params *p, const nms_walk_options *o,
+                           rec_t *r0, rec_t *r1) {
+  double t_end = run_recorded(m, p, o, o->max_time_s, r0);
+  nms_params q = *p;
+  for (int i = 1; i <= NMS_NQ; i++) {
+    q.init_qd[i] = ((q.init_qd_set >> i & 1) ? q.init_qd[i] : 0.0) + o->twin.eps;
+    q.init_qd_set |= 1ULL << i;
+  }
+  run_recorded(m, &q, o, t_end, r1);
+  long n = r0->n < r1->n ? r0->n : r1->n;
+  for (long k = 0; k < n; k++) {
+    double e2 = 0;
+    for (int i = 0; i < NMS_TWIN_NANG; i++)
+      e2 += (r1->a[k][i] - r0->a[k][i]) * (r1->a[k][i] - r0->a[k][i]);
+    if (sqrt(e2 / NMS_TWIN_NANG) > o->twin.threshold_rad) return r0->t[k];
+  }
+  return r0->t[n - 1];
+}
+
+static void test_twin(void **st) {
+  (void)st;
+  nms_error err;
+  nms_model *m = nms_model_load(TEST_MODEL, &err);
+  nms_params p;
+  assert_int_equal(nms_params_read("params/start_reference.par", &p, &err), 0);
+  nms_walk_options o;
+  nms_walk_options_default(&o);
+  assert_close(o.twin.eps, 1e-6, 0.0);
+  assert_close(o.twin.threshold_rad, M_PI / 180, 0.0);
+  o.max_time_s = 1.0;
+  nms_options_default(&o.sim); /* (the plain fall criteria: this set hops at 0.17 s) */
+  o.sim.assist = 1.0;
+  o.sim.locked = NMS_LOCK_SAGITTAL;
+  rec_t *r0 = malloc(sizeof *r0), *r1 = malloc(sizeof *r1);
+  nms_walk_eval off, on;
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &off, &err), 0);
+  assert_false(off.walked);
+  assert_close(off.twin_s, 0.0, 0.0);
+  /* (1) a change large enough to leave within the run */
+  o.twin.weight = 8.0;
+  o.twin.eps = 1e-3;
+  o.twin.threshold_rad = 0.05 * M_PI / 180;
+  double t_hand = twin_by_hand(m, &p, &o, r0, r1);
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &on, &err), 0);
+  printf("  eps 1e-3, 0.05 deg: twin_s %.4f s (by hand %.4f) of a %.4f s run\n", on.twin_s,
+         t_hand, on.time_s);
+  assert_close(on.twin_s, t_hand, 1e-12);
+  assert_true(on.twin_s > 0.05 && on.twin_s < on.time_s - 0.05);
+  assert_close(on.score, off.score + 8.0 * t_hand, 1e-9);
+  assert_true(on.time_s == off.time_s && on.distance_m == off.distance_m);
+  /* (2) no change: the twin is the run itself, to its last sample */
+  o.twin.eps = 0.0;
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &on, &err), 0);
+  assert_close(on.twin_s, r0->t[r0->n - 1], 1e-12);
+  assert_true(on.twin_s > off.time_s - 0.011);
+  assert_close(on.score, off.score + 8.0 * on.twin_s, 1e-9);
+  /* (3) an assisted walk (the walk's bar lowered to one heel strike): its rank r becomes
+   * (r + twin_s / max_time_s) / 2 */
+  o.steps = 1;
+  o.min_distance_m = -100.0;
+  o.min_time_s = 0.0;
+  o.twin.weight = 0.0;
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &off, &err), 0);
+  assert_true(off.walked);
+  o.twin.weight = 8.0;
+  o.twin.eps = 1e-3;
+  t_hand = twin_by_hand(m, &p, &o, r0, r1);
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &on, &err), 0);
+  assert_true(on.walked);
+  double r = off.score - NMS_WALK_SCORE;
+  printf("  a walk: rank %.6f without the twin, %.6f with (twin_s %.4f s)\n", r,
+         on.score - NMS_WALK_SCORE, t_hand);
+  assert_close(on.score - NMS_WALK_SCORE, 0.5 * (r + fmin(1.0, t_hand / o.max_time_s)), 1e-12);
+  free(r0);
+  free(r1);
+  nms_model_free(m);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_fall_score),
@@ -515,6 +630,7 @@ int main(void) {
       cmocka_unit_test(test_assisted_rank),
       cmocka_unit_test(test_starts),
       cmocka_unit_test(test_start_pitch_spread),
+      cmocka_unit_test(test_twin),
       cmocka_unit_test(test_track_limit),
       cmocka_unit_test(test_track_hips),
       cmocka_unit_test(test_track_pelvis),

@@ -24,6 +24,8 @@ void nms_walk_options_default(nms_walk_options *o) {
   o->sim.fall_tilt_deg = 45.0;
   o->sim.fall_yaw_deg = 45.0;   /* and no walking in circles */
   o->sim.fall_flight_s = 0.05;  /* and no hopping or running: walking has no flight phase */
+  o->twin.eps = 1e-6;
+  o->twin.threshold_rad = M_PI / 180.0;
 }
 
 /* The columns cols[0..ncol-1] of a cycle table (data/gait-reference/kinematics.csv: a header
@@ -189,9 +191,90 @@ static void track_sample(void *ctx, double t, const double *x, int n) {
   c->sum += credit;
 }
 
-/* pitch_extra_Nm: added to the aid's pitch hold (a start's share of start_pitch_spread_Nm) */
+/* The twin (nms_twin): the first run records its rotational coordinates at each sample; the
+ * twin compares its own with them, sample by sample (both runs sample at the same times). */
+typedef struct {
+  const nms_model *m;
+  double *rec;          /* rows of NMS_TWIN_NANG angles (rad) */
+  long cap, n;          /* rows allocated, rows recorded */
+  long k;               /* the twin's next row */
+  double threshold_rad;
+  double t_left;        /* the first sample time beyond the threshold (-1: none yet) */
+  double t_last;        /* the last sample time compared */
+} twin_ctx;
+
+static void twin_angles(const nms_model *m, const double *x, double *a) {
+  for (int i = 0; i < NMS_TWIN_NANG; i++) a[i] = x[m->coord[i].qpos];
+}
+
+static void twin_record(twin_ctx *c, const double *x) {
+  if (c->n < c->cap) twin_angles(c->m, x, c->rec + c->n++ * NMS_TWIN_NANG);
+}
+
+static void twin_compare(void *ctx, double t, const double *x, int n) {
+  (void)n;
+  twin_ctx *c = ctx;
+  if (c->k >= c->n || c->t_left >= 0) return;
+  double a[NMS_TWIN_NANG], e2 = 0.0;
+  twin_angles(c->m, x, a);
+  const double *r = c->rec + c->k++ * NMS_TWIN_NANG;
+  for (int i = 0; i < NMS_TWIN_NANG; i++) e2 += (a[i] - r[i]) * (a[i] - r[i]);
+  c->t_last = t;
+  if (!(sqrt(e2 / NMS_TWIN_NANG) <= c->threshold_rad)) c->t_left = t; /* (NaN: left) */
+}
+
+typedef struct {
+  track_ctx *track; /* NULL: no tracking */
+  twin_ctx *twin;   /* NULL: no recording */
+} sample_ctx;
+
+static void eval_sample(void *ctx, double t, const double *x, int n) {
+  sample_ctx *c = ctx;
+  if (c->track) track_sample(c->track, t, x, n);
+  if (c->twin) twin_record(c->twin, x);
+}
+
+/* The twin of the run just made from p (opt: its options, ended at t_end_s, its samples in
+ * tw): the same run with every initial speed changed by o->twin.eps; returns twin_s. */
+static int twin_run(const nms_model *m, const nms_params *p, const nms_walk_options *o,
+                    const nms_options *opt, double t_end_s, twin_ctx *tw, double *twin_s,
+                    nms_error *err) {
+  nms_params *q = malloc(sizeof *q);
+  if (!q) {
+    nms_error_set(err, NMS_ERR_INTERNAL, "out of memory");
+    return -1;
+  }
+  *q = *p;
+  /* (a speed the file leaves unset starts at 0; the held DOF stay held) */
+  for (int i = 1; i <= NMS_NQ; i++)
+    q->init_qd[i] = (q->init_qd_set >> i & 1 ? q->init_qd[i] : 0.0) + o->twin.eps;
+  q->init_qd_set |= ((1ULL << NMS_NQ) - 1) << 1;
+  nms_controller c;
+  if (nms_controller_make(q, &c, err)) {
+    free(q);
+    return -1;
+  }
+  free(q);
+  nms_options t = *opt;
+  t.duration_s = t_end_s;
+  t.capture_right_strike = 0;
+  t.on_sample = twin_compare;
+  t.on_sample_ctx = tw;
+  tw->k = 0;
+  tw->t_left = tw->t_last = -1.0;
+  tw->threshold_rad = o->twin.threshold_rad;
+  nms_result r;
+  /* (a twin that diverges numerically ends there: its last compared sample counts) */
+  if (nms_simulate(m, &c, &t, NULL, &r, err)) return -1;
+  *twin_s = tw->t_left >= 0 ? tw->t_left : fmax(tw->t_last, 0.0);
+  return 0;
+}
+
+/* pitch_extra_Nm: added to the aid's pitch hold (a start's share of start_pitch_spread_Nm);
+ * tw: with the twin on, the first start's sample buffer (else NULL) */
 static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk_options *o,
-                         double pitch_extra_Nm, nms_walk_eval *ev, nms_error *err) {
+                         double pitch_extra_Nm, twin_ctx *tw, nms_walk_eval *ev,
+                         nms_error *err) {
   memset(ev, 0, sizeof *ev);
   nms_controller c;
   if (nms_controller_make(p, &c, err)) return -1;
@@ -206,12 +289,15 @@ static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk
   track_ctx tc = {m, &o->track, &o->track_hips, &o->track_pelvis, &o->track_trunk,
                   o->limit_ref_bw_m, floor(opt.output_dt_s / opt.dt_s + 0.5) * opt.dt_s, 0.0,
                   0.0, 0};
-  if (o->track.on) {
-    opt.on_sample = track_sample;
-    opt.on_sample_ctx = &tc;
+  sample_ctx sc = {o->track.on ? &tc : NULL, tw};
+  if (o->track.on || tw) {
+    opt.on_sample = eval_sample;
+    opt.on_sample_ctx = &sc;
   }
+  if (tw) tw->n = 0;
   nms_result r;
   if (nms_simulate(m, &c, &opt, NULL, &r, err)) return -1;
+  if (tw && twin_run(m, p, o, &opt, r.sim_time_s, tw, &ev->twin_s, err)) return -1;
   ev->tracking = tc.sum;
   ev->limit_load = tc.n ? tc.limit_sum / (double)tc.n : 0.0;
   ev->steps = r.steps;
@@ -233,6 +319,8 @@ static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk
     /* a walk on a limit cycle before a chaotic one that happened to last the horizon */
     if (o->cycle_ref_rad > 0 && isfinite(r.stride_change_rad))
       rank /= 1.0 + r.stride_change_rad / o->cycle_ref_rad;
+    /* and a walk whose twin stays with it before one whose twin leaves (nms_twin) */
+    if (tw) rank = 0.5 * (rank + fmin(1.0, ev->twin_s / o->max_time_s));
     ev->score = NMS_WALK_SCORE + rank;
   } else if (ev->walked) {
     ev->score = NMS_WALK_SCORE + r.criterion;
@@ -246,6 +334,7 @@ static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk
     double steps = fmin((double)r.steps, fmin(2.0 * r.sim_time_s, fmax(dist, 0.0) / 0.2));
     ev->score = dist + 0.5 * fmin(r.sim_time_s, 20.0) + 0.5 * steps;
     if (o->track.on) ev->score += o->track.weight * fmin(tc.sum, 20.0);
+    if (tw) ev->score += o->twin.weight * fmin(ev->twin_s, 20.0);
   }
   if (r.captured) {
     ev->has_mid_state = 1;
@@ -287,7 +376,20 @@ double nms_walk_start_pitch(const nms_walk_options *o, int k) {
 
 int nms_walk_evaluate(const nms_model *m, const nms_params *p, const nms_walk_options *o,
                       nms_walk_eval *ev, nms_error *err) {
-  if (evaluate_once(m, p, o, 0.0, ev, err)) return -1;
+  twin_ctx tw = {m, NULL, 0, 0, 0, 0.0, -1.0, -1.0};
+  if (o->twin.weight > 0) {
+    /* every sample of the first run: one at t = 0, then one each sample step to max_time_s */
+    double h = o->sim.dt_s, every = fmax(floor(o->sim.output_dt_s / h + 0.5), 1.0) * h;
+    tw.cap = (long)(o->max_time_s / every) + 2;
+    tw.rec = malloc((size_t)tw.cap * NMS_TWIN_NANG * sizeof *tw.rec);
+    if (!tw.rec) {
+      nms_error_set(err, NMS_ERR_INTERNAL, "out of memory");
+      return -1;
+    }
+  }
+  int rc0 = evaluate_once(m, p, o, 0.0, tw.rec ? &tw : NULL, ev, err);
+  free(tw.rec);
+  if (rc0) return -1;
   int K = o->starts > 1 ? o->starts : 1;
   if (K == 1) return 0;
   /* more starts: the same parameters from the initial state with its velocities scaled (and
@@ -306,7 +408,7 @@ int nms_walk_evaluate(const nms_model *m, const nms_params *p, const nms_walk_op
     double f = nms_walk_start_factor(k);
     for (int i = 1; i <= NMS_NQ; i++) q->init_qd[i] *= f;
     nms_walk_eval e;
-    if (evaluate_once(m, q, o, nms_walk_start_pitch(o, k), &e, err)) {
+    if (evaluate_once(m, q, o, nms_walk_start_pitch(o, k), NULL, &e, err)) {
       free(q);
       return -1;
     }

@@ -113,6 +113,23 @@ int nms_track_trunk_read(const char *csv_path, double weight, nms_track_trunk *t
 double nms_assisted_walk_rank(double load, double tracking_s, double max_time_s,
                               const nms_track *t);
 
+/* Stability shaping (optional, search only): the twin.  The first start runs a second time
+ * with every initial speed changed by eps (rad/s, m/s), and twin_s is the time at which the
+ * two runs' rotational coordinates (paper q1..q22) first differ by more than threshold_rad
+ * RMS (or the end of the shorter run).  On a stable gait (a limit cycle) such a change dies
+ * out and twin_s is the whole run; every walker of sessions 12 and 13 let 1e-7 rad/s grow
+ * at 3.3 to 5.1 /s, to 1 deg within 3-4 s, in single support, led by the swing ankle
+ * (docs/acquisition.md, "Session 14"): walks that lasted the horizon by luck, which the
+ * survival score cannot tell from a stable gait.  With weight > 0 a fall or not-yet-walk
+ * also earns weight * min(twin_s, 20 s), and an assisted walk's rank r becomes
+ * (r + min(1, twin_s / max_time_s)) / 2. */
+#define NMS_TWIN_NANG 22
+typedef struct {
+  double weight;        /* score per second of twin_s (falls); 0 = off */
+  double eps;           /* the change of each initial speed (default 1e-6) */
+  double threshold_rad; /* the RMS difference at which the twin has left (default 1 deg) */
+} nms_twin;
+
 typedef struct {
   int steps;            /* heel strikes an evaluation asks for (the paper: six) */
   double max_time_s;    /* an evaluation ends here even without them */
@@ -145,6 +162,8 @@ typedef struct {
                            fell within 12 s when their moment changed by 3.7 N m either way,
                            docs/acquisition.md, "Session 13"); 0 = off.  Last in
                            the struct: a checkpoint of a build without it reads with it off */
+  nms_twin twin;        /* stability shaping (nms_twin); weight 0 = off.  Last in the struct: a
+                           checkpoint of a build without it reads with it off */
 } nms_walk_options;
 
 /* 1, 1.1, 0.9, 1.2, 0.8, ... for k = 0, 1, 2, ... */
@@ -167,6 +186,8 @@ typedef struct {
   double limit_load;    /* the mean of passive_limit_load over the tracking samples (0 when
                            tracking is off) */
   double stride_change_rad; /* nms_result.stride_change_rad of the run (NaN if not known) */
+  double twin_s;        /* with twin.weight > 0: the time the twin stayed with the first
+                           start's run (s; 0 when off) */
   int has_mid_state;    /* the state at the middle right heel strike, for the paper's
                            initial-condition update */
   double mid_state[2 * NMS_NQ + NMS_MAX_NEURAL];

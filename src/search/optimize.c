@@ -192,7 +192,7 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
   /* the layouts of earlier builds end before a field appended since (each off at 0): the
    * joint-limit shaping (session 4), the hip shaping and the limit-cycle rank (session 5),
    * the pelvis shaping (session 7), the trunk shaping (session 8), the starts' pitch spread
-   * (session 13);
+   * (session 13), the twin (session 14);
    * and they lack fields inserted inside nms_options since, all of them just before
    * fall_height_frac: in version 5 (sessions 10 to 12) the pitch hold (two doubles,
    * assist_pitch_moment_Nm and assist_pitch_damping), in version 4 (sessions 9 and 10) also
@@ -203,7 +203,8 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
    * new part not cut, the new criteria off).  The size alone cannot tell the
    * versions apart (a version-1 layout with every field is as long as a version-2 one without
    * the last) */
-  const size_t known[] = {sizeof *w, offsetof(nms_walk_options, start_pitch_spread_Nm),
+  const size_t known[] = {sizeof *w, offsetof(nms_walk_options, twin),
+                          offsetof(nms_walk_options, start_pitch_spread_Nm),
                           offsetof(nms_walk_options, track_trunk),
                           offsetof(nms_walk_options, track_pelvis),
                           offsetof(nms_walk_options, cycle_ref_rad),
