@@ -717,7 +717,7 @@ report $? "without HOLD_SPREAD no stage spreads its starts' hold"
 # step takes away (the same run as ph)
 start "$tmp/hs"
 FAKE_NOWALK_DIR="sagittal-h-0.5 sagittal-h-0.5-r" env -u NO_PULL -u PITCH_STEP -u PITCH_HOLD \
-  HOLD_SPREAD=1 FAKE_LOG=$tmp/hs.log OUT=$tmp/hs NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 \
+  HOLD_SPREAD=1 TWIN=8 FAKE_LOG=$tmp/hs.log OUT=$tmp/hs NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 \
   GEN_FINAL=5 LEVELS="0.5" STALL=3 HIPS_STEP=0.5 sh "$here/tools/acquire.sh" > "$tmp/hs.out" 2>&1
 hs_rc=$?
 spread_of() { grep "^optimize --params.*--out $tmp/hs/$1\$" "$tmp/hs.log" |
@@ -734,6 +734,13 @@ sh "$here/tools/save_state.sh" "$tmp/hs" "$tmp/saved-hs" > /dev/null
 [ "$(cat "$tmp/saved-hs/hold_spread")" = 1 ] &&
   [ "$(cat "$tmp/saved-hs/sagittal-h-0.375/start_pitch_spread")" = 7.5 ]
 report $? "save_state keeps the spread marks"
+# TWIN=8 (the same run): every stage begun searches with --twin 8, the run is marked; the ph
+# run, without TWIN, has none
+[ "$(grep -c '^optimize --params' "$tmp/hs.log")" -gt 5 ] &&
+  [ "$(grep '^optimize --params' "$tmp/hs.log" | grep -vc -- '--twin 8 ')" -eq 0 ] &&
+  ! grep -q -- '--twin' "$tmp/ph.log" && [ "$(cat "$tmp/hs/twin")" = 8 ] && [ ! -f "$tmp/ph/twin" ] &&
+  [ "$(cat "$tmp/saved-hs/twin")" = 8 ]
+report $? "TWIN=8: every stage begun with --twin 8, the run marked twin (kept by save_state); none without it"
 # a run of the pitch steps switched to the hold from its step 0.25 (the run pt, cut back to
 # that step, with pitch_hold naming it): the moment is measured on that step's walker
 mkdir -p "$tmp/sw"
