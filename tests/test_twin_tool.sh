@@ -1,0 +1,43 @@
+#!/bin/sh
+# tools/twin.sh against the search's own twin (optimize --twin): the same candidate, searched
+# with and without --twin W, scores W * twin_s more (a fall); the tool, on that candidate's
+# best.par with the search's options, must report the same twin_s.  A change of 0 keeps the
+# twin to the end; a larger change leaves sooner.
+here=$(cd "$(dirname "$0")/.." && pwd)
+NMS=${NMSGAIT_BIN:-$here/build/nmsgait}
+case $NMS in /*) ;; *) NMS=$here/$NMS ;; esac
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+report() { if [ "$1" -eq 0 ]; then echo "  ok: $2"; else echo "  FAIL: $2"; fails=$((fails + 1)); fi; }
+echo "tools/twin.sh"
+cd "$here"
+for w in 0 8; do
+  "$NMS" optimize --params params/default.par --assist 1 --stage sagittal --population 4 \
+    --generations 1 --seed 3 --max-time 1 --threads 1 $([ $w = 0 ] || echo --twin $w) \
+    --out "$tmp/o$w" > /dev/null 2>&1 || { echo "  FAIL: optimize (twin $w) failed"; exit 1; }
+done
+s0=$(sed -n 2p "$tmp/o0/history.csv" | cut -d, -f3)
+s8=$(sed -n 2p "$tmp/o8/history.csv" | cut -d, -f3)
+opts="--assist 1 --hold sagittal --duration 1 --fall-height 0.8 --fall-tilt 45 --fall-yaw 45 --fall-flight 0.05"
+NMS=$NMS sh tools/twin.sh "$tmp/o0/best.par" -- $opts > "$tmp/t.out"
+tw=$(sed -n 's/^twin_s \([^ ]*\) .*/\1/p' "$tmp/t.out")
+echo "  scores $s0 and $s8 (twin 8): twin_s $(awk -v a="$s0" -v b="$s8" 'BEGIN { print (b - a) / 8 }') s; tools/twin.sh: $tw s"
+cmp -s "$tmp/o0/best.par" "$tmp/o8/best.par" &&
+  awk -v a="$s0" -v b="$s8" -v t="$tw" 'BEGIN { exit !(t > 0 && (b - a) / 8 - t < 1e-6 && t - (b - a) / 8 < 1e-6) }'
+report $? "the tool's twin_s is the search's (the score's difference over W, the same best)"
+NMS=$NMS sh tools/twin.sh "$tmp/o0/best.par" 0 -- $opts > "$tmp/z.out"
+end=$(sed -n 's/^twin_s [^ ]* (the run: \([^ ]*\) s)/\1/p' "$tmp/z.out")
+[ "$(sed -n 's/^twin_s \([^ ]*\) .*/\1/p' "$tmp/z.out")" = "$end" ] && grep -q '^rate none' "$tmp/z.out"
+report $? "a change of 0: the twin stays to the end of the run ($end s), no growth"
+NMS=$NMS sh tools/twin.sh "$tmp/o0/best.par" 1e-3 0.05 -- $opts > "$tmp/a.out"
+NMS=$NMS sh tools/twin.sh "$tmp/o0/best.par" 1e-2 0.05 -- $opts > "$tmp/b.out"
+ta=$(sed -n 's/^twin_s \([^ ]*\) .*/\1/p' "$tmp/a.out")
+tb=$(sed -n 's/^twin_s \([^ ]*\) .*/\1/p' "$tmp/b.out")
+echo "  0.05 deg: twin_s $ta s after 1e-3, $tb s after 1e-2"
+awk -v a="$ta" -v b="$tb" -v e="$end" 'BEGIN { exit !(b < a && a < e) }'
+report $? "a larger change leaves sooner, both before the end"
+NMS=$NMS sh tools/twin.sh "$tmp/o0/best.par" abc -- $opts > /dev/null 2>&1
+[ $? -eq 2 ]
+report $? "a bad EPS: exit 2"
+[ "$fails" -eq 0 ]
