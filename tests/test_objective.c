@@ -511,7 +511,7 @@ static void test_start_pitch_spread(void **st) {
 /* The twin (nms_twin), recomputed by hand: the same two runs made with nms_simulate, their
  * rotational coordinates compared sample by sample; twin_s is the first sample time at which
  * the RMS difference exceeds the threshold, else the last sample compared.  A fall earns
- * weight * twin_s on top of its score, an assisted walk's rank becomes (r + twin_s / T) / 2. */
+ * weight * twin_s on top of its score; a walk must keep its twin. */
 #define REC_N 1200
 typedef struct {
   const nms_model *m;
@@ -601,23 +601,35 @@ static void test_twin(void **st) {
   assert_close(on.twin_s, r0->t[r0->n - 1], 1e-12);
   assert_true(on.twin_s > off.time_s - 0.011);
   assert_close(on.score, off.score + 8.0 * on.twin_s, 1e-9);
-  /* (3) an assisted walk (the walk's bar lowered to one heel strike): its rank r becomes
-   * (r + twin_s / max_time_s) / 2 */
+  /* (3) walks (the walk's bar lowered to one heel strike, three starts): a candidate whose
+   * twin leaves walks from no start, and each start scores as a fall (the same runs with an
+   * unreachable bar: 100 steps), the first with weight * twin_s more; one whose twin stays
+   * (no change) walks, with the rank it has without the twin */
   o.steps = 1;
   o.min_distance_m = -100.0;
   o.min_time_s = 0.0;
+  o.starts = 3;
   o.twin.weight = 0.0;
   assert_int_equal(nms_walk_evaluate(m, &p, &o, &off, &err), 0);
   assert_true(off.walked);
+  nms_walk_options bar = o;
+  bar.steps = 100;
+  nms_walk_eval falls;
+  assert_int_equal(nms_walk_evaluate(m, &p, &bar, &falls, &err), 0);
+  assert_false(falls.walked);
   o.twin.weight = 8.0;
   o.twin.eps = 1e-3;
   t_hand = twin_by_hand(m, &p, &o, r0, r1);
   assert_int_equal(nms_walk_evaluate(m, &p, &o, &on, &err), 0);
-  assert_true(on.walked);
-  double r = off.score - NMS_WALK_SCORE;
-  printf("  a walk: rank %.6f without the twin, %.6f with (twin_s %.4f s)\n", r,
-         on.score - NMS_WALK_SCORE, t_hand);
-  assert_close(on.score - NMS_WALK_SCORE, 0.5 * (r + fmin(1.0, t_hand / o.max_time_s)), 1e-12);
+  printf("  walks from 3 starts (mean %.4f); with a twin that leaves at %.4f s: %.4f (as falls "
+         "%.4f + 8 x %.4f / 3)\n", off.score, t_hand, on.score, falls.score, t_hand);
+  assert_false(on.walked);
+  assert_false(on.twin_stayed);
+  assert_close(on.score, falls.score + 8.0 * t_hand / 3.0, 1e-9);
+  o.twin.eps = 0.0;
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &on, &err), 0);
+  assert_true(on.walked && on.twin_stayed);
+  assert_close(on.score, off.score, 1e-12);
   free(r0);
   free(r1);
   nms_model_free(m);

@@ -198,6 +198,7 @@ typedef struct {
   double *rec;          /* rows of NMS_TWIN_NANG angles (rad) */
   long cap, n;          /* rows allocated, rows recorded */
   long k;               /* the twin's next row */
+  double t_rec;         /* the first run's last sample time */
   double threshold_rad;
   double t_left;        /* the first sample time beyond the threshold (-1: none yet) */
   double t_last;        /* the last sample time compared */
@@ -207,8 +208,8 @@ static void twin_angles(const nms_model *m, const double *x, double *a) {
   for (int i = 0; i < NMS_TWIN_NANG; i++) a[i] = x[m->coord[i].qpos];
 }
 
-static void twin_record(twin_ctx *c, const double *x) {
-  if (c->n < c->cap) twin_angles(c->m, x, c->rec + c->n++ * NMS_TWIN_NANG);
+static void twin_record(twin_ctx *c, double t, const double *x) {
+  if (c->n < c->cap) twin_angles(c->m, x, c->rec + c->n++ * NMS_TWIN_NANG), c->t_rec = t;
 }
 
 static void twin_compare(void *ctx, double t, const double *x, int n) {
@@ -231,7 +232,7 @@ typedef struct {
 static void eval_sample(void *ctx, double t, const double *x, int n) {
   sample_ctx *c = ctx;
   if (c->track) track_sample(c->track, t, x, n);
-  if (c->twin) twin_record(c->twin, x);
+  if (c->twin) twin_record(c->twin, t, x);
 }
 
 /* The twin of the run just made from p (opt: its options, ended at t_end_s, its samples in
@@ -271,9 +272,10 @@ static int twin_run(const nms_model *m, const nms_params *p, const nms_walk_opti
 }
 
 /* pitch_extra_Nm: added to the aid's pitch hold (a start's share of start_pitch_spread_Nm);
- * tw: with the twin on, the first start's sample buffer (else NULL) */
+ * tw: with the twin on, the first start's sample buffer (else NULL); may_walk: 0 when the
+ * first start's twin left (with the twin on, no start of such a candidate walks) */
 static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk_options *o,
-                         double pitch_extra_Nm, twin_ctx *tw, nms_walk_eval *ev,
+                         double pitch_extra_Nm, twin_ctx *tw, int may_walk, nms_walk_eval *ev,
                          nms_error *err) {
   memset(ev, 0, sizeof *ev);
   nms_controller c;
@@ -308,6 +310,9 @@ static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk
   ev->criterion = r.criterion;
   ev->walked = !r.fell && r.steps >= o->steps && r.distance_m >= o->min_distance_m &&
                r.sim_time_s >= o->min_time_s && isfinite(r.criterion);
+  /* with the twin on, a walk must keep its twin to its last sample (nms_twin) */
+  if (tw) ev->twin_stayed = tw->t_left < 0 && tw->t_last >= tw->t_rec;
+  ev->walked &= may_walk && (!tw || ev->twin_stayed);
   ev->assist_load = r.assist_mean_load;
   ev->stride_change_rad = r.stride_change_rad;
   if (ev->walked && o->sim.assist > 0) {
@@ -319,8 +324,6 @@ static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk
     /* a walk on a limit cycle before a chaotic one that happened to last the horizon */
     if (o->cycle_ref_rad > 0 && isfinite(r.stride_change_rad))
       rank /= 1.0 + r.stride_change_rad / o->cycle_ref_rad;
-    /* and a walk whose twin stays with it before one whose twin leaves (nms_twin) */
-    if (tw) rank = 0.5 * (rank + fmin(1.0, ev->twin_s / o->max_time_s));
     ev->score = NMS_WALK_SCORE + rank;
   } else if (ev->walked) {
     ev->score = NMS_WALK_SCORE + r.criterion;
@@ -376,7 +379,7 @@ double nms_walk_start_pitch(const nms_walk_options *o, int k) {
 
 int nms_walk_evaluate(const nms_model *m, const nms_params *p, const nms_walk_options *o,
                       nms_walk_eval *ev, nms_error *err) {
-  twin_ctx tw = {m, NULL, 0, 0, 0, 0.0, -1.0, -1.0};
+  twin_ctx tw = {m, NULL, 0, 0, 0, -1.0, 0.0, -1.0, -1.0};
   if (o->twin.weight > 0) {
     /* every sample of the first run: one at t = 0, then one each sample step to max_time_s */
     double h = o->sim.dt_s, every = fmax(floor(o->sim.output_dt_s / h + 0.5), 1.0) * h;
@@ -387,7 +390,7 @@ int nms_walk_evaluate(const nms_model *m, const nms_params *p, const nms_walk_op
       return -1;
     }
   }
-  int rc0 = evaluate_once(m, p, o, 0.0, tw.rec ? &tw : NULL, ev, err);
+  int rc0 = evaluate_once(m, p, o, 0.0, tw.rec ? &tw : NULL, 1, ev, err);
   free(tw.rec);
   if (rc0) return -1;
   int K = o->starts > 1 ? o->starts : 1;
@@ -408,7 +411,8 @@ int nms_walk_evaluate(const nms_model *m, const nms_params *p, const nms_walk_op
     double f = nms_walk_start_factor(k);
     for (int i = 1; i <= NMS_NQ; i++) q->init_qd[i] *= f;
     nms_walk_eval e;
-    if (evaluate_once(m, q, o, nms_walk_start_pitch(o, k), NULL, &e, err)) {
+    if (evaluate_once(m, q, o, nms_walk_start_pitch(o, k), NULL,
+                      !(o->twin.weight > 0) || ev->twin_stayed, &e, err)) {
       free(q);
       return -1;
     }

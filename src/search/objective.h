@@ -120,12 +120,14 @@ double nms_assisted_walk_rank(double load, double tracking_s, double max_time_s,
  * out and twin_s is the whole run; every walker of sessions 12 and 13 let 1e-7 rad/s grow
  * at 3.3 to 5.1 /s, to 1 deg within 3-4 s, in single support, led by the swing ankle
  * (docs/acquisition.md, "Session 14"): walks that lasted the horizon by luck, which the
- * survival score cannot tell from a stable gait.  With weight > 0 a fall or not-yet-walk
- * also earns weight * min(twin_s, 20 s), and an assisted walk's rank r becomes
- * (r + min(1, twin_s / max_time_s)) / 2. */
+ * survival score cannot tell from a stable gait.  With weight > 0 a candidate walks only if
+ * the first start's twin stays to that run's last sample (no start of it walks otherwise),
+ * and a fall or not-yet-walk also earns weight * min(twin_s, 20 s).  A first search with the
+ * twin only in the scores of falls and in half the walks' rank (session 14, tw20) still found
+ * a lucky 20 s walk from one start, its twin gone at 1.3 s. */
 #define NMS_TWIN_NANG 22
 typedef struct {
-  double weight;        /* score per second of twin_s (falls); 0 = off */
+  double weight;        /* score per second of twin_s (falls, not-yet-walks); 0 = off */
   double eps;           /* the change of each initial speed (default 1e-6) */
   double threshold_rad; /* the RMS difference at which the twin has left (default 1 deg) */
 } nms_twin;
@@ -188,6 +190,7 @@ typedef struct {
   double stride_change_rad; /* nms_result.stride_change_rad of the run (NaN if not known) */
   double twin_s;        /* with twin.weight > 0: the time the twin stayed with the first
                            start's run (s; 0 when off) */
+  int twin_stayed;      /* and whether it stayed to that run's last sample */
   int has_mid_state;    /* the state at the middle right heel strike, for the paper's
                            initial-condition update */
   double mid_state[2 * NMS_NQ + NMS_MAX_NEURAL];
