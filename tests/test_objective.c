@@ -113,6 +113,17 @@ static void test_tracking(void **st) {
   nms_model_free(m);
 }
 
+/* The model, params/start_reference.par and the default walk options, 1 s long. */
+static nms_model *reference_setup(nms_params *p, nms_walk_options *o) {
+  nms_error err;
+  nms_model *m = nms_model_load(TEST_MODEL, &err);
+  assert_non_null(m);
+  assert_int_equal(nms_params_read("params/start_reference.par", p, &err), 0);
+  nms_walk_options_default(o);
+  o->max_time_s = 1.0;
+  return m;
+}
+
 /* The joint-limit shaping (limit_ref_bw_m): the evaluation's mean joint-limit load over its
  * output samples agrees with the run's time average of it, which simulate.c computes another
  * way (from every step's passive moments less their damping); a huge reference leaves the
@@ -121,12 +132,9 @@ static void test_tracking(void **st) {
 static void test_track_limit(void **st) {
   (void)st;
   nms_error err;
-  nms_model *m = nms_model_load(TEST_MODEL, &err);
   nms_params p;
-  assert_int_equal(nms_params_read("params/start_reference.par", &p, &err), 0);
   nms_walk_options o;
-  nms_walk_options_default(&o);
-  o.max_time_s = 1.0;
+  nms_model *m = reference_setup(&p, &o);
   o.sim.assist = 1.0; /* held up by the aid, and no flight criterion, so that it runs longer */
   o.sim.fall_flight_s = 0.0;
   assert_int_equal(nms_track_read("data/gait-reference/kinematics.csv", &o.track, &err), 0);
@@ -440,13 +448,10 @@ static void test_cycle_rank(void **st) {
  * figures are the first start's. */
 static void test_starts(void **st) {
   nms_error err;
-  nms_model *m = nms_model_load(TEST_MODEL, &err);
   nms_params p;
-  assert_int_equal(nms_params_read("params/start_reference.par", &p, &err), 0);
-  assert_true(p.init_qd_set != 0);
   nms_walk_options o;
-  nms_walk_options_default(&o);
-  o.max_time_s = 1.0;
+  nms_model *m = reference_setup(&p, &o);
+  assert_true(p.init_qd_set != 0);
   assert_close(nms_walk_start_factor(0), 1.0, 0.0);
   assert_close(nms_walk_start_factor(1), 1.1, 1e-15);
   assert_close(nms_walk_start_factor(2), 0.9, 1e-15);
@@ -473,12 +478,9 @@ static void test_starts(void **st) {
  * computed here with its speeds scaled and its hold set by hand. */
 static void test_start_pitch_spread(void **st) {
   nms_error err;
-  nms_model *m = nms_model_load(TEST_MODEL, &err);
   nms_params p;
-  assert_int_equal(nms_params_read("params/start_reference.par", &p, &err), 0);
   nms_walk_options o;
-  nms_walk_options_default(&o);
-  o.max_time_s = 1.0;
+  nms_model *m = reference_setup(&p, &o);
   o.sim.assist = 1.0;
   o.sim.assist_pitch_moment_Nm = 10.0;
   o.start_pitch_spread_Nm = 20.0;
@@ -567,14 +569,11 @@ static double twin_by_hand(const nms_model *m, const nms_params *p, const nms_wa
 static void test_twin(void **st) {
   (void)st;
   nms_error err;
-  nms_model *m = nms_model_load(TEST_MODEL, &err);
   nms_params p;
-  assert_int_equal(nms_params_read("params/start_reference.par", &p, &err), 0);
   nms_walk_options o;
-  nms_walk_options_default(&o);
+  nms_model *m = reference_setup(&p, &o);
   assert_close(o.twin.eps, 1e-6, 0.0);
   assert_close(o.twin.threshold_rad, M_PI / 180, 0.0);
-  o.max_time_s = 1.0;
   nms_options_default(&o.sim); /* (the plain fall criteria: this set hops at 0.17 s) */
   o.sim.assist = 1.0;
   o.sim.locked = NMS_LOCK_SAGITTAL;
