@@ -629,6 +629,31 @@ static void test_twin(void **st) {
   assert_int_equal(nms_walk_evaluate(m, &p, &o, &on, &err), 0);
   assert_true(on.walked && on.twin_stayed);
   assert_close(on.score, off.score, 1e-12);
+  /* (4) a first start that falls, its twin with it, while the third start does not: without
+   * the twin the third walks, with it none does (default.par, sagittal DOF only, no aid, the
+   * strict criteria: the starts fall at 0.637, 0.627 and 0.787 s) */
+  nms_params pd;
+  assert_int_equal(nms_params_read("params/default.par", &pd, &err), 0);
+  nms_walk_options o4;
+  nms_walk_options_default(&o4);
+  o4.max_time_s = 0.7;
+  o4.sim.locked = NMS_LOCK_SAGITTAL;
+  o4.steps = 1;
+  o4.min_distance_m = -100.0;
+  o4.min_time_s = 0.0;
+  o4.starts = 3;
+  assert_int_equal(nms_walk_evaluate(m, &pd, &o4, &off, &err), 0);
+  assert_true(!off.walked && off.time_s < 0.7 && off.score > NMS_WALK_SCORE / 3); /* (the third walks) */
+  bar = o4;
+  bar.steps = 100;
+  assert_int_equal(nms_walk_evaluate(m, &pd, &bar, &falls, &err), 0);
+  o4.twin.weight = 8.0;
+  o4.twin.eps = 0.0;
+  assert_int_equal(nms_walk_evaluate(m, &pd, &o4, &on, &err), 0);
+  printf("  the first start falls at %.4f s: %.4f without the twin, %.4f with (falls %.4f + 8 x "
+         "%.4f / 3)\n", off.time_s, off.score, on.score, falls.score, on.twin_s);
+  assert_true(!on.walked && on.twin_stayed);
+  assert_close(on.score, falls.score + 8.0 * on.twin_s / 3.0, 1e-9);
   free(r0);
   free(r1);
   nms_model_free(m);

@@ -273,7 +273,8 @@ static int twin_run(const nms_model *m, const nms_params *p, const nms_walk_opti
 
 /* pitch_extra_Nm: added to the aid's pitch hold (a start's share of start_pitch_spread_Nm);
  * tw: with the twin on, the first start's sample buffer (else NULL); may_walk: 0 when the
- * first start's twin left (with the twin on, no start of such a candidate walks) */
+ * twin is on and the first start did not walk with its twin (then no start walks: a lucky
+ * start earns nothing a stable first start has not shown) */
 static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk_options *o,
                          double pitch_extra_Nm, twin_ctx *tw, int may_walk, nms_walk_eval *ev,
                          nms_error *err) {
@@ -412,7 +413,7 @@ int nms_walk_evaluate(const nms_model *m, const nms_params *p, const nms_walk_op
     for (int i = 1; i <= NMS_NQ; i++) q->init_qd[i] *= f;
     nms_walk_eval e;
     if (evaluate_once(m, q, o, nms_walk_start_pitch(o, k), NULL,
-                      !(o->twin.weight > 0) || ev->twin_stayed, &e, err)) {
+                      !(o->twin.weight > 0) || ev->walked, &e, err)) {
       free(q);
       return -1;
     }

@@ -120,9 +120,10 @@ double nms_assisted_walk_rank(double load, double tracking_s, double max_time_s,
  * out and twin_s is the whole run; every walker of sessions 12 and 13 let 1e-7 rad/s grow
  * at 3.3 to 5.1 /s, to 1 deg within 3-4 s, in single support, led by the swing ankle
  * (docs/acquisition.md, "Session 14"): walks that lasted the horizon by luck, which the
- * survival score cannot tell from a stable gait.  With weight > 0 a candidate walks only if
- * the first start's twin stays to that run's last sample (no start of it walks otherwise),
- * and a fall or not-yet-walk also earns weight * min(twin_s, 20 s).  A first search with the
+ * survival score cannot tell from a stable gait.  With weight > 0 the first start walks only
+ * if its twin stays to that run's last sample, the other starts only if the first walked (a
+ * lucky start earns no walk's score), and a fall or not-yet-walk also earns weight *
+ * min(twin_s, 20 s).  A first search with the
  * twin only in the scores of falls and in half the walks' rank (session 14, tw20) still found
  * a lucky 20 s walk from one start, its twin gone at 1.3 s. */
 #define NMS_TWIN_NANG 22
