@@ -205,8 +205,9 @@ check "each stage ends marked done" [ "$(ls -d "$tmp"/a/*/done | wc -l)" -eq 21 
 [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--track-weight 8 --track-sigma 0.6 --track-limit 0.1 ')" -eq 21 ] &&
   [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--track-limit 0.1 --track-hips 2 ')" -eq 18 ]
 report $? "the default shaping: --track-weight 8 --track-sigma 0.6 --track-limit 0.1, and --track-hips 2 in the 3-D stages"
-check "the default limit-cycle rank: --rank-cycle 3 in every stage" \
-  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--rank-cycle 3 --starts')" -eq 21 ]
+check "the default limit-cycle rank and twin: --rank-cycle 3 --twin 20 in every stage (a run begun now), the run marked twin" \
+  [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--rank-cycle 3 --twin 20 --starts')" -eq 21 ] &&
+  [ "$(cat "$tmp/a/twin")" = 20 ]
 [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--sigma 0.01 ')" -eq 3 ] &&
   [ "$(grep '^optimize --params' "$tmp/a.log" | grep -c -- '--sigma 0.002 ')" -eq 18 ]
 report $? "the default steps: 0.01 up to the transverse stage (but sagittal-p), 0.002 for sagittal-p and from the thorax steps on"
@@ -306,7 +307,7 @@ echo "acquire flow: a hips step that never walks"
 start "$tmp/c"
 FAKE_NOWALK_DIR="hips-0.7 hips-0.7-r" FAKE_LOG=$tmp/c.log OUT=$tmp/c NMS=$tmp/nmsgait EXTRA=2 \
   GEN_STAGE=20 GEN_TRANSVERSE=8 GEN_FINAL=5 LEVELS="0.5" STALL=6 TRACK_WEIGHT=2 TRACK_SIGMA=0.3 \
-  TRACK_LIMIT= TRACK_HIPS= TRACK_PELVIS= TRACK_TRUNK= FALL_PELVIS= FALL_TWIST= CYCLE_REF= SIGN_BOUNDS=0 BALANCE_SIGNS=0 ANKLE_SIGNS=0 KNEE_SIGNS=0 HIP_SIGNS=0 TRUNK_SIGNS=0 OFFSET_BOUNDS=0 TRUNK_ALL=0 TRANSVERSE_ALL=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
+  TRACK_LIMIT= TRACK_HIPS= TRACK_PELVIS= TRACK_TRUNK= FALL_PELVIS= FALL_TWIST= CYCLE_REF= TWIN= SIGN_BOUNDS=0 BALANCE_SIGNS=0 ANKLE_SIGNS=0 KNEE_SIGNS=0 HIP_SIGNS=0 TRUNK_SIGNS=0 OFFSET_BOUNDS=0 TRUNK_ALL=0 TRANSVERSE_ALL=0 HIPS_FIRST=0.5 sh "$here/tools/acquire.sh" > "$tmp/c.out" 2>&1
 check "the script ends with 0" [ $? -eq 0 ]
 check "TRANSVERSE_ALL=0: the transverse stage fixes 106 of 125" [ "$(grep -c '^fixed ' "$tmp/c/start_transverse.par")" -eq 106 ]
 grep -q -- "--population 16 .*--out $tmp/c/transverse\$" "$tmp/c.log" && [ "$(tail -n 1 "$tmp/c/transverse/history.csv" | cut -d, -f1)" = 8 ]
@@ -318,7 +319,7 @@ check "SIGN_BOUNDS=0 (and OFFSET_BOUNDS=0): no bounds" [ "$(grep -c '^bounds ' "
 [ "$(grep -c '^bounds ' "$tmp/c/start_frontal.par")" -eq 0 ] &&
   [ "$(grep '^alpha_44 ' "$tmp/c/start_frontal.par" | cut -d' ' -f2)" = 0 ]
 report $? "BALANCE_SIGNS=0: no balance bounds, the start unchanged"
-check "TRACK_WEIGHT and TRACK_SIGMA reach every stage, and an empty TRACK_LIMIT, TRACK_HIPS, TRACK_PELVIS, TRACK_TRUNK, FALL_PELVIS, FALL_TWIST and CYCLE_REF turn them off" \
+check "TRACK_WEIGHT and TRACK_SIGMA reach every stage, and an empty TRACK_LIMIT, TRACK_HIPS, TRACK_PELVIS, TRACK_TRUNK, FALL_PELVIS, FALL_TWIST, CYCLE_REF and TWIN turn them off" \
   [ "$(grep '^optimize --params' "$tmp/c.log" | grep -c -- '--track-weight 2 --track-sigma 0.3 --starts')" -eq "$(grep -c '^optimize --params' "$tmp/c.log")" ]
 grep '^optimize --params' "$tmp/c.log" | sed -n 's/.*--out .*\/\(hips-[^/ ]*\)$/\1/p' | tr '\n' ' ' \
   > "$tmp/c.hips"
@@ -735,12 +736,13 @@ sh "$here/tools/save_state.sh" "$tmp/hs" "$tmp/saved-hs" > /dev/null
   [ "$(cat "$tmp/saved-hs/sagittal-h-0.375/start_pitch_spread")" = 7.5 ]
 report $? "save_state keeps the spread marks"
 # TWIN=8 (the same run): every stage begun searches with --twin 8, the run is marked; the ph
-# run, without TWIN, has none
+# run, without TWIN, has the default 20
 [ "$(grep -c '^optimize --params' "$tmp/hs.log")" -gt 5 ] &&
   [ "$(grep '^optimize --params' "$tmp/hs.log" | grep -vc -- '--twin 8 ')" -eq 0 ] &&
-  ! grep -q -- '--twin' "$tmp/ph.log" && [ "$(cat "$tmp/hs/twin")" = 8 ] && [ ! -f "$tmp/ph/twin" ] &&
+  [ "$(grep '^optimize --params' "$tmp/ph.log" | grep -vc -- '--twin 20 ')" -eq 0 ] &&
+  [ "$(cat "$tmp/hs/twin")" = 8 ] && [ "$(cat "$tmp/ph/twin")" = 20 ] &&
   [ "$(cat "$tmp/saved-hs/twin")" = 8 ]
-report $? "TWIN=8: every stage begun with --twin 8, the run marked twin (kept by save_state); none without it"
+report $? "TWIN=8: every stage begun with --twin 8, the run marked twin (kept by save_state); 20 without it"
 # a run of the pitch steps switched to the hold from its step 0.25 (the run pt, cut back to
 # that step, with pitch_hold naming it): the moment is measured on that step's walker
 mkdir -p "$tmp/sw"
@@ -754,6 +756,8 @@ FAKE_PITCH_M=70 env -u PITCH_HOLD -u PITCH_STEP FAKE_LOG=$tmp/sw.log OUT=$tmp/sw
   grep "^optimize --params $tmp/sw/sagittal-p-0.25/best.par .*--out $tmp/sw/sagittal-h-0\$" "$tmp/sw.log" |
     grep -q -- '--assist-pitch-moment 70 --assist-pitch-damping 50 '
 report $? "a pitch-steps run switched at its step 0.25 measures that walker and starts the hold from it"
+! grep -q -- '--twin' "$tmp/sw.log" && [ ! -f "$tmp/sw/twin" ]
+report $? "... and, begun before the twin (a sagittal stage and no mark), it goes on without it"
 # PITCH_HOLD_AT=0: the hold from the sagittal walker, no pitch steps
 start "$tmp/ha"
 env -u NO_PULL -u PITCH_STEP -u PITCH_HOLD PITCH_HOLD_AT=0 FAKE_LOG=$tmp/ha.log OUT=$tmp/ha \

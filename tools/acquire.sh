@@ -109,9 +109,10 @@
 # runs begun with it, below; 0: the pitch steps all the way), HOLD_STEP (0.25),
 # HOLD_MIN_STEP (0.0625), HOLD_DAMPING (50 N m s/rad, the hold's damper at its start),
 # HOLD_SPREAD (empty: off; a share, since session 13: each hold step's starts on holds spread
-# by that share of the moment the step takes away, --start-pitch-spread, below), TWIN (empty:
-# off; a weight, since session 14: the stages begun from then on search with the stability
-# shaping --twin TWIN, below), NMS (the binary, build/nmsgait).
+# by that share of the moment the step takes away, --start-pitch-spread, below), TWIN (a
+# weight, since session 14: the stages begun from then on search with the stability shaping
+# --twin TWIN; 20 for the runs begun from now on, none for those begun before, unless given;
+# set but empty: off; below), NMS (the binary, build/nmsgait).
 set -e
 cd "$(dirname "$0")/.."
 LEVELS=${LEVELS:-"0.7 0.5 0.35 0.25 0.15 0.08 0.04"}
@@ -171,7 +172,6 @@ HOLD_STEP=${HOLD_STEP:-0.25}
 HOLD_MIN_STEP=${HOLD_MIN_STEP:-0.0625}
 HOLD_DAMPING=${HOLD_DAMPING:-50}
 HOLD_SPREAD=${HOLD_SPREAD-}  # set: the hold steps' starts on a spread of holds (below); empty: off
-TWIN=${TWIN-}  # set: the stages begun from then on with the stability shaping (below); empty: off
 pull_off=  # 1 once the pull steps of the sagittal plane are behind, or with NO_PULL (below)
 THORAX_MIN_STEP=${THORAX_MIN_STEP:-0.0625}
 NMS=${NMS:-./build/nmsgait}  # a frozen copy keeps a long run on one binary
@@ -184,12 +184,20 @@ if [ "$SIGN_BOUNDS" != 1 ] && { [ "$BALANCE_SIGNS" = 1 ] || [ "$ANKLE_SIGNS" = 1
 fi
 mkdir -p "$OUT"
 start=$(date +%s)
-# With TWIN (a weight; off by default) every stage begun from then on searches with the
-# stability shaping --twin TWIN (docs/search.md): the first start's twin, its initial speeds
-# changed by 1e-6, earns TWIN points a second while it stays within 1 deg of the run, and
-# half an assisted walk's rank.  Every walker of sessions 12 and 13 let such a change grow at
-# 3.3-5.1 /s (docs/acquisition.md, "Session 14"): walks that lasted the horizon by luck.  The
-# file twin keeps it for the run, so that a resume without TWIN goes on with it.
+# With TWIN (a weight) every stage begun from then on searches with the stability shaping
+# --twin TWIN (docs/search.md): the first start's twin, its initial speeds changed by 1e-6,
+# earns TWIN points a second while it stays within 1 deg of the run, and no start walks
+# unless the first walks with its twin to the end.  Every walker of the chains before
+# session 14 was chaotic, the twin gone within 1-4.5 s (docs/acquisition.md, "Session 14"):
+# walks that lasted the horizon by luck, which no step of a continuation carried over;
+# searched with the twin, acq67's first sagittal walker became a stable gait in 18
+# generations, and the next step walked at once.  Not given, it is 20 in a run begun now
+# (no sagittal stage yet) and off in one begun before; the file twin keeps it for the run,
+# so that a resume without TWIN goes on with it.
+if [ -z "${TWIN+set}" ]; then
+  TWIN=
+  [ -d "$OUT/sagittal" ] || TWIN=20
+fi
 if [ -n "$TWIN" ] && [ ! -f "$OUT/twin" ]; then echo "$TWIN" > "$OUT/twin"; fi
 twin=
 [ -f "$OUT/twin" ] && twin=$(cat "$OUT/twin")
