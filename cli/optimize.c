@@ -77,7 +77,8 @@ static void optimize_usage(FILE *f) {
         "  --twin W       stability shaping: the first start runs again with every initial\n"
         "                 speed changed by 1e-6; twin_s is the time until the two runs differ\n"
         "                 by 1 deg RMS.  No start walks unless the first walks and keeps its\n"
-        "                 twin to the end; a fall earns W per second of twin_s.  A stable gait\n"
+        "                 twin to the end; a fall earns W per second of twin_s (in the first\n"
+        "                 start's score: W / K in the mean of K starts).  A stable gait\n"
         "                 keeps its twin, a chaotic one loses it within seconds (in (0, 100];\n"
         "                 off)\n"
         "  --push SPEC    a push in every evaluation, from every start, as simulate's --push\n"
@@ -408,6 +409,11 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
       !(o.walk.sim.assist > 0)) {
     fprintf(stderr, "nmsgait optimize: options --assist-pitch-moment, --assist-pitch-damping: the "
                     "pitch hold is a part of the aid and needs --assist > 0\n");
+    return NMS_ERR_INPUT;
+  }
+  if (o.walk.twin.weight > 0 && o.walk.max_time_s > NMS_TWIN_MAX_TIME_S) {
+    fprintf(stderr, "nmsgait optimize: option --twin: the twin records the first start's run, "
+                    "at most %g s (--max-time %g)\n", NMS_TWIN_MAX_TIME_S, o.walk.max_time_s);
     return NMS_ERR_INPUT;
   }
   if (o.walk.start_pitch_spread_Nm > 0) {

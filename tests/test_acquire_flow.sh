@@ -743,6 +743,10 @@ report $? "save_state keeps the spread marks"
   [ "$(cat "$tmp/hs/twin")" = 8 ] && [ "$(cat "$tmp/ph/twin")" = 20 ] &&
   [ "$(cat "$tmp/saved-hs/twin")" = 8 ]
 report $? "TWIN=8: every stage begun with --twin 8, the run marked twin (kept by save_state); 20 without it"
+mkdir -p "$tmp/bt"
+OUT=$tmp/bt TWIN=0 FAKE_LOG=$tmp/bt.log NMS=$tmp/nmsgait sh "$here/tools/acquire.sh" > "$tmp/bt.out" 2>&1
+[ $? -eq 2 ] && grep -q "TWIN '0' is not a weight" "$tmp/bt.out" && [ ! -f "$tmp/bt/twin" ] && [ ! -f "$tmp/bt.log" ]
+report $? "a TWIN that is no weight (0): exit 2, no mark, nothing started"
 # a run of the pitch steps switched to the hold from its step 0.25 (the run pt, cut back to
 # that step, with pitch_hold naming it): the moment is measured on that step's walker
 mkdir -p "$tmp/sw"

@@ -470,6 +470,10 @@ static void test_optimize_push(void **st) {
                      "--out x", "option --push #2: field 't'");
   snprintf(args, sizeof args, "optimize --resume %s/optpush --push t=0.1,dur=0.2,fx=5", tmpdir);
   expect_input_error(args, "cannot be combined with --resume");
+  /* and the twin's weight and the longest run it records */
+  expect_input_error("optimize --twin 0 --out x", "--twin");
+  expect_input_error("optimize --twin 101 --out x", "--twin");
+  expect_input_error("optimize --twin 5 --max-time 4000 --out x", "at most 3600 s");
 }
 
 /* the push protocol on a set that does not walk: it says so and writes perturb.json */

@@ -767,6 +767,27 @@ static void test_checkpoint_v6(void **st) {
   assert_close(o.walk.start_pitch_spread_Nm, 0.0, 0);
 }
 
+/* A version-6 checkpoint of session 13's layout (tests/data/checkpoint-v6s13: written by the
+ * build of session 13, before the twin; as checkpoint-v6, with the starts' pitch spread 5 N m
+ * as well): its options read as given, the twin off, and generation 3 is the session-13
+ * build's. */
+static void test_checkpoint_v6s13(void **st) {
+  (void)st;
+  nms_optimize_options o;
+  resume_old_checkpoint("v6s13", &o,
+                        "3,12,0.307591338838,0.229400010119,0.285653067767,0,0.134736368652,"
+                        "0.1272,5.66273361335,2.00713723392e+16,4.98220630761e-07,"
+                        "0.009488958681,");
+  nms_optimize_options s = o;
+  s.walk.sim.fall_stall_mps = 0.0; /* the rest as check_old_options expects */
+  check_old_options(&s, 30.0, 12.0, 5.0);
+  assert_close(o.walk.sim.fall_stall_mps, 0.1, 0);
+  assert_close(o.walk.sim.assist_pitch_moment_Nm, 20.0, 0);
+  assert_close(o.walk.sim.assist_pitch_damping, 10.0, 0);
+  assert_close(o.walk.start_pitch_spread_Nm, 5.0, 0);
+  assert_close(o.walk.twin.weight, 0.0, 0);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_threads),
@@ -780,6 +801,7 @@ int main(void) {
       cmocka_unit_test(test_checkpoint_v4),
       cmocka_unit_test(test_checkpoint_v5),
       cmocka_unit_test(test_checkpoint_v6),
+      cmocka_unit_test(test_checkpoint_v6s13),
       cmocka_unit_test(test_cli_run),
       cmocka_unit_test(test_mpi),
   };

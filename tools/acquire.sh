@@ -193,10 +193,15 @@ start=$(date +%s)
 # searched with the twin, acq67's first sagittal walker became a stable gait in 18
 # generations, and the next step walked at once.  Not given, it is 20 in a run begun now
 # (no sagittal stage yet) and off in one begun before; the file twin keeps it for the run,
-# so that a resume without TWIN goes on with it.
+# so that a resume without TWIN goes on with it (once marked, a run keeps its weight: TWIN
+# then changes nothing; a stage's own weight is in its checkpoint).
 if [ -z "${TWIN+set}" ]; then
   TWIN=
   [ -d "$OUT/sagittal" ] || TWIN=20
+fi
+if [ -n "$TWIN" ] && ! awk -v w="$TWIN" 'BEGIN { exit !(w ~ /^[0-9]*[.]?[0-9]+$/ && w > 0 && w <= 100) }'; then
+  echo "acquire: TWIN '$TWIN' is not a weight in (0, 100] (empty: off)" >&2
+  exit 2
 fi
 if [ -n "$TWIN" ] && [ ! -f "$OUT/twin" ]; then echo "$TWIN" > "$OUT/twin"; fi
 twin=

@@ -9,13 +9,15 @@
 #           over the samples where it is between 1e-5 and 1e-1 deg ("none" with fewer than
 #           10 such samples).
 # A stable gait (a limit cycle) keeps its twin to the end; every walker of sessions 12 and 13
-# lost it within 2-4 s, the difference growing at 3.3-5.1 /s.
+# lost it within 0.7-4.5 s, the difference growing at 1.8-9.5 /s.
 #   tools/twin.sh BEST.par [EPS [DEG]] -- [nmsgait simulate options]
+# (paths as seen from where it is run; the binary is NMS, else build/nmsgait beside the script).
+# The set must give its initial state inline (as best.par does), not through state_file.
 # e.g. tools/twin.sh search-state/acq67/sagittal-h-1-r/best.par -- --assist 1 --hold sagittal \
 #        --assist-off pull,pelvis_pitch --duration 12 --fall-height 0.8 --fall-tilt 45 \
 #        --fall-yaw 45 --fall-flight 0.05 --fall-stall 0.25
 set -e
-cd "$(dirname "$0")/.."
+here=$(cd "$(dirname "$0")/.." && pwd)
 [ $# -ge 1 ] || { echo "usage: tools/twin.sh BEST.par [EPS [DEG]] -- [simulate options]" >&2; exit 2; }
 par=$1 eps=1e-6 deg=1
 shift
@@ -23,9 +25,10 @@ if [ $# -gt 0 ] && [ "$1" != -- ]; then eps=$1; shift; fi
 if [ $# -gt 0 ] && [ "$1" != -- ]; then deg=$1; shift; fi
 [ $# -gt 0 ] && [ "$1" = -- ] && shift
 [ -r "$par" ] || { echo "tools/twin.sh: $par: cannot read" >&2; exit 2; }
-awk -v e="$eps" -v d="$deg" 'BEGIN { exit !(e + 0 == e && e >= 0 && d + 0 == d && d > 0) }' ||
+num='^[0-9]*[.]?[0-9]+([eE][-+]?[0-9]+)?$|^[0-9]+[.]([eE][-+]?[0-9]+)?$'
+awk -v e="$eps" -v d="$deg" -v re="$num" 'BEGIN { exit !(e ~ re && d ~ re && d + 0 > 0) }' ||
   { echo "tools/twin.sh: EPS '$eps' must be a number >= 0 and DEG '$deg' one > 0" >&2; exit 2; }
-NMS=${NMS:-./build/nmsgait}
+NMS=${NMS:-$here/build/nmsgait}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 # the twin: each init_qd_i (i = 1..25) + EPS; a speed the file leaves unset starts at 0

@@ -300,7 +300,9 @@ static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk
   if (tw) tw->n = 0;
   nms_result r;
   if (nms_simulate(m, &c, &opt, NULL, &r, err)) return -1;
-  if (tw && twin_run(m, p, o, &opt, r.sim_time_s, tw, &ev->twin_s, err)) return -1;
+  /* (a run that ended at its first step has no twin to follow: twin_s 0, not stayed) */
+  if (tw && r.sim_time_s > 0 && twin_run(m, p, o, &opt, r.sim_time_s, tw, &ev->twin_s, err))
+    return -1;
   ev->tracking = tc.sum;
   ev->limit_load = tc.n ? tc.limit_sum / (double)tc.n : 0.0;
   ev->steps = r.steps;
@@ -382,6 +384,11 @@ int nms_walk_evaluate(const nms_model *m, const nms_params *p, const nms_walk_op
                       nms_walk_eval *ev, nms_error *err) {
   twin_ctx tw = {m, NULL, 0, 0, 0, -1.0, 0.0, -1.0, -1.0};
   if (o->twin.weight > 0) {
+    if (!(o->max_time_s > 0 && o->max_time_s <= NMS_TWIN_MAX_TIME_S)) {
+      nms_error_set(err, NMS_ERR_INPUT, "the twin records the first start's run: max_time_s "
+                    "%g s is not in (0, %g] s", o->max_time_s, NMS_TWIN_MAX_TIME_S);
+      return -1;
+    }
     /* every sample of the first run: one at t = 0, then one each sample step to max_time_s */
     double h = o->sim.dt_s, every = fmax(floor(o->sim.output_dt_s / h + 0.5), 1.0) * h;
     tw.cap = (long)(o->max_time_s / every) + 2;

@@ -117,16 +117,18 @@ double nms_assisted_walk_rank(double load, double tracking_s, double max_time_s,
  * with every initial speed changed by eps (rad/s, m/s), and twin_s is the time at which the
  * two runs' rotational coordinates (paper q1..q22) first differ by more than threshold_rad
  * RMS (or the end of the shorter run).  On a stable gait (a limit cycle) such a change dies
- * out and twin_s is the whole run; every walker of sessions 12 and 13 let 1e-7 rad/s grow
- * at 3.3 to 5.1 /s, to 1 deg within 3-4 s, in single support, led by the swing ankle
+ * out and twin_s is the whole run; every walker of sessions 12 and 13 lost its twin within
+ * 0.7-4.5 s, the difference growing in single support, led by the swing ankle
  * (docs/acquisition.md, "Session 14"): walks that lasted the horizon by luck, which the
  * survival score cannot tell from a stable gait.  With weight > 0 the first start walks only
  * if its twin stays to that run's last sample, the other starts only if the first walked (a
  * lucky start earns no walk's score), and a fall or not-yet-walk also earns weight *
- * min(twin_s, 20 s).  A first search with the
- * twin only in the scores of falls and in half the walks' rank (session 14, tw20) still found
- * a lucky 20 s walk from one start, its twin gone at 1.3 s. */
+ * min(twin_s, 20 s) (in the first start's score: weight / K a second in the mean of K
+ * starts).  A first search with the twin only in the scores of falls and in half the walks'
+ * rank (session 14, tw20) still found a lucky 20 s walk from one start, its twin gone at
+ * 1.3 s. */
 #define NMS_TWIN_NANG 22
+#define NMS_TWIN_MAX_TIME_S 3600.0 /* the longest evaluation the twin records (63 MB) */
 typedef struct {
   double weight;        /* score per second of twin_s (falls, not-yet-walks); 0 = off */
   double eps;           /* the change of each initial speed (default 1e-6) */
