@@ -1,6 +1,7 @@
 #!/bin/bash
 # experiment (session 14): acq67's sagittal-h-1-r best (no pitch aid; 2 of 3 starts walk 12 s,
 # they fall at 13.8 and 14.9 s on a 60 s run) searched on a 20 s horizon
+# (a record: the paths are those of the session's runs/ and frozen binaries)
 cd /work/main
 D=runs/h20/s
 if [ -f $D/checkpoint ]; then

@@ -1,6 +1,9 @@
 #!/bin/bash
 # experiment (session 14): acq67's sagittal-h-1-r best (no pitch aid; 2 of 3 starts walk 12 s,
 # they fall at 13.8 and 14.9 s on a 60 s run) searched on a 20 s horizon
+# and with --twin 8 in its first form (the twin in the falls' score and half an assisted walk's
+# rank; build of session 14 before the walk rule): tw20
+# (a record: the paths are those of the session's runs/ and frozen binaries)
 cd /work/main
 D=runs/tw20/s
 if [ -f $D/checkpoint ]; then
