@@ -188,7 +188,7 @@ start=$(date +%s)
 # --twin TWIN (docs/search.md): the first start's twin, its initial speeds changed by 1e-6,
 # earns TWIN points a second while it stays within 1 deg of the run, and no start walks
 # unless the first walks with its twin to the end.  Every walker of the chains before
-# session 14 was chaotic, the twin gone within 1-4.5 s (docs/acquisition.md, "Session 14"):
+# session 14 was chaotic, the twin gone within 0.7-4.5 s (docs/acquisition.md, "Session 14"):
 # walks that lasted the horizon by luck, which no step of a continuation carried over;
 # searched with the twin, acq67's first sagittal walker became a stable gait in 18
 # generations, and the next step walked at once.  Not given, it is 20 in a run begun now
