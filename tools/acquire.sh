@@ -189,9 +189,9 @@ start=$(date +%s)
 # earns TWIN points a second while it stays within 1 deg of the run, and no start walks
 # unless the first walks with its twin to the end.  Every walker of the chains before
 # session 14 was chaotic, the twin gone within 0.7-4.5 s (docs/acquisition.md, "Session 14"):
-# walks that lasted the horizon by luck, which no step of a continuation carried over;
-# searched with the twin, acq67's first sagittal walker became a stable gait in 18
-# generations, and the next step walked at once.  Not given, it is 20 in a run begun now
+# walks that lasted the horizon by luck, whose robustness no step of a continuation could
+# build on; searched with the twin, acq67's first sagittal walker became a stable gait in 18
+# generations, and the pitch steps after it handed on stable walkers too.  Not given, it is 20 in a run begun now
 # (no sagittal stage yet) and off in one begun before; the file twin keeps it for the run,
 # so that a resume without TWIN goes on with it (once marked, a run keeps its weight: TWIN
 # then changes nothing; a stage's own weight is in its checkpoint).
