@@ -747,6 +747,18 @@ static void test_checkpoint_v5(void **st) {
   assert_close(o.walk.sim.assist_pitch_damping, 0.0, 0);
 }
 
+/* the options of the version-6 fixtures (as check_old_options, with the stall criterion 0.1
+ * and the pitch hold 20 N m, 10 N m s/rad), the starts' pitch spread `spread` */
+static void check_v6_options(const nms_optimize_options *o, double spread) {
+  nms_optimize_options s = *o;
+  s.walk.sim.fall_stall_mps = 0.0; /* the rest as check_old_options expects */
+  check_old_options(&s, 30.0, 12.0, 5.0);
+  assert_close(o->walk.sim.fall_stall_mps, 0.1, 0);
+  assert_close(o->walk.sim.assist_pitch_moment_Nm, 20.0, 0);
+  assert_close(o->walk.sim.assist_pitch_damping, 10.0, 0);
+  assert_close(o->walk.start_pitch_spread_Nm, spread, 0);
+}
+
 /* A version-6 checkpoint of session 12's layout (tests/data/checkpoint-v6: written by the
  * build of session 12, before the starts' pitch spread; as checkpoint-v5, with the pitch hold
  * 20 N m and 10 N m s/rad as well): its options read as given, the spread off, and generation
@@ -758,13 +770,7 @@ static void test_checkpoint_v6(void **st) {
                         "3,12,0.370938950925,0.28813244988,0.370938950925,0,0.17132540021,"
                         "0.1992,7.52784347385,5.00504552528e+16,1.99798081935e-07,"
                         "0.00948847715834,");
-  nms_optimize_options s = o;
-  s.walk.sim.fall_stall_mps = 0.0; /* the rest as check_old_options expects */
-  check_old_options(&s, 30.0, 12.0, 5.0);
-  assert_close(o.walk.sim.fall_stall_mps, 0.1, 0);
-  assert_close(o.walk.sim.assist_pitch_moment_Nm, 20.0, 0);
-  assert_close(o.walk.sim.assist_pitch_damping, 10.0, 0);
-  assert_close(o.walk.start_pitch_spread_Nm, 0.0, 0);
+  check_v6_options(&o, 0.0);
 }
 
 /* A version-6 checkpoint of session 13's layout (tests/data/checkpoint-v6s13: written by the
@@ -778,13 +784,7 @@ static void test_checkpoint_v6s13(void **st) {
                         "3,12,0.307591338838,0.229400010119,0.285653067767,0,0.134736368652,"
                         "0.1272,5.66273361335,2.00713723392e+16,4.98220630761e-07,"
                         "0.009488958681,");
-  nms_optimize_options s = o;
-  s.walk.sim.fall_stall_mps = 0.0; /* the rest as check_old_options expects */
-  check_old_options(&s, 30.0, 12.0, 5.0);
-  assert_close(o.walk.sim.fall_stall_mps, 0.1, 0);
-  assert_close(o.walk.sim.assist_pitch_moment_Nm, 20.0, 0);
-  assert_close(o.walk.sim.assist_pitch_damping, 10.0, 0);
-  assert_close(o.walk.start_pitch_spread_Nm, 5.0, 0);
+  check_v6_options(&o, 5.0);
   assert_close(o.walk.twin.weight, 0.0, 0);
 }
 
