@@ -197,8 +197,7 @@ typedef struct {
   const nms_model *m;
   double *rec;          /* rows of NMS_TWIN_NANG angles (rad) */
   long cap, n;          /* rows allocated, rows recorded */
-  long k;               /* the twin's next row */
-  double t_rec;         /* the first run's last sample time */
+  long k;               /* the twin's next row (k == n: it compared every row) */
   double threshold_rad;
   double t_left;        /* the first sample time beyond the threshold (-1: none yet) */
   double t_last;        /* the last sample time compared */
@@ -208,8 +207,8 @@ static void twin_angles(const nms_model *m, const double *x, double *a) {
   for (int i = 0; i < NMS_TWIN_NANG; i++) a[i] = x[m->coord[i].qpos];
 }
 
-static void twin_record(twin_ctx *c, double t, const double *x) {
-  if (c->n < c->cap) twin_angles(c->m, x, c->rec + c->n++ * NMS_TWIN_NANG), c->t_rec = t;
+static void twin_record(twin_ctx *c, const double *x) {
+  if (c->n < c->cap) twin_angles(c->m, x, c->rec + c->n++ * NMS_TWIN_NANG);
 }
 
 static void twin_compare(void *ctx, double t, const double *x, int n) {
@@ -232,7 +231,7 @@ typedef struct {
 static void eval_sample(void *ctx, double t, const double *x, int n) {
   sample_ctx *c = ctx;
   if (c->track) track_sample(c->track, t, x, n);
-  if (c->twin) twin_record(c->twin, t, x);
+  if (c->twin) twin_record(c->twin, x);
 }
 
 /* The twin of the run just made from p (opt: its options, ended at t_end_s, its samples in
@@ -314,7 +313,7 @@ static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk
   ev->walked = !r.fell && r.steps >= o->steps && r.distance_m >= o->min_distance_m &&
                r.sim_time_s >= o->min_time_s && isfinite(r.criterion);
   /* with the twin on, a walk must keep its twin to its last sample (nms_twin) */
-  if (tw) ev->twin_stayed = tw->t_left < 0 && tw->t_last >= tw->t_rec;
+  if (tw) ev->twin_stayed = tw->t_left < 0 && tw->k == tw->n;
   ev->walked &= may_walk && (!tw || ev->twin_stayed);
   ev->assist_load = r.assist_mean_load;
   ev->stride_change_rad = r.stride_change_rad;
@@ -382,7 +381,7 @@ double nms_walk_start_pitch(const nms_walk_options *o, int k) {
 
 int nms_walk_evaluate(const nms_model *m, const nms_params *p, const nms_walk_options *o,
                       nms_walk_eval *ev, nms_error *err) {
-  twin_ctx tw = {m, NULL, 0, 0, 0, -1.0, 0.0, -1.0, -1.0};
+  twin_ctx tw = {m, NULL, 0, 0, 0, 0.0, -1.0, -1.0};
   if (o->twin.weight > 0) {
     if (!(o->max_time_s > 0 && o->max_time_s <= NMS_TWIN_MAX_TIME_S)) {
       nms_error_set(err, NMS_ERR_INPUT, "the twin records the first start's run: max_time_s "
