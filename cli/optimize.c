@@ -85,6 +85,11 @@ static void optimize_usage(FILE *f) {
         "                 (t, dur, fx, fy, fz, body; e.g. \"t=4,dur=0.2,fx=-60\"; repeatable,\n"
         "                 at most 16; each must start before --max-time): a walk must also\n"
         "                 walk through the pushes (off)\n"
+        "  --search-hold H  with the aid and a pitch hold: the share of the hold (moment and\n"
+        "                 damper) a candidate walks on is searched too, a coordinate x in [0, 1]\n"
+        "                 of the search from 1, share 1 - H (1 - x) (in (0, 1000]), and a walk\n"
+        "                 on less of it scores higher (0.9 of a walk's rank); DIR/best.hold\n"
+        "                 gives the best's share (off)\n"
         "  --sigma        initial step (CMA-ES), or spread and mutation step (GA), in normalized\n"
         "                 units (default 0.01)\n"
         "  --out DIR      writes DIR/best.par, DIR/history.csv, DIR/checkpoint every generation\n"
@@ -225,6 +230,8 @@ static void report(const nms_optimize_result *r, const char *dir) {
   else
     printf("best score %.10g: falls after %d steps, %.2f m in %.2f s (no candidate walked yet)\n",
            r->best_score, r->best.steps, r->best.distance_m, r->best.time_s);
+  if (r->search_hold)
+    printf("the best's share of the pitch hold: %.6g (best.hold)\n", r->best.hold_share);
   if (r->failed_evaluations)
     printf("%ld evaluations failed (scored -inf; see the messages above)\n", r->failed_evaluations);
   printf("outputs in %s/ (best.par, history.csv, checkpoint)\n", dir);
@@ -258,7 +265,8 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                         "--track-hips", "--track-pelvis", "--track-trunk",
                                         "--rank-cycle", "--starts", "--start-pitch-spread",
                                         "--assist-off", "--assist-pitch-moment",
-                                        "--assist-pitch-damping", "--push", "--twin"};
+                                        "--assist-pitch-damping", "--push", "--twin",
+                                        "--search-hold"};
     int ok = 0;
     for (size_t k = 0; k < sizeof known / sizeof *known; k++) ok |= !strcmp(a, known[k]);
     if (!ok) {
@@ -363,6 +371,9 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     } else if (!strcmp(a, "--twin")) {
       if (parse_pos(a, v, 100, &d)) return NMS_ERR_INPUT;
       o.walk.twin.weight = d;
+    } else if (!strcmp(a, "--search-hold")) {
+      if (parse_pos(a, v, NMS_HOLD_SCALE_MAX, &d)) return NMS_ERR_INPUT;
+      o.walk.search_hold = d;
     } else if (!strcmp(a, "--push")) {
       if (npush == NMS_MAX_PUSH) return opt_fail(a, v, "is one push too many (at most 16)");
       push_spec[npush++] = v;
@@ -409,6 +420,13 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
       !(o.walk.sim.assist > 0)) {
     fprintf(stderr, "nmsgait optimize: options --assist-pitch-moment, --assist-pitch-damping: the "
                     "pitch hold is a part of the aid and needs --assist > 0\n");
+    return NMS_ERR_INPUT;
+  }
+  if (o.walk.search_hold > 0 && !(o.walk.sim.assist > 0 && (o.walk.sim.assist_pitch_moment_Nm != 0 ||
+                                                         o.walk.sim.assist_pitch_damping != 0))) {
+    fprintf(stderr, "nmsgait optimize: option --search-hold: it searches a share of the pitch "
+                    "hold and needs --assist > 0 and --assist-pitch-moment or "
+                    "--assist-pitch-damping\n");
     return NMS_ERR_INPUT;
   }
   if (o.walk.twin.weight > 0 && o.walk.max_time_s > NMS_TWIN_MAX_TIME_S) {

@@ -659,6 +659,64 @@ static void test_twin(void **st) {
   nms_model_free(m);
 }
 
+/* The searched hold (search_hold): an evaluation on a share s of the stage's hold is the
+ * evaluation with the hold's moment and damper scaled by s by hand (the same run), its fall
+ * scores are the plain ones, and a walk's rank is 0.9 (1 - s) + 0.1 times the walk's own;
+ * without search_hold the share is ignored. */
+static void test_search_hold(void **st) {
+  (void)st;
+  nms_error err;
+  nms_params p;
+  nms_walk_options o;
+  nms_model *m = reference_setup(&p, &o);
+  assert_close(o.hold_share, 1.0, 0.0);
+  nms_options_default(&o.sim); /* (the plain fall criteria, as in test_twin) */
+  o.sim.assist = 1.0;
+  o.sim.locked = NMS_LOCK_SAGITTAL;
+  o.steps = 1; /* (the walk's bar lowered to one heel strike, as in test_twin) */
+  o.min_distance_m = -100.0;
+  o.min_time_s = 0.0;
+  o.sim.assist_pitch_moment_Nm = 60.0;
+  o.sim.assist_pitch_damping = 30.0;
+  const double shares[] = {1.0, 0.35, 0.0};
+  for (int i = 0; i < 3; i++) {
+    nms_walk_options hand = o, srch = o;
+    hand.sim.assist_pitch_moment_Nm *= shares[i];
+    hand.sim.assist_pitch_damping *= shares[i];
+    srch.search_hold = 1;
+    srch.hold_share = shares[i];
+    nms_walk_eval eh, es;
+    assert_int_equal(nms_walk_evaluate(m, &p, &hand, &eh, &err), 0);
+    assert_int_equal(nms_walk_evaluate(m, &p, &srch, &es, &err), 0);
+    printf("  share %.2f: %s %.4f m in %.4f s, score %.6f (by hand %.6f)\n", shares[i],
+           es.walked ? "walks" : "falls", es.distance_m, es.time_s, es.score, eh.score);
+    assert_true(eh.walked && es.walked);
+    assert_true(es.distance_m == eh.distance_m && es.time_s == eh.time_s);
+    assert_close(es.hold_share, shares[i], 0.0);
+    assert_close(es.score, NMS_WALK_SCORE + 0.9 * (1.0 - shares[i]) + 0.1 * (eh.score - NMS_WALK_SCORE),
+                 1e-12);
+    /* falls: the bar out of reach (100 steps), the same score as by hand */
+    hand.steps = srch.steps = 100;
+    assert_int_equal(nms_walk_evaluate(m, &p, &hand, &eh, &err), 0);
+    assert_int_equal(nms_walk_evaluate(m, &p, &srch, &es, &err), 0);
+    assert_true(!eh.walked && !es.walked);
+    assert_close(es.score, eh.score, 0.0);
+  }
+  /* the hold changes the run (else the above would not test the scaling) and, without
+   * search_hold, a share is ignored */
+  nms_walk_options none = o, ign = o;
+  none.sim.assist_pitch_moment_Nm = none.sim.assist_pitch_damping = 0.0;
+  ign.hold_share = 0.35;
+  nms_walk_eval en, ei, ef;
+  assert_int_equal(nms_walk_evaluate(m, &p, &none, &en, &err), 0);
+  assert_int_equal(nms_walk_evaluate(m, &p, &ign, &ei, &err), 0);
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &ef, &err), 0);
+  assert_true(en.distance_m != ef.distance_m);
+  assert_true(ei.distance_m == ef.distance_m && ei.score == ef.score);
+  assert_close(ei.hold_share, 1.0, 0.0);
+  nms_model_free(m);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_fall_score),
@@ -667,6 +725,7 @@ int main(void) {
       cmocka_unit_test(test_starts),
       cmocka_unit_test(test_start_pitch_spread),
       cmocka_unit_test(test_twin),
+      cmocka_unit_test(test_search_hold),
       cmocka_unit_test(test_track_limit),
       cmocka_unit_test(test_track_hips),
       cmocka_unit_test(test_track_pelvis),

@@ -100,15 +100,30 @@ static void dir(char *buf, size_t cap, const char *name) {
   snprintf(buf, cap, "%s/%s", tmpdir, name);
 }
 
-/* history.csv without its last column (wall_s) */
+/* history.csv without its column wall_s (the last, or the one before the searched hold's) */
 static char *history_sans_wall(const char *d) {
   char path[256];
   snprintf(path, sizeof path, "%s/history.csv", d);
   char *s = slurp(path, NULL), *out = malloc(strlen(s) + 1), *o = out;
+  int col = -1;
   for (char *line = strtok(s, "\n"); line; line = strtok(NULL, "\n")) {
-    char *comma = strrchr(line, ',');
-    if (comma) *comma = '\0';
-    o += sprintf(o, "%s\n", line);
+    /* the fields of the line, wall_s's left out (found by name in the header) */
+    char *f[64];
+    int nf = 0;
+    for (char *p = line; nf < 64;) {
+      f[nf++] = p;
+      char *c = strchr(p, ',');
+      if (!c) break;
+      *c = '\0';
+      p = c + 1;
+    }
+    if (col < 0)
+      for (int k = 0; k < nf; k++)
+        if (!strcmp(f[k], "wall_s")) col = k;
+    assert_true(col >= 0);
+    for (int k = 0, first = 1; k < nf; k++)
+      if (k != col) o += sprintf(o, "%s%s", first ? "" : ",", f[k]), first = 0;
+    o += sprintf(o, "\n");
   }
   free(s);
   return out;
@@ -511,6 +526,11 @@ static void test_cli_run(void **st) {
   expect_exit2("--max-time 0 --out x", "--max-time");
   expect_exit2("--sigma abc --out x", "--sigma");
   expect_exit2("--frobnicate 1 --out x", "--frobnicate");
+  expect_exit2("--search-hold yes --out x", "--search-hold");
+  expect_exit2("--search-hold 0 --out x", "--search-hold");
+  expect_exit2("--search-hold 1001 --out x", "--search-hold");
+  expect_exit2("--search-hold 10 --assist 1 --out x", "--search-hold"); /* no hold to share */
+  expect_exit2("--search-hold 10 --assist-pitch-moment 10 --out x", "--assist"); /* no aid */
   expect_exit2("--generations 2", "--out");
   expect_exit2("--out", "--out");
   snprintf(args, sizeof args, "--params %s/missing.par --out %s/m", tmpdir, tmpdir);
@@ -558,6 +578,134 @@ static void test_mpi(void **st) {
   if (rc) fail_msg("threads: exit %d: %s", rc, err);
   same_result(da, db);
   printf("MPI (2 ranks) and 2 threads: same best.par and history\n");
+}
+
+/* The searched hold: the cheap objective, but a candidate "walks" only on a share of at least
+ * 0.4 of the hold, and the walks score by the share taken away as nms_walk_evaluate's do
+ * (1000 + 0.9 (1 - s) + 0.1 rank); the falls do not see it. */
+typedef struct {
+  int ncall;
+  double share[4096];
+} hold_cfg;
+
+static int cheap_hold(const nms_model *m, const nms_params *p, const nms_walk_options *o,
+                      nms_walk_eval *ev, nms_error *err, void *user) {
+  if (cheap(m, p, o, ev, err, NULL)) return -1;
+  hold_cfg *c = user;
+  if (c && c->ncall < 4096) c->share[c->ncall++] = o->hold_share;
+  ev->walked &= o->hold_share >= 0.4;
+  if (ev->walked)
+    ev->score = NMS_WALK_SCORE + 0.9 * (1.0 - o->hold_share) + 0.1 * ev->criterion / 100.0;
+  else if (ev->score > NMS_WALK_SCORE)
+    ev->score = ev->distance_m + 0.5 * ev->time_s;
+  ev->hold_share = o->hold_share;
+  return 0;
+}
+
+static double file_share(const char *d) {
+  char path[256];
+  snprintf(path, sizeof path, "%s/best.hold", d);
+  char *s = slurp(path, NULL);
+  double share = NAN, moment = NAN, damping = NAN;
+  assert_int_equal(sscanf(s, "share %lf\nmoment_Nm %lf\ndamping_Nm_s_per_rad %lf", &share,
+                          &moment, &damping), 3);
+  assert_close(moment, 50.0 * share, 1e-9);
+  assert_close(damping, 10.0 * share, 1e-9);
+  free(s);
+  return share;
+}
+
+/* The share is the search vector's last coordinate: each candidate's options carry it, in
+ * [0, 1], from the whole hold at the start; the search takes the hold away down to the
+ * least on which candidates walk (0.4); best.hold and the history's last column give the
+ * best's share; 1 and 2 threads, and a stop and resume, give the same files; a searched hold
+ * without a hold to take a share of is refused. */
+static void test_search_hold(void **st) {
+  (void)st;
+  nms_params start;
+  start_params(&start);
+  nms_optimize_options o;
+  hold_cfg c = {0};
+  options(&o, NMS_ALG_CMAES, 40, 1, NULL);
+  o.objective = cheap_hold;
+  o.objective_user = &c;
+  o.walk.sim.assist = 1.0;
+  o.walk.sim.assist_pitch_moment_Nm = 50.0;
+  o.walk.sim.assist_pitch_damping = 10.0;
+  o.walk.search_hold = 1;
+  char d1[128], d2[128], dr[128];
+  dir(d1, sizeof d1, "hold_1");
+  dir(d2, sizeof d2, "hold_2");
+  dir(dr, sizeof dr, "hold_r");
+  nms_optimize_result r1, r2, rr;
+  run_ok(&start, &o, d1, &r1);
+  assert_int_equal(r1.dimension, NSEARCHED);
+  assert_true(r1.search_hold);
+  int lambda = r1.population, lo1 = 0;
+  assert_int_equal(lambda, 4 + (int)floor(3 * log(NSEARCHED + 1))); /* one coordinate more */
+  assert_int_equal(c.ncall, 40 * lambda);
+  double first_min = 1.0;
+  for (int i = 0; i < c.ncall; i++) {
+    assert_true(c.share[i] >= 0.0 && c.share[i] <= 1.0);
+    if (i < lambda) first_min = fmin(first_min, c.share[i]);
+    lo1 += c.share[i] < 1.0;
+  }
+  /* (sigma 0.1: the first generation's shares within 4 sigma of 1; some below the bound) */
+  assert_true(first_min > 0.6 && lo1 > 0);
+  double share = file_share(d1);
+  printf("searched hold: the best's share %.4f after 40 generations (walks from 0.4)\n", share);
+  assert_true(r1.best.walked);
+  assert_close(r1.best.hold_share, share, 0.0);
+  assert_true(share >= 0.4 && share < 0.5);
+  /* the history's last column, in every row, and the final row's is best.hold's */
+  char path[256];
+  snprintf(path, sizeof path, "%s/history.csv", d1);
+  char *h = slurp(path, NULL);
+  assert_non_null(strstr(h, ",sigma,wall_s,best_hold_share\n"));
+  char *last = h + strlen(h) - 1;
+  while (last > h && last[-1] != '\n') last--;
+  assert_close(atof(strrchr(last, ',') + 1), share, 1e-11);
+  free(h);
+  o.threads = 2;
+  o.objective_user = NULL;
+  run_ok(&start, &o, d2, &r2);
+  same_result(d1, d2);
+  assert_close(file_share(d2), share, 0.0);
+  o.stop_after = 13;
+  run_ok(&start, &o, dr, &rr);
+  nms_optimize_options ses = o;
+  ses.stop_after = 0;
+  resume_ok(dr, 0, &ses, &rr);
+  assert_int_equal(rr.generations, 40);
+  same_result(d1, dr);
+  assert_close(file_share(dr), share, 0.0);
+  assert_close(rr.best.hold_share, share, 0.0);
+  /* the scale: the same seed samples the same first generation, whose shares taken away are
+   * 4 times those of scale 1 (capped at the whole hold) */
+  hold_cfg c4 = {0};
+  o.walk.search_hold = 4.0;
+  o.generations = 1;
+  o.objective_user = &c4;
+  o.threads = 1;
+  dir(d2, sizeof d2, "hold_4");
+  run_ok(&start, &o, d2, &r2);
+  assert_int_equal(c4.ncall, lambda);
+  int capped = 0;
+  for (int i = 0; i < lambda; i++) {
+    double away = fmin(4.0 * (1.0 - c.share[i]), 1.0);
+    capped += away == 1.0;
+    assert_close(1.0 - c4.share[i], away, 1e-12);
+  }
+  printf("scale 4: the first generation's shares taken away 4 times scale 1's (%d capped)\n",
+         capped);
+  /* refused: no hold, or no aid */
+  o.stop_after = 0;
+  o.walk.sim.assist_pitch_moment_Nm = o.walk.sim.assist_pitch_damping = 0.0;
+  nms_error err = {0};
+  dir(d2, sizeof d2, "hold_none");
+  assert_int_equal(nms_optimize(model, &start, &o, d2, &r2, &err), -1);
+  assert_int_equal(err.code, NMS_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "searched hold"));
 }
 
 static int setup(void **st) {
@@ -788,12 +936,31 @@ static void test_checkpoint_v6s13(void **st) {
   assert_close(o.walk.twin.weight, 0.0, 0);
 }
 
+/* A version-6 checkpoint of session 14's layout (tests/data/checkpoint-v6s14: written by the
+ * build of session 14, before the searched hold; as checkpoint-v6s13, with the twin 5 and a
+ * push, t 0.1 s, 0.1 s, 20 N forward, as well): its options read as given, the searched hold
+ * off, and generation 3 is the session-14 build's. */
+static void test_checkpoint_v6s14(void **st) {
+  (void)st;
+  nms_optimize_options o;
+  resume_old_checkpoint("v6s14", &o,
+                        "3,12,0.845960533437,0.655854580864,0.845960533437,0,0.173382336892,"
+                        "0.1992,7.43686446307,5.08692647441e+16,1.96582070348e-07,"
+                        "0.00948847715834,");
+  check_v6_options(&o, 5.0);
+  assert_close(o.walk.twin.weight, 5.0, 0);
+  assert_int_equal(o.walk.sim.npush, 1);
+  assert_close(o.walk.sim.push[0].f_N[0], 20.0, 0);
+  assert_int_equal(o.walk.search_hold, 0);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_threads),
       cmocka_unit_test(test_stop_resume),
       cmocka_unit_test(test_kill_resume),
       cmocka_unit_test(test_initial_condition_update),
+      cmocka_unit_test(test_search_hold),
       cmocka_unit_test(test_bad_checkpoint),
       cmocka_unit_test(test_checkpoint_v1),
       cmocka_unit_test(test_checkpoint_v2),
@@ -802,6 +969,7 @@ int main(void) {
       cmocka_unit_test(test_checkpoint_v5),
       cmocka_unit_test(test_checkpoint_v6),
       cmocka_unit_test(test_checkpoint_v6s13),
+      cmocka_unit_test(test_checkpoint_v6s14),
       cmocka_unit_test(test_cli_run),
       cmocka_unit_test(test_mpi),
   };

@@ -26,6 +26,7 @@ void nms_walk_options_default(nms_walk_options *o) {
   o->sim.fall_flight_s = 0.05;  /* and no hopping or running: walking has no flight phase */
   o->twin.eps = 1e-6;
   o->twin.threshold_rad = M_PI / 180.0;
+  o->hold_share = 1.0;
 }
 
 /* The columns cols[0..ncol-1] of a cycle table (data/gait-reference/kinematics.csv: a header
@@ -281,6 +282,10 @@ static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk
   nms_controller c;
   if (nms_controller_make(p, &c, err)) return -1;
   nms_options opt = o->sim;
+  /* the searched hold: this candidate's share of the stage's (nms_walk_options.search_hold) */
+  const double share = o->search_hold ? fmin(fmax(o->hold_share, 0.0), 1.0) : 1.0;
+  opt.assist_pitch_moment_Nm *= share;
+  opt.assist_pitch_damping *= share;
   opt.assist_pitch_moment_Nm += pitch_extra_Nm;
   opt.duration_s = o->max_time_s;
   /* the run goes on to max_time_s even after the steps: a walk that falls right after its
@@ -316,6 +321,7 @@ static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk
   if (tw) ev->twin_stayed = tw->t_left < 0 && tw->k == tw->n;
   ev->walked &= may_walk && (!tw || ev->twin_stayed);
   ev->assist_load = r.assist_mean_load;
+  ev->hold_share = share;
   ev->stride_change_rad = r.stride_change_rad;
   if (ev->walked && o->sim.assist > 0) {
     /* an assisted stage: the walk that leans least on the aid ranks first, so that the next,
@@ -326,6 +332,9 @@ static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk
     /* a walk on a limit cycle before a chaotic one that happened to last the horizon */
     if (o->cycle_ref_rad > 0 && isfinite(r.stride_change_rad))
       rank /= 1.0 + r.stride_change_rad / o->cycle_ref_rad;
+    /* the searched hold: the walk on less of it first */
+    if (o->search_hold)
+      rank = NMS_HOLD_WALK_SHARE * (1.0 - share) + (1.0 - NMS_HOLD_WALK_SHARE) * rank;
     ev->score = NMS_WALK_SCORE + rank;
   } else if (ev->walked) {
     ev->score = NMS_WALK_SCORE + r.criterion;
