@@ -85,11 +85,11 @@ static void optimize_usage(FILE *f) {
         "                 (t, dur, fx, fy, fz, body; e.g. \"t=4,dur=0.2,fx=-60\"; repeatable,\n"
         "                 at most 16; each must start before --max-time): a walk must also\n"
         "                 walk through the pushes (off)\n"
-        "  --search-hold H  with the aid and a pitch hold: the share of the hold (moment and\n"
-        "                 damper) a candidate walks on is searched too, a coordinate x in [0, 1]\n"
-        "                 of the search from 1, share 1 - H (1 - x) (in (0, 1000]), and a walk\n"
-        "                 on less of it scores higher (0.9 of a walk's rank); DIR/best.hold\n"
-        "                 gives the best's share (off)\n"
+        "  --hold-descent D  with the aid and a pitch hold: the candidates walk on a share of\n"
+        "                 the hold (moment and damper), from 1; after a generation in which a\n"
+        "                 candidate walked it goes down by D, after 10 on one share without a\n"
+        "                 walk up by D / 2; a walk on less of it scores higher (0.9 of a walk's\n"
+        "                 rank); DIR/best.hold gives the best's share (in (0, 1]; off)\n"
         "  --sigma        initial step (CMA-ES), or spread and mutation step (GA), in normalized\n"
         "                 units (default 0.01)\n"
         "  --out DIR      writes DIR/best.par, DIR/history.csv, DIR/checkpoint every generation\n"
@@ -230,8 +230,9 @@ static void report(const nms_optimize_result *r, const char *dir) {
   else
     printf("best score %.10g: falls after %d steps, %.2f m in %.2f s (no candidate walked yet)\n",
            r->best_score, r->best.steps, r->best.distance_m, r->best.time_s);
-  if (r->search_hold)
-    printf("the best's share of the pitch hold: %.6g (best.hold)\n", r->best.hold_share);
+  if (r->hold_descent > 0)
+    printf("the best's share of the pitch hold: %.6g (best.hold); the next generation's: %.6g\n",
+           r->best.hold_share, r->hold_share);
   if (r->failed_evaluations)
     printf("%ld evaluations failed (scored -inf; see the messages above)\n", r->failed_evaluations);
   printf("outputs in %s/ (best.par, history.csv, checkpoint)\n", dir);
@@ -266,7 +267,7 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                         "--rank-cycle", "--starts", "--start-pitch-spread",
                                         "--assist-off", "--assist-pitch-moment",
                                         "--assist-pitch-damping", "--push", "--twin",
-                                        "--search-hold"};
+                                        "--hold-descent"};
     int ok = 0;
     for (size_t k = 0; k < sizeof known / sizeof *known; k++) ok |= !strcmp(a, known[k]);
     if (!ok) {
@@ -371,9 +372,9 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     } else if (!strcmp(a, "--twin")) {
       if (parse_pos(a, v, 100, &d)) return NMS_ERR_INPUT;
       o.walk.twin.weight = d;
-    } else if (!strcmp(a, "--search-hold")) {
-      if (parse_pos(a, v, NMS_HOLD_SCALE_MAX, &d)) return NMS_ERR_INPUT;
-      o.walk.search_hold = d;
+    } else if (!strcmp(a, "--hold-descent")) {
+      if (parse_pos(a, v, 1.0, &d)) return NMS_ERR_INPUT;
+      o.walk.hold_descent = d;
     } else if (!strcmp(a, "--push")) {
       if (npush == NMS_MAX_PUSH) return opt_fail(a, v, "is one push too many (at most 16)");
       push_spec[npush++] = v;
@@ -422,11 +423,10 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                     "pitch hold is a part of the aid and needs --assist > 0\n");
     return NMS_ERR_INPUT;
   }
-  if (o.walk.search_hold > 0 && !(o.walk.sim.assist > 0 && (o.walk.sim.assist_pitch_moment_Nm != 0 ||
-                                                         o.walk.sim.assist_pitch_damping != 0))) {
-    fprintf(stderr, "nmsgait optimize: option --search-hold: it searches a share of the pitch "
-                    "hold and needs --assist > 0 and --assist-pitch-moment or "
-                    "--assist-pitch-damping\n");
+  if (o.walk.hold_descent > 0 && !(o.walk.sim.assist > 0 && (o.walk.sim.assist_pitch_moment_Nm != 0 ||
+                                                              o.walk.sim.assist_pitch_damping != 0))) {
+    fprintf(stderr, "nmsgait optimize: option --hold-descent: it takes the pitch hold away and "
+                    "needs --assist > 0 and --assist-pitch-moment or --assist-pitch-damping\n");
     return NMS_ERR_INPUT;
   }
   if (o.walk.twin.weight > 0 && o.walk.max_time_s > NMS_TWIN_MAX_TIME_S) {

@@ -659,11 +659,11 @@ static void test_twin(void **st) {
   nms_model_free(m);
 }
 
-/* The searched hold (search_hold): an evaluation on a share s of the stage's hold is the
+/* The hold's descent (hold_descent): an evaluation on a share s of the stage's hold is the
  * evaluation with the hold's moment and damper scaled by s by hand (the same run), its fall
  * scores are the plain ones, and a walk's rank is 0.9 (1 - s) + 0.1 times the walk's own;
- * without search_hold the share is ignored. */
-static void test_search_hold(void **st) {
+ * without hold_descent the share is ignored. */
+static void test_hold_descent(void **st) {
   (void)st;
   nms_error err;
   nms_params p;
@@ -683,7 +683,7 @@ static void test_search_hold(void **st) {
     nms_walk_options hand = o, srch = o;
     hand.sim.assist_pitch_moment_Nm *= shares[i];
     hand.sim.assist_pitch_damping *= shares[i];
-    srch.search_hold = 1;
+    srch.hold_descent = 0.1;
     srch.hold_share = shares[i];
     nms_walk_eval eh, es;
     assert_int_equal(nms_walk_evaluate(m, &p, &hand, &eh, &err), 0);
@@ -703,7 +703,7 @@ static void test_search_hold(void **st) {
     assert_close(es.score, eh.score, 0.0);
   }
   /* the hold changes the run (else the above would not test the scaling) and, without
-   * search_hold, a share is ignored */
+   * hold_descent, a share is ignored */
   nms_walk_options none = o, ign = o;
   none.sim.assist_pitch_moment_Nm = none.sim.assist_pitch_damping = 0.0;
   ign.hold_share = 0.35;
@@ -725,7 +725,7 @@ int main(void) {
       cmocka_unit_test(test_starts),
       cmocka_unit_test(test_start_pitch_spread),
       cmocka_unit_test(test_twin),
-      cmocka_unit_test(test_search_hold),
+      cmocka_unit_test(test_hold_descent),
       cmocka_unit_test(test_track_limit),
       cmocka_unit_test(test_track_hips),
       cmocka_unit_test(test_track_pelvis),

@@ -526,11 +526,11 @@ static void test_cli_run(void **st) {
   expect_exit2("--max-time 0 --out x", "--max-time");
   expect_exit2("--sigma abc --out x", "--sigma");
   expect_exit2("--frobnicate 1 --out x", "--frobnicate");
-  expect_exit2("--search-hold yes --out x", "--search-hold");
-  expect_exit2("--search-hold 0 --out x", "--search-hold");
-  expect_exit2("--search-hold 1001 --out x", "--search-hold");
-  expect_exit2("--search-hold 10 --assist 1 --out x", "--search-hold"); /* no hold to share */
-  expect_exit2("--search-hold 10 --assist-pitch-moment 10 --out x", "--assist"); /* no aid */
+  expect_exit2("--hold-descent yes --out x", "--hold-descent");
+  expect_exit2("--hold-descent 0 --out x", "--hold-descent");
+  expect_exit2("--hold-descent 1.5 --out x", "--hold-descent");
+  expect_exit2("--hold-descent 0.01 --assist 1 --out x", "--hold-descent"); /* no hold */
+  expect_exit2("--hold-descent 0.01 --assist-pitch-moment 10 --out x", "--assist"); /* no aid */
   expect_exit2("--generations 2", "--out");
   expect_exit2("--out", "--out");
   snprintf(args, sizeof args, "--params %s/missing.par --out %s/m", tmpdir, tmpdir);
@@ -580,19 +580,19 @@ static void test_mpi(void **st) {
   printf("MPI (2 ranks) and 2 threads: same best.par and history\n");
 }
 
-/* The searched hold: the cheap objective, but a candidate "walks" only on a share of at least
- * 0.4 of the hold, and the walks score by the share taken away as nms_walk_evaluate's do
- * (1000 + 0.9 (1 - s) + 0.1 rank); the falls do not see it. */
+/* The hold's descent: the cheap objective, but a candidate "walks" only on a share of at
+ * least 0.4 of the hold, and the walks score by the share taken away as nms_walk_evaluate's
+ * do (1000 + 0.9 (1 - s) + 0.1 rank); the falls do not see it. */
 typedef struct {
   int ncall;
-  double share[4096];
+  double share[8192];
 } hold_cfg;
 
 static int cheap_hold(const nms_model *m, const nms_params *p, const nms_walk_options *o,
                       nms_walk_eval *ev, nms_error *err, void *user) {
   if (cheap(m, p, o, ev, err, NULL)) return -1;
   hold_cfg *c = user;
-  if (c && c->ncall < 4096) c->share[c->ncall++] = o->hold_share;
+  if (c && c->ncall < 8192) c->share[c->ncall++] = o->hold_share;
   ev->walked &= o->hold_share >= 0.4;
   if (ev->walked)
     ev->score = NMS_WALK_SCORE + 0.9 * (1.0 - o->hold_share) + 0.1 * ev->criterion / 100.0;
@@ -615,24 +615,30 @@ static double file_share(const char *d) {
   return share;
 }
 
-/* The share is the search vector's last coordinate: each candidate's options carry it, in
- * [0, 1], from the whole hold at the start; the search takes the hold away down to the
- * least on which candidates walk (0.4); best.hold and the history's last column give the
- * best's share; 1 and 2 threads, and a stop and resume, give the same files; a searched hold
- * without a hold to take a share of is refused. */
-static void test_search_hold(void **st) {
+/* The descent, recomputed from the history's rows (walked_count, hold_share) by its rule: the
+ * first generation runs on 1; after a generation that walked the share goes down by D (not
+ * below 0), after NMS_HOLD_WAIT_GENS generations in a row on one share without a walk up by
+ * D / 2 (not above 1).  Every candidate of a generation saw that generation's share.  The
+ * search takes the hold down to the least share on which candidates walk, and best.hold and
+ * the result give it; 1 and 2 threads, and a stop and resume, give the same files; a descent
+ * without a hold to take away is refused. */
+static void test_hold_descent(void **st) {
   (void)st;
   nms_params start;
   start_params(&start);
   nms_optimize_options o;
-  hold_cfg c = {0};
-  options(&o, NMS_ALG_CMAES, 40, 1, NULL);
+  static hold_cfg c;
+  memset(&c, 0, sizeof c);
+  const double D = 0.0625;
+  const int G = 80;
+  options(&o, NMS_ALG_CMAES, G, 1, NULL);
   o.objective = cheap_hold;
   o.objective_user = &c;
   o.walk.sim.assist = 1.0;
   o.walk.sim.assist_pitch_moment_Nm = 50.0;
   o.walk.sim.assist_pitch_damping = 10.0;
-  o.walk.search_hold = 1;
+  o.walk.hold_descent = D;
+  o.walk.hold_share = 0.3; /* (ignored: the descent starts from the whole hold) */
   char d1[128], d2[128], dr[128];
   dir(d1, sizeof d1, "hold_1");
   dir(d2, sizeof d2, "hold_2");
@@ -640,72 +646,69 @@ static void test_search_hold(void **st) {
   nms_optimize_result r1, r2, rr;
   run_ok(&start, &o, d1, &r1);
   assert_int_equal(r1.dimension, NSEARCHED);
-  assert_true(r1.search_hold);
-  int lambda = r1.population, lo1 = 0;
-  assert_int_equal(lambda, 4 + (int)floor(3 * log(NSEARCHED + 1))); /* one coordinate more */
-  assert_int_equal(c.ncall, 40 * lambda);
-  double first_min = 1.0;
-  for (int i = 0; i < c.ncall; i++) {
-    assert_true(c.share[i] >= 0.0 && c.share[i] <= 1.0);
-    if (i < lambda) first_min = fmin(first_min, c.share[i]);
-    lo1 += c.share[i] < 1.0;
-  }
-  /* (sigma 0.1: the first generation's shares within 4 sigma of 1; some below the bound) */
-  assert_true(first_min > 0.6 && lo1 > 0);
-  double share = file_share(d1);
-  printf("searched hold: the best's share %.4f after 40 generations (walks from 0.4)\n", share);
-  assert_true(r1.best.walked);
-  assert_close(r1.best.hold_share, share, 0.0);
-  assert_true(share >= 0.4 && share < 0.5);
-  /* the history's last column, in every row, and the final row's is best.hold's */
+  int lambda = r1.population;
+  assert_int_equal(c.ncall, G * lambda);
   char path[256];
   snprintf(path, sizeof path, "%s/history.csv", d1);
   char *h = slurp(path, NULL);
-  assert_non_null(strstr(h, ",sigma,wall_s,best_hold_share\n"));
-  char *last = h + strlen(h) - 1;
-  while (last > h && last[-1] != '\n') last--;
-  assert_close(atof(strrchr(last, ',') + 1), share, 1e-11);
+  assert_non_null(strstr(h, ",sigma,wall_s,hold_share\n"));
+  /* the rows: walked_count (column 6) and hold_share (the last) */
+  double share = 1.0, least_walked = 2.0;
+  int g = 0, wait = 0, ups = 0, downs = 0;
+  for (char *line = strchr(h, '\n') + 1; *line; line = strchr(line, '\n') + 1, g++) {
+    int walked = 0;
+    char *f = line;
+    for (int k = 0; k < 5; k++) f = strchr(f, ',') + 1;
+    walked = atoi(f);
+    char *nl = strchr(line, '\n');
+    char *last = nl;
+    while (last[-1] != ',') last--;
+    double row_share = atof(last);
+    assert_close(row_share, share, 1e-12);
+    for (int i = 0; i < lambda; i++) assert_close(c.share[g * lambda + i], share, 0.0);
+    if (walked) least_walked = fmin(least_walked, share);
+    wait = walked ? 0 : wait + 1;
+    if (walked) share = fmax(0.0, share - D), downs++;
+    else if (wait >= NMS_HOLD_WAIT_GENS) share = fmin(1.0, share + D / 2), wait = 0, ups++;
+  }
   free(h);
+  assert_int_equal(g, G);
+  assert_close(r1.hold_share, share, 1e-12);
+  double best = file_share(d1);
+  printf("hold descent %.4f: %d steps down, %d up; the least share walked on %.4f, best.par's "
+         "%.4f (walks from 0.4)\n", D, downs, ups, least_walked, best);
+  assert_true(downs >= 9 && ups >= 1);
+  assert_true(r1.best.walked);
+  assert_close(r1.best.hold_share, best, 0.0);
+  assert_close(best, least_walked, 0.0);
+  assert_true(best >= 0.4 && best < 0.4 + D);
   o.threads = 2;
   o.objective_user = NULL;
   run_ok(&start, &o, d2, &r2);
   same_result(d1, d2);
-  assert_close(file_share(d2), share, 0.0);
-  o.stop_after = 13;
+  assert_close(file_share(d2), best, 0.0);
+  o.stop_after = 23;
   run_ok(&start, &o, dr, &rr);
   nms_optimize_options ses = o;
   ses.stop_after = 0;
   resume_ok(dr, 0, &ses, &rr);
-  assert_int_equal(rr.generations, 40);
+  assert_int_equal(rr.generations, G);
   same_result(d1, dr);
-  assert_close(file_share(dr), share, 0.0);
-  assert_close(rr.best.hold_share, share, 0.0);
-  /* the scale: the same seed samples the same first generation, whose shares taken away are
-   * 4 times those of scale 1 (capped at the whole hold) */
-  hold_cfg c4 = {0};
-  o.walk.search_hold = 4.0;
-  o.generations = 1;
-  o.objective_user = &c4;
-  o.threads = 1;
-  dir(d2, sizeof d2, "hold_4");
-  run_ok(&start, &o, d2, &r2);
-  assert_int_equal(c4.ncall, lambda);
-  int capped = 0;
-  for (int i = 0; i < lambda; i++) {
-    double away = fmin(4.0 * (1.0 - c.share[i]), 1.0);
-    capped += away == 1.0;
-    assert_close(1.0 - c4.share[i], away, 1e-12);
-  }
-  printf("scale 4: the first generation's shares taken away 4 times scale 1's (%d capped)\n",
-         capped);
-  /* refused: no hold, or no aid */
+  assert_close(file_share(dr), best, 0.0);
+  assert_close(rr.best.hold_share, best, 0.0);
+  assert_close(rr.hold_share, r1.hold_share, 0.0);
+  /* refused: no hold, or a descent that is no share */
   o.stop_after = 0;
-  o.walk.sim.assist_pitch_moment_Nm = o.walk.sim.assist_pitch_damping = 0.0;
   nms_error err = {0};
-  dir(d2, sizeof d2, "hold_none");
+  dir(d2, sizeof d2, "hold_bad");
+  o.walk.hold_descent = 1.5;
   assert_int_equal(nms_optimize(model, &start, &o, d2, &r2, &err), -1);
   assert_int_equal(err.code, NMS_ERR_INPUT);
-  assert_non_null(strstr(err.msg, "searched hold"));
+  o.walk.hold_descent = D;
+  o.walk.sim.assist_pitch_moment_Nm = o.walk.sim.assist_pitch_damping = 0.0;
+  assert_int_equal(nms_optimize(model, &start, &o, d2, &r2, &err), -1);
+  assert_int_equal(err.code, NMS_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "hold's descent"));
 }
 
 static int setup(void **st) {
@@ -951,7 +954,7 @@ static void test_checkpoint_v6s14(void **st) {
   assert_close(o.walk.twin.weight, 5.0, 0);
   assert_int_equal(o.walk.sim.npush, 1);
   assert_close(o.walk.sim.push[0].f_N[0], 20.0, 0);
-  assert_int_equal(o.walk.search_hold, 0);
+  assert_close(o.walk.hold_descent, 0.0, 0);
 }
 
 int main(void) {
@@ -960,7 +963,7 @@ int main(void) {
       cmocka_unit_test(test_stop_resume),
       cmocka_unit_test(test_kill_resume),
       cmocka_unit_test(test_initial_condition_update),
-      cmocka_unit_test(test_search_hold),
+      cmocka_unit_test(test_hold_descent),
       cmocka_unit_test(test_bad_checkpoint),
       cmocka_unit_test(test_checkpoint_v1),
       cmocka_unit_test(test_checkpoint_v2),

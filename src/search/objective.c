@@ -282,8 +282,8 @@ static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk
   nms_controller c;
   if (nms_controller_make(p, &c, err)) return -1;
   nms_options opt = o->sim;
-  /* the searched hold: this candidate's share of the stage's (nms_walk_options.search_hold) */
-  const double share = o->search_hold ? fmin(fmax(o->hold_share, 0.0), 1.0) : 1.0;
+  /* the hold's descent: the search's current share of the stage's hold (hold_descent) */
+  const double share = o->hold_descent > 0 ? fmin(fmax(o->hold_share, 0.0), 1.0) : 1.0;
   opt.assist_pitch_moment_Nm *= share;
   opt.assist_pitch_damping *= share;
   opt.assist_pitch_moment_Nm += pitch_extra_Nm;
@@ -332,8 +332,8 @@ static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk
     /* a walk on a limit cycle before a chaotic one that happened to last the horizon */
     if (o->cycle_ref_rad > 0 && isfinite(r.stride_change_rad))
       rank /= 1.0 + r.stride_change_rad / o->cycle_ref_rad;
-    /* the searched hold: the walk on less of it first */
-    if (o->search_hold)
+    /* the hold's descent: the walk on less of it first */
+    if (o->hold_descent > 0)
       rank = NMS_HOLD_WALK_SHARE * (1.0 - share) + (1.0 - NMS_HOLD_WALK_SHARE) * rank;
     ev->score = NMS_WALK_SCORE + rank;
   } else if (ev->walked) {

@@ -169,28 +169,29 @@ typedef struct {
                            the struct: a checkpoint of a build without it reads with it off */
   nms_twin twin;        /* stability shaping (nms_twin); weight 0 = off.  A checkpoint of a
                            build without it reads with it off */
-  /* The searched hold (optional, with the aid and a pitch hold in sim): the hold a candidate
-   * walks on is a share hold_share in [0, 1] of sim's (moment and damper both scaled), a
-   * coordinate of the search vector (search/optimize: its last), and a walk scores
+  /* The hold's descent (optional, with the aid and a pitch hold in sim): the candidates walk
+   * on a share hold_share in [0, 1] of sim's hold (moment and damper both scaled), the same
+   * for a whole generation, which the search (search/optimize) lowers by hold_descent after
+   * every generation in which a candidate walked, and raises by half of that after
+   * NMS_HOLD_WAIT_GENS generations in a row on one share without a walk; a walk scores
    *   1000 + NMS_HOLD_WALK_SHARE (1 - hold_share) + (1 - NMS_HOLD_WALK_SHARE) rank,
-   * rank the assisted walk's (above): among walks, the one on less of the hold first, so that
-   * the search takes the hold away by itself, as far as walks go, instead of in the fixed
-   * steps of the recipe, each of which had to find a walk anew (a stable walker on its hold
-   * falls at 5.4 s with a sixteenth of it gone, docs/acquisition.md, "Session 15").  Falls
-   * score as without it (the fall scores do not depend on the hold, so the search does not
-   * walk away from the stage's hold, its upper bound, before something walks).  The two
-   * fields last in the struct: a checkpoint of a build without them reads with it off */
-  double search_hold;   /* 0 = off; else on, and the share of the hold per unit of the search
-                           coordinate: share = 1 - search_hold (1 - x), x in [0, 1] (so that the
-                           hold can move faster than the search's step in the parameters:
-                           at the hold steps' sigma 0.002 and search_hold 10, 0.02 of it a
-                           step; a run option, stored) */
-  double hold_share;    /* the share this evaluation walks on (set per candidate by the search;
-                           1 outside it) */
+   * rank the assisted walk's (above), so that a walk on less of the hold ranks first and the
+   * best kept is the walker on the least.  It takes the hold away in small steps, each
+   * taken as soon as something walks, where the recipe's hold steps take fixed shares in
+   * stages, each of which waits 30 generations after its first walk and starts the search
+   * anew (docs/acquisition.md, "Session 15").  (A first form, the share a searched
+   * coordinate of each candidate, went slower: the falls, which the hold does not score,
+   * still last longer on more of it and pulled the share up.)  Falls score as without it.
+   * The two fields last in the struct: a checkpoint of a build without them reads with it
+   * off */
+  double hold_descent;  /* the share taken away after a generation that walked (0 = off; a
+                           run option, stored) */
+  double hold_share;    /* the share the evaluation walks on (the search's current share, 1
+                           at its start and outside it; stored with the run) */
 } nms_walk_options;
 
-#define NMS_HOLD_SCALE_MAX 1000.0 /* the largest search_hold */
-/* With search_hold, the share of a walk's score above 1000 that goes to the hold taken away. */
+#define NMS_HOLD_WAIT_GENS 10 /* generations on one share without a walk before it rises */
+/* With hold_descent, the share of a walk's score above 1000 that goes to the hold taken away. */
 #define NMS_HOLD_WALK_SHARE 0.9
 
 /* 1, 1.1, 0.9, 1.2, 0.8, ... for k = 0, 1, 2, ... */
@@ -216,7 +217,7 @@ typedef struct {
   double twin_s;        /* with twin.weight > 0: the time the twin stayed with the first
                            start's run (s; 0 when off) */
   int twin_stayed;      /* and whether it stayed to that run's last sample */
-  double hold_share;    /* with search_hold: the share of the hold it walked on (else 1) */
+  double hold_share;    /* with hold_descent: the share of the hold it walked on (else 1) */
   int has_mid_state;    /* the state at the middle right heel strike, for the paper's
                            initial-condition update */
   double mid_state[2 * NMS_NQ + NMS_MAX_NEURAL];

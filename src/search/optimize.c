@@ -52,14 +52,13 @@ typedef struct {
   int64_t generation, evaluations, walked_count;
   double best_score, mean_score, gen_best_score;
   double best_distance_m, best_time_s, best_S, best_D, best_C, spread, wall_s;
-  double best_hold_share; /* with the searched hold only (nms_walk_options.search_hold) */
+  double hold_share; /* with the hold's descent only: the share the generation ran on */
 } hist_row;
 
 typedef struct {
   nms_optimize_options opt; /* stored part valid; population and generations resolved */
   int n, lambda;
   int idx[NMS_NSEARCH];
-  int dim; /* the search vector's: n, and one more (last) with the searched hold */
   nms_params base;
   int64_t gen, evals, failed;
   double total_wall_s;
@@ -67,7 +66,7 @@ typedef struct {
   double best_score;
   nms_walk_eval best_ev;
   nms_params best_params;
-  double best_hold_share; /* with the searched hold: best.par's share (best.hold) */
+  double best_hold_share; /* with the hold's descent: the share best.par walked on (best.hold) */
   hist_row *hist;
   size_t nhist, caphist;
   nms_cmaes *es;
@@ -81,8 +80,7 @@ static void run_free(run_t *r) {
   free(r);
 }
 
-/* candidate x (normalized, searched parameters, then with the searched hold its share)
- * -> full parameter set */
+/* candidate x (normalized, searched parameters only) -> full parameter set */
 static void candidate_params(const run_t *r, const nms_params *base, const double *x,
                              nms_params *p) {
   *p = *base;
@@ -95,13 +93,6 @@ static void candidate_params(const run_t *r, const nms_params *base, const doubl
     v[k] = val < lo ? lo : val > hi ? hi : val;
   }
   nms_params_from_vector(p, v);
-}
-
-/* candidate x -> the share of the hold it walks on (1 without the searched hold) */
-static double candidate_hold(const run_t *r, const double *x) {
-  if (!(r->opt.walk.search_hold > 0)) return 1.0;
-  double s = 1.0 - r->opt.walk.search_hold * (1.0 - x[r->n]);
-  return s < 0 ? 0 : s > 1 ? 1 : s;
 }
 
 /* Serialization ------------------------------------------------------------------------------- */
@@ -203,7 +194,7 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
   /* the layouts of earlier builds end before a field appended since (each off at 0): the
    * joint-limit shaping (session 4), the hip shaping and the limit-cycle rank (session 5),
    * the pelvis shaping (session 7), the trunk shaping (session 8), the starts' pitch spread
-   * (session 13), the twin (session 14), the searched hold (session 15);
+   * (session 13), the twin (session 14), the hold's descent (session 15);
    * and they lack fields inserted inside nms_options since, all of them just before
    * fall_height_frac: in version 5 (sessions 10 to 12) the pitch hold (two doubles,
    * assist_pitch_moment_Nm and assist_pitch_damping), in version 4 (sessions 9 and 10) also
@@ -214,7 +205,7 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
    * new part not cut, the new criteria off).  The size alone cannot tell the
    * versions apart (a version-1 layout with every field is as long as a version-2 one without
    * the last) */
-  const size_t known[] = {sizeof *w, offsetof(nms_walk_options, search_hold),
+  const size_t known[] = {sizeof *w, offsetof(nms_walk_options, hold_descent),
                           offsetof(nms_walk_options, twin),
                           offsetof(nms_walk_options, start_pitch_spread_Nm),
                           offsetof(nms_walk_options, track_trunk),
@@ -292,7 +283,7 @@ static void put_row(nms_wbuf *b, const hist_row *h, int hold) {
                 h->best_time_s, h->best_S,     h->best_D,         h->best_C,
                 h->spread,      h->wall_s};
   nms_wbuf_f64s(b, d, 10);
-  if (hold) nms_wbuf_f64(b, h->best_hold_share);
+  if (hold) nms_wbuf_f64(b, h->hold_share);
 }
 
 static void get_row(nms_rbuf *b, hist_row *h, int hold) {
@@ -304,7 +295,7 @@ static void get_row(nms_rbuf *b, hist_row *h, int hold) {
   h->best_score = d[0], h->mean_score = d[1], h->gen_best_score = d[2];
   h->best_distance_m = d[3], h->best_time_s = d[4], h->best_S = d[5], h->best_D = d[6];
   h->best_C = d[7], h->spread = d[8], h->wall_s = d[9];
-  h->best_hold_share = hold ? nms_rbuf_f64(b) : 1.0;
+  h->hold_share = hold ? nms_rbuf_f64(b) : 1.0;
 }
 
 static void put_run(nms_wbuf *b, const run_t *r) {
@@ -328,8 +319,8 @@ static void put_run(nms_wbuf *b, const run_t *r) {
   nms_wbuf_f64(b, r->best_score);
   put_eval(b, &r->best_ev);
   put_params(b, &r->best_params);
-  /* (only a run with the searched hold, which no earlier build wrote, has these) */
-  const int hold = o->walk.search_hold > 0;
+  /* (only a run with the hold's descent, which no earlier build wrote, has these) */
+  const int hold = o->walk.hold_descent > 0;
   if (hold) nms_wbuf_f64(b, r->best_hold_share);
   nms_wbuf_u64(b, (uint64_t)r->nhist);
   for (size_t i = 0; i < r->nhist; i++) put_row(b, &r->hist[i], hold);
@@ -384,18 +375,19 @@ static int get_run(nms_rbuf *b, run_t *r, unsigned ver, char *why, size_t cap) {
   r->best_score = nms_rbuf_f64(b);
   get_eval(b, &r->best_ev);
   get_params(b, &r->best_params);
-  const int hold = o->walk.search_hold > 0;
-  if (!(o->walk.search_hold >= 0 && o->walk.search_hold <= NMS_HOLD_SCALE_MAX)) {
-    snprintf(why, cap, "bad scale of the searched hold %g", o->walk.search_hold);
+  const int hold = o->walk.hold_descent > 0;
+  if (!(o->walk.hold_descent >= 0 && o->walk.hold_descent <= 1) ||
+      (hold && !(o->walk.hold_share >= 0 && o->walk.hold_share <= 1))) {
+    snprintf(why, cap, "bad hold descent %g or share %g", o->walk.hold_descent,
+             o->walk.hold_share);
     return -1;
   }
   r->best_hold_share = hold ? nms_rbuf_f64(b) : 1.0;
-  if (hold && !(r->best_hold_share >= 0 && r->best_hold_share <= 1)) {
-    snprintf(why, cap, "bad share of the searched hold %g", r->best_hold_share);
+  if (!(r->best_hold_share >= 0 && r->best_hold_share <= 1)) {
+    snprintf(why, cap, "bad share of the hold %g", r->best_hold_share);
     return -1;
   }
   r->best_ev.hold_share = r->best_hold_share;
-  r->dim = r->n + hold;
   uint64_t nh = nms_rbuf_u64(b);
   if (b->err || nh > (uint64_t)NMS_OPT_MAX_GENERATIONS || nh > (b->len - b->pos) / 104) {
     snprintf(why, cap, "truncated or bad state section");
@@ -413,7 +405,7 @@ static int get_run(nms_rbuf *b, run_t *r, unsigned ver, char *why, size_t cap) {
     if (!(r->ga = nms_ga_new())) return snprintf(why, cap, "out of memory"), -1;
     if (nms_ga_load(r->ga, b, why, cap)) return -1;
     r->lambda = r->ga->pop;
-    if (r->ga->n != r->dim || r->ga->gen != r->gen) {
+    if (r->ga->n != r->n || r->ga->gen != r->gen) {
       snprintf(why, cap, "GA state does not match the run (dimension or generation)");
       return -1;
     }
@@ -421,7 +413,7 @@ static int get_run(nms_rbuf *b, run_t *r, unsigned ver, char *why, size_t cap) {
     if (!(r->es = nms_cmaes_new())) return snprintf(why, cap, "out of memory"), -1;
     if (nms_cmaes_load(r->es, b, why, cap)) return -1;
     r->lambda = r->es->lambda;
-    if (r->es->n != r->dim || r->es->gen != r->gen) {
+    if (r->es->n != r->n || r->es->gen != r->gen) {
       snprintf(why, cap, "CMA-ES state does not match the run (dimension or generation)");
       return -1;
     }
@@ -511,11 +503,11 @@ static int write_history(const run_t *r, const char *dir, nms_error *err) {
   const char *h = "generation,evaluations,best_score,mean_score,gen_best_score,walked_count,"
                   "best_distance_m,best_time_s,best_S,best_D,best_C,";
   nms_wbuf_bytes(&b, h, strlen(h));
-  const int hold = r->opt.walk.search_hold > 0;
+  const int hold = r->opt.walk.hold_descent > 0;
   const char *s = r->opt.algorithm == NMS_ALG_GA ? "spread,wall_s" : "sigma,wall_s";
   nms_wbuf_bytes(&b, s, strlen(s));
-  /* (a run with the searched hold: the best's share of it, last) */
-  s = hold ? ",best_hold_share\n" : "\n";
+  /* (a run with the hold's descent: the share each generation ran on, last) */
+  s = hold ? ",hold_share\n" : "\n";
   nms_wbuf_bytes(&b, s, strlen(s));
   for (size_t i = 0; i < r->nhist; i++) {
     const hist_row *x = &r->hist[i];
@@ -535,7 +527,7 @@ static int write_history(const run_t *r, const char *dir, nms_error *err) {
     csv_num(&b, x->best_C, 0);
     csv_num(&b, x->spread, 0);
     csv_num(&b, x->wall_s, !hold);
-    if (hold) csv_num(&b, x->best_hold_share, 1);
+    if (hold) csv_num(&b, x->hold_share, 1);
   }
   int rc = -1;
   if (b.err) nms_error_set(err, NMS_ERR_INTERNAL, "history.csv: out of memory");
@@ -565,8 +557,8 @@ static int write_outputs(const run_t *r, const char *dir, nms_error *err) {
     char path[2100];
     path_in(path, sizeof path, dir, "best.par");
     if (nms_params_write(path, &r->best_params, err)) return -1;
-    /* with the searched hold, the hold best.par walks on (the share and what it comes to) */
-    if (r->opt.walk.search_hold > 0) {
+    /* with the hold's descent, the hold best.par walked on (the share and what it comes to) */
+    if (r->opt.walk.hold_descent > 0) {
       const nms_options *o = &r->opt.walk.sim;
       char t[256];
       int k = snprintf(t, sizeof t, "share %.17g\nmoment_Nm %.17g\ndamping_Nm_s_per_rad %.17g\n",
@@ -671,7 +663,6 @@ typedef struct {
 static void *pool_work(void *arg) {
   pool_t *p = arg;
   nms_params *par = malloc(sizeof *par);
-  nms_walk_options *walk = NULL;
   for (;;) {
     int k = __atomic_fetch_add(&p->next, 1, __ATOMIC_RELAXED);
     if (k >= p->k1) break;
@@ -682,25 +673,10 @@ static void *pool_work(void *arg) {
       snprintf(p->msg[i], MSG_CAP, "out of memory");
       continue;
     }
-    const double *x = p->X + (size_t)k * p->r->dim;
-    candidate_params(p->r, p->base, x, par);
-    const nms_walk_options *w = p->walk;
-    if (p->walk->search_hold > 0) {
-      /* this candidate's share of the hold, in a copy of the options of its own */
-      if (!walk) walk = malloc(sizeof *walk);
-      if (!walk) {
-        p->rc[i] = -1;
-        snprintf(p->msg[i], MSG_CAP, "out of memory");
-        continue;
-      }
-      *walk = *p->walk;
-      walk->hold_share = candidate_hold(p->r, x);
-      w = walk;
-    }
-    p->rc[i] = p->fn(p->m, par, w, &p->ev[i], &e, p->user) ? -1 : 0;
+    candidate_params(p->r, p->base, p->X + (size_t)k * p->r->n, par);
+    p->rc[i] = p->fn(p->m, par, p->walk, &p->ev[i], &e, p->user) ? -1 : 0;
     if (p->rc[i]) snprintf(p->msg[i], MSG_CAP, "%.240s", e.msg);
   }
-  free(walk);
   free(par);
   return NULL;
 }
@@ -802,8 +778,8 @@ static void mpi_generation(pool_t *p, int lambda, int threads, nms_walk_eval *ev
 
 void nms_optimize_mpi_stop(void) {
   if (mpi_size() <= 1) return;
-  int hdr[4] = {MPI_CMD_STOP, 0, 0, 0};
-  MPI_Bcast(hdr, 4, MPI_INT, 0, MPI_COMM_WORLD);
+  int hdr[3] = {MPI_CMD_STOP, 0, 0};
+  MPI_Bcast(hdr, 3, MPI_INT, 0, MPI_COMM_WORLD);
 }
 
 int nms_optimize_mpi_worker(const nms_model *m, int threads, nms_error *err) {
@@ -818,18 +794,16 @@ int nms_optimize_mpi_worker(const nms_model *m, int threads, nms_error *err) {
     return -1;
   }
   for (;;) {
-    int hdr[4];
-    MPI_Bcast(hdr, 4, MPI_INT, 0, MPI_COMM_WORLD);
+    int hdr[3];
+    MPI_Bcast(hdr, 3, MPI_INT, 0, MPI_COMM_WORLD);
     if (hdr[0] != MPI_CMD_EVAL) break;
     int lambda = hdr[1];
     r->n = hdr[2];
-    r->dim = hdr[3];
     MPI_Bcast(r->idx, r->n, MPI_INT, 0, MPI_COMM_WORLD);
     MPI_Bcast(&walk, (int)sizeof walk, MPI_BYTE, 0, MPI_COMM_WORLD);
     MPI_Bcast(base, (int)sizeof *base, MPI_BYTE, 0, MPI_COMM_WORLD);
-    r->opt.walk.search_hold = walk.search_hold;
-    double *X = malloc((size_t)lambda * r->dim * sizeof *X);
-    MPI_Bcast(X, lambda * r->dim, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+    double *X = malloc((size_t)lambda * r->n * sizeof *X);
+    MPI_Bcast(X, lambda * r->n, MPI_DOUBLE, 0, MPI_COMM_WORLD);
     pool_t p = {m, r, base, &walk, default_objective, NULL, X, 0, 0, NULL, NULL, NULL, 0};
     mpi_generation(&p, lambda, threads, NULL, NULL, NULL);
     free(X);
@@ -849,12 +823,12 @@ static void eval_generation(const nms_model *m, const run_t *r, const nms_optimi
               msg, 0};
 #ifdef NMS_MPI
   if (mpi_size() > 1) {
-    int hdr[4] = {MPI_CMD_EVAL, r->lambda, r->n, r->dim};
-    MPI_Bcast(hdr, 4, MPI_INT, 0, MPI_COMM_WORLD);
+    int hdr[3] = {MPI_CMD_EVAL, r->lambda, r->n};
+    MPI_Bcast(hdr, 3, MPI_INT, 0, MPI_COMM_WORLD);
     MPI_Bcast((void *)r->idx, r->n, MPI_INT, 0, MPI_COMM_WORLD);
     MPI_Bcast((void *)&r->opt.walk, (int)sizeof r->opt.walk, MPI_BYTE, 0, MPI_COMM_WORLD);
     MPI_Bcast((void *)&r->base, (int)sizeof r->base, MPI_BYTE, 0, MPI_COMM_WORLD);
-    MPI_Bcast((void *)X, r->lambda * r->dim, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+    MPI_Bcast((void *)X, r->lambda * r->n, MPI_DOUBLE, 0, MPI_COMM_WORLD);
     mpi_generation(&p, r->lambda, threads, ev, rc, msg);
     return;
   }
@@ -880,7 +854,7 @@ static int run_loop(const nms_model *m, run_t *r, const char *dir, const nms_opt
                     nms_optimize_result *res, nms_error *err) {
   int threads = resolve_threads(ses->threads);
   int progress = ses->progress < 0 ? isatty(STDERR_FILENO) : ses->progress;
-  int n = r->dim, L = r->lambda;
+  int n = r->n, L = r->lambda;
   double *X = malloc((size_t)L * n * sizeof *X), *f = malloc(L * sizeof *f);
   double *score = malloc(L * sizeof *score);
   nms_walk_eval *ev = malloc(L * sizeof *ev);
@@ -930,7 +904,7 @@ static int run_loop(const nms_model *m, run_t *r, const char *dir, const nms_opt
       r->best_score = score[gbest];
       r->best_ev = ev[gbest];
       if (rc[gbest]) memset(&r->best_ev, 0, sizeof r->best_ev), r->best_ev.score = -INFINITY;
-      r->best_hold_share = r->best_ev.hold_share = candidate_hold(r, X + (size_t)gbest * n);
+      r->best_hold_share = r->best_ev.hold_share = r->opt.walk.hold_share;
       r->has_best = 1;
     }
     /* the paper's initial-condition update */
@@ -965,7 +939,18 @@ static int run_loop(const nms_model *m, run_t *r, const char *dir, const nms_opt
     hr->best_C = r->best_ev.criterion;
     hr->spread = r->opt.algorithm == NMS_ALG_GA ? nms_ga_spread(r->ga) : r->es->sigma;
     hr->wall_s = wall;
-    hr->best_hold_share = r->best_hold_share;
+    hr->hold_share = r->opt.walk.hold_share;
+    /* the hold's descent: down after a generation that walked, up by half a step after
+     * NMS_HOLD_WAIT_GENS generations in a row on this share without a walk */
+    if (r->opt.walk.hold_descent > 0) {
+      nms_walk_options *w = &r->opt.walk;
+      size_t k = 0;
+      while (k < r->nhist && r->hist[r->nhist - 1 - k].hold_share == w->hold_share &&
+             r->hist[r->nhist - 1 - k].walked_count == 0)
+        k++;
+      if (walked) w->hold_share = fmax(0.0, w->hold_share - w->hold_descent);
+      else if (k >= NMS_HOLD_WAIT_GENS) w->hold_share = fmin(1.0, w->hold_share + 0.5 * w->hold_descent);
+    }
     if (write_outputs(r, dir, err)) goto done;
     session_gens++;
     if (progress) {
@@ -987,7 +972,8 @@ done:
     res->wall_s = now_s() - t_start;
     res->evals_per_s = res->wall_s > 0 ? (r->gen - gen0) * L / res->wall_s : 0;
     res->failed_evaluations = (long)r->failed;
-    res->search_hold = r->opt.walk.search_hold > 0;
+    res->hold_descent = r->opt.walk.hold_descent;
+    res->hold_share = r->opt.walk.hold_share;
   }
   free(X), free(f), free(score), free(ev), free(rc), free(msg), free(cand);
   return status;
@@ -1058,24 +1044,24 @@ int nms_optimize(const nms_model *m, const nms_params *start, const nms_optimize
     run_free(r);
     return -1;
   }
-  if (!(o->walk.search_hold >= 0 && o->walk.search_hold <= NMS_HOLD_SCALE_MAX)) {
-    nms_error_set(err, NMS_ERR_INPUT, "optimize: the searched hold's scale %g is not in [0, %g]",
-                  o->walk.search_hold, NMS_HOLD_SCALE_MAX);
+  if (!(o->walk.hold_descent >= 0 && o->walk.hold_descent <= 1)) {
+    nms_error_set(err, NMS_ERR_INPUT, "optimize: the hold's descent %g is not a share in [0, 1]",
+                  o->walk.hold_descent);
     run_free(r);
     return -1;
   }
-  if (o->walk.search_hold > 0 && !(o->walk.sim.assist > 0 && (o->walk.sim.assist_pitch_moment_Nm != 0 ||
-                                                          o->walk.sim.assist_pitch_damping != 0))) {
-    nms_error_set(err, NMS_ERR_INPUT, "optimize: the searched hold needs the aid on and a pitch "
-                  "hold (a moment or a damper) to take a share of");
+  if (o->walk.hold_descent > 0 && !(o->walk.sim.assist > 0 && (o->walk.sim.assist_pitch_moment_Nm != 0 ||
+                                                               o->walk.sim.assist_pitch_damping != 0))) {
+    nms_error_set(err, NMS_ERR_INPUT, "optimize: the hold's descent needs the aid on and a pitch "
+                  "hold (a moment or a damper) to take away");
     run_free(r);
     return -1;
   }
-  r->dim = r->n + (o->walk.search_hold > 0);
-  r->best_hold_share = 1.0;
+  /* (the descent starts from the whole of the stage's hold) */
+  r->opt.walk.hold_share = r->best_hold_share = 1.0;
   int maxpop = o->algorithm == NMS_ALG_GA ? NMS_GA_MAXPOP : NMS_CMA_MAXLAMBDA;
   int minpop = o->algorithm == NMS_ALG_GA ? 4 : 2;
-  int L = o->population ? o->population : nms_optimize_default_population(o->algorithm, r->dim);
+  int L = o->population ? o->population : nms_optimize_default_population(o->algorithm, r->n);
   if (L < minpop || L > maxpop) {
     nms_error_set(err, NMS_ERR_INPUT, "optimize: population %d is not in %d..%d", L, minpop, maxpop);
     run_free(r);
@@ -1089,24 +1075,22 @@ int nms_optimize(const nms_model *m, const nms_params *start, const nms_optimize
   }
   if (!o->generations) r->opt.generations = (NMS_OPT_PAPER_EVALUATIONS + L - 1) / L;
   r->base = *start;
-  double v[NMS_NSEARCH], x0[NMS_NSEARCH + 1];
+  double v[NMS_NSEARCH], x0[NMS_NSEARCH];
   nms_params_to_vector(start, v);
   for (int j = 0; j < r->n; j++) {
     int k = r->idx[j];
     double x = (v[k] - start->lo[k]) / (start->hi[k] - start->lo[k]);
     x0[j] = x < 0 ? 0 : x > 1 ? 1 : x;
   }
-  /* the searched hold starts from the whole of the stage's: the walker's own */
-  if (o->walk.search_hold > 0) x0[r->n] = 1.0;
   int irc;
   if (o->algorithm == NMS_ALG_GA) {
     nms_ga_setting s;
     nms_ga_setting_default(&s);
     s.pop = L;
     s.mut_sigma = sigma0; /* mutation on the scale of the initial spread */
-    irc = !(r->ga = nms_ga_new()) || nms_ga_init(r->ga, r->dim, &s, x0, sigma0, o->seed);
+    irc = !(r->ga = nms_ga_new()) || nms_ga_init(r->ga, r->n, &s, x0, sigma0, o->seed);
   } else {
-    irc = !(r->es = nms_cmaes_new()) || nms_cmaes_init(r->es, r->dim, L, x0, sigma0, 1, o->seed);
+    irc = !(r->es = nms_cmaes_new()) || nms_cmaes_init(r->es, r->n, L, x0, sigma0, 1, o->seed);
   }
   if (irc) {
     nms_error_set(err, NMS_ERR_INTERNAL, "optimize: cannot set up the optimizer");

@@ -76,7 +76,8 @@ typedef struct {
   double wall_s;            /* this session */
   double evals_per_s;       /* this session */
   long failed_evaluations;  /* the objective returned an error (scored -inf) */
-  int search_hold;          /* the run searches a share of the hold (best.hold_share) */
+  double hold_descent;      /* the run's hold descent (0: off); best.hold_share is best.par's */
+  double hold_share;        /* and the share the next generation will run on */
 } nms_optimize_result;
 
 /* A new run from start (values, bounds, searched flags, initial state) into out_dir (created
