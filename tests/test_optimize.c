@@ -554,31 +554,6 @@ static void test_cli_run(void **st) {
   expect_exit2(args, "checkpoint: checksum mismatch");
 }
 
-/* MPI: equal to the threaded run, when the MPI build exists */
-static void test_mpi(void **st) {
-  if (access("build/nmsgait-mpi", X_OK) != 0 || system("command -v mpirun >/dev/null 2>&1") != 0) {
-    printf("SKIP: MPI equality test (build/nmsgait-mpi or mpirun not found; `make mpi` builds it)\n");
-    return;
-  }
-  struct stat sm, sl;
-  if (stat("build/nmsgait-mpi", &sm) == 0 && stat("build/libnmsgait.a", &sl) == 0 &&
-      sm.st_mtime < sl.st_mtime)
-    printf("note: build/nmsgait-mpi is older than build/libnmsgait.a (rebuild it: make mpi)\n");
-  char da[128], db[128], cmd[2048], err[4096];
-  dir(da, sizeof da, "mpi_np2");
-  dir(db, sizeof db, "mpi_threads");
-  const char *args = "optimize --generations 2 --population 6 --max-time 0.5 --seed 5 --sigma 0.01";
-  snprintf(cmd, sizeof cmd,
-           "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 "
-           "build/nmsgait-mpi %s --threads 1 --out %s", args, da);
-  int rc = sh(cmd, err, sizeof err);
-  if (rc) fail_msg("mpirun: exit %d: %s", rc, err);
-  snprintf(cmd, sizeof cmd, "%s %s --threads 2 --out %s", bin(), args, db);
-  rc = sh(cmd, err, sizeof err);
-  if (rc) fail_msg("threads: exit %d: %s", rc, err);
-  same_result(da, db);
-  printf("MPI (2 ranks) and 2 threads: same best.par and history\n");
-}
 
 /* The hold's descent: the cheap objective, but a candidate "walks" only on a share of at
  * least 0.4 of the hold, and the walks score by the share taken away as nms_walk_evaluate's
@@ -602,15 +577,15 @@ static int cheap_hold(const nms_model *m, const nms_params *p, const nms_walk_op
   return 0;
 }
 
-static double file_share(const char *d) {
+static double file_share(const char *d, double moment_Nm, double damping_want) {
   char path[256];
   snprintf(path, sizeof path, "%s/best.hold", d);
   char *s = slurp(path, NULL);
   double share = NAN, moment = NAN, damping = NAN;
   assert_int_equal(sscanf(s, "share %lf\nmoment_Nm %lf\ndamping_Nm_s_per_rad %lf", &share,
                           &moment, &damping), 3);
-  assert_close(moment, 50.0 * share, 1e-9);
-  assert_close(damping, 10.0 * share, 1e-9);
+  assert_close(moment, moment_Nm * share, 1e-9);
+  assert_close(damping, damping_want * share, 1e-9);
   free(s);
   return share;
 }
@@ -674,7 +649,7 @@ static void test_hold_descent(void **st) {
   free(h);
   assert_int_equal(g, G);
   assert_close(r1.hold_share, share, 1e-12);
-  double best = file_share(d1);
+  double best = file_share(d1, 50.0, 10.0);
   printf("hold descent %.4f: %d steps down, %d up; the least share walked on %.4f, best.par's "
          "%.4f (walks from 0.4)\n", D, downs, ups, least_walked, best);
   assert_true(downs >= 9 && ups >= 1);
@@ -686,7 +661,7 @@ static void test_hold_descent(void **st) {
   o.objective_user = NULL;
   run_ok(&start, &o, d2, &r2);
   same_result(d1, d2);
-  assert_close(file_share(d2), best, 0.0);
+  assert_close(file_share(d2, 50.0, 10.0), best, 0.0);
   o.stop_after = 23;
   run_ok(&start, &o, dr, &rr);
   nms_optimize_options ses = o;
@@ -694,7 +669,7 @@ static void test_hold_descent(void **st) {
   resume_ok(dr, 0, &ses, &rr);
   assert_int_equal(rr.generations, G);
   same_result(d1, dr);
-  assert_close(file_share(dr), best, 0.0);
+  assert_close(file_share(dr, 50.0, 10.0), best, 0.0);
   assert_close(rr.best.hold_share, best, 0.0);
   assert_close(rr.hold_share, r1.hold_share, 0.0);
   /* refused: no hold, or a descent that is no share */
@@ -709,6 +684,52 @@ static void test_hold_descent(void **st) {
   assert_int_equal(nms_optimize(model, &start, &o, d2, &r2, &err), -1);
   assert_int_equal(err.code, NMS_ERR_INPUT);
   assert_non_null(strstr(err.msg, "hold's descent"));
+}
+
+/* MPI: equal to the threaded run, when the MPI build exists */
+static void test_mpi(void **st) {
+  if (access("build/nmsgait-mpi", X_OK) != 0 || system("command -v mpirun >/dev/null 2>&1") != 0) {
+    printf("SKIP: MPI equality test (build/nmsgait-mpi or mpirun not found; `make mpi` builds it)\n");
+    return;
+  }
+  struct stat sm, sl;
+  if (stat("build/nmsgait-mpi", &sm) == 0 && stat("build/libnmsgait.a", &sl) == 0 &&
+      sm.st_mtime < sl.st_mtime)
+    printf("note: build/nmsgait-mpi is older than build/libnmsgait.a (rebuild it: make mpi)\n");
+  char da[128], db[128], cmd[2048], err[4096];
+  dir(da, sizeof da, "mpi_np2");
+  dir(db, sizeof db, "mpi_threads");
+  const char *args = "optimize --generations 2 --population 6 --max-time 0.5 --seed 5 --sigma 0.01";
+  snprintf(cmd, sizeof cmd,
+           "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 "
+           "build/nmsgait-mpi %s --threads 1 --out %s", args, da);
+  int rc = sh(cmd, err, sizeof err);
+  if (rc) fail_msg("mpirun: exit %d: %s", rc, err);
+  snprintf(cmd, sizeof cmd, "%s %s --threads 2 --out %s", bin(), args, db);
+  rc = sh(cmd, err, sizeof err);
+  if (rc) fail_msg("threads: exit %d: %s", rc, err);
+  same_result(da, db);
+  printf("MPI (2 ranks) and 2 threads: same best.par and history\n");
+  /* and with the hold's descent (the share travels with the options to the ranks): walks of
+   * one step, which every candidate makes, take the hold down each generation */
+  const char *hold = "optimize --generations 3 --population 6 --max-time 1 --steps 1 --stage sagittal "
+                     "--fall-height 0.5 --fall-flight 0 --seed 5 --sigma 0.01 --assist 1 "
+                     "--assist-pitch-moment 20 --assist-pitch-damping 10 --hold-descent 0.1";
+  dir(da, sizeof da, "mpi_hold_np2");
+  dir(db, sizeof db, "mpi_hold_threads");
+  snprintf(cmd, sizeof cmd,
+           "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 "
+           "build/nmsgait-mpi %s --threads 1 --out %s", hold, da);
+  rc = sh(cmd, err, sizeof err);
+  if (rc) fail_msg("mpirun (hold): exit %d: %s", rc, err);
+  snprintf(cmd, sizeof cmd, "%s %s --threads 2 --out %s", bin(), hold, db);
+  rc = sh(cmd, err, sizeof err);
+  if (rc) fail_msg("threads (hold): exit %d: %s", rc, err);
+  same_result(da, db);
+  double sa = file_share(da, 20.0, 10.0);
+  assert_close(sa, file_share(db, 20.0, 10.0), 0.0);
+  assert_true(sa < 1.0); /* (it went down) */
+  printf("and with the hold's descent: the same files, the best on %.2f of the hold\n", sa);
 }
 
 static int setup(void **st) {
