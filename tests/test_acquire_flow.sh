@@ -43,10 +43,11 @@ cat > "$tmp/nmsgait" <<'FAKE'
 #!/bin/sh
 echo "$*" >> "$FAKE_LOG"
 cmd=$1; shift
-out=""; params=""; resume=""; gens=10; dur=12
+out=""; params=""; resume=""; gens=10; dur=12; descent=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) out=$2; shift ;;
+    --hold-descent) descent=$2; shift ;;
     --params) params=$2; shift ;;
     --resume) resume=$2; shift ;;
     --generations) gens=$2; shift ;;
@@ -59,6 +60,10 @@ if [ "$cmd" = optimize ]; then
   dir=${resume:-$out}
   mkdir -p "$dir"
   [ -n "$params" ] && cp "$params" "$dir/best.par"
+  # a hold's descent (kept for a resume): best.hold's share goes down by D with each
+  # generation that walks, not below FAKE_HOLD_FLOOR (0)
+  [ -n "$descent" ] && echo "$descent" > "$dir/fake_descent"
+  [ -f "$dir/fake_descent" ] && descent=$(cat "$dir/fake_descent")
   [ -f "$dir/history.csv" ] || echo "generation,evaluations,best_score" > "$dir/history.csv"
   g=$(tail -n 1 "$dir/history.csv" | cut -d, -f1)
   [ "$g" = generation ] && g=0
@@ -71,6 +76,11 @@ if [ "$cmd" = optimize ]; then
     wk=0
     [ "$sc" != 5 ] && wk=${FAKE_WALKED:-1}
     echo "$g,$((g * 16)),$sc,0,0,$wk" >> "$dir/history.csv"
+    if [ -n "$descent" ]; then
+      awk -v d="$descent" -v g="$g" -v w="$wk" -v f="${FAKE_HOLD_FLOOR:-0}" 'BEGIN {
+        k = w > 0 ? g - 2 : 0; s = 1 - d * k; if (s < f) s = f
+        printf "share %g\nmoment_Nm 0\ndamping_Nm_s_per_rad 0\n", s }' > "$dir/best.hold"
+    fi
   done
   touch "$dir/checkpoint"
 elif [ "$cmd" = simulate ]; then
@@ -747,6 +757,51 @@ mkdir -p "$tmp/bt"
 OUT=$tmp/bt TWIN=0 FAKE_LOG=$tmp/bt.log NMS=$tmp/nmsgait sh "$here/tools/acquire.sh" > "$tmp/bt.out" 2>&1
 [ $? -eq 2 ] && grep -q "TWIN '0' is not a weight" "$tmp/bt.out" && [ ! -f "$tmp/bt/twin" ] && [ ! -f "$tmp/bt.log" ]
 report $? "a TWIN that is no weight (0): exit 2, no mark, nothing started"
+! grep -q -- '--hold-descent' "$tmp/ph.log" && [ ! -f "$tmp/ph/hold_descent" ]
+report $? "without HOLD_DESCENT no stage has the hold's descent"
+# HOLD_DESCENT=0.25 (the ph run otherwise, every stage walking): after sagittal-h-0 the hold
+# goes in one stage, sagittal-hd, on the whole hold, which ends once its best walked on none
+# of it (the stand-in: 0.25 less a walking generation, 0 at generation 6); the frontal stage
+# goes on from it, with no hold
+start "$tmp/hd"
+env -u NO_PULL -u PITCH_STEP -u PITCH_HOLD HOLD_DESCENT=0.25 FAKE_LOG=$tmp/hd.log OUT=$tmp/hd \
+  NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_FINAL=5 LEVELS="0.5" STALL=3 HIPS_STEP=0.5 \
+  sh "$here/tools/acquire.sh" > "$tmp/hd.out" 2>&1
+hd_rc=$?
+stage_list "$tmp/hd.log" | sed -n '5,7p' > "$tmp/hd.stages"
+printf '%s\n' "sagittal-h-0 1 sagittal pelvis_pitch,pull" "sagittal-hd 1 sagittal pelvis_pitch,pull" \
+  "frontal 1 frontal pelvis_pitch,pull" > "$tmp/hd.expect"
+[ $hd_rc -eq 0 ] && cmp -s "$tmp/hd.stages" "$tmp/hd.expect" &&
+  ! grep -q -- '--out [^ ]*/sagittal-h-0[.1-9]' "$tmp/hd.log" &&
+  grep "^optimize --params $tmp/hd/sagittal-h-0/best.par .*--out $tmp/hd/sagittal-hd\$" "$tmp/hd.log" |
+    grep -q -- '--assist-pitch-moment 60 --assist-pitch-damping 50 .*--hold-descent 0.25 ' &&
+  [ "$(grep -c -- '--hold-descent' "$tmp/hd.log")" -eq 1 ] &&
+  grep -- "--out $tmp/hd/frontal\$" "$tmp/hd.log" | grep -q -v -- '--assist-pitch' &&
+  [ -f "$tmp/hd/sagittal-hd/done" ] && [ "$(done_gens "$tmp/hd/sagittal-hd")" -ge 6 ] &&
+  [ "$(cat "$tmp/hd/hold_descent")" = 0.25 ]
+report $? "HOLD_DESCENT=0.25: sagittal-h-0, then one stage of descent on its whole hold until the best walks on none of it, then the frontal stage without a hold; the run marked"
+diff "$tmp/hd.stages" "$tmp/hd.expect" | head -5
+sh "$here/tools/save_state.sh" "$tmp/hd" "$tmp/saved-hd" > /dev/null
+[ "$(cat "$tmp/saved-hd/hold_descent")" = 0.25 ] && grep -q '^share 0$' "$tmp/saved-hd/sagittal-hd/best.hold"
+report $? "save_state keeps the mark and the descent's best.hold"
+# a descent that stops on half of the hold: the script stops at GEN_STAGE, naming the share
+start "$tmp/hf"
+FAKE_HOLD_FLOOR=0.5 env -u NO_PULL -u PITCH_STEP -u PITCH_HOLD HOLD_DESCENT=0.25 FAKE_LOG=$tmp/hf.log \
+  OUT=$tmp/hf NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_FINAL=5 LEVELS="0.5" STALL=3 HIPS_STEP=0.5 \
+  sh "$here/tools/acquire.sh" > "$tmp/hf.out" 2>&1
+[ $? -eq 1 ] && grep -q "stage sagittal-hd (the hold's descent) had its best on a share 0.5 of the hold after 20 generations" "$tmp/hf.out" &&
+  ! grep -q -- '--out [^ ]*/frontal$' "$tmp/hf.log" && [ ! -f "$tmp/hf/sagittal-hd/done" ]
+report $? "a descent whose best stays on half of the hold stops the script at GEN_STAGE (exit 1), naming the share"
+# a run whose hold steps have begun (ph) goes on with them: HOLD_DESCENT does not mark it
+env -u NO_PULL -u PITCH_STEP -u PITCH_HOLD HOLD_DESCENT=0.25 FAKE_LOG=$tmp/ph2.log OUT=$tmp/ph \
+  NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_FINAL=5 LEVELS="0.5" STALL=3 HIPS_STEP=0.5 \
+  sh "$here/tools/acquire.sh" > "$tmp/ph2.out" 2>&1
+[ $? -eq 0 ] && [ ! -f "$tmp/ph/hold_descent" ] && ! grep -q -- 'sagittal-hd' "$tmp/ph2.log"
+report $? "a run whose hold steps have begun goes on without the descent, unmarked"
+mkdir -p "$tmp/bd"
+OUT=$tmp/bd HOLD_DESCENT=2 FAKE_LOG=$tmp/bd.log NMS=$tmp/nmsgait sh "$here/tools/acquire.sh" > "$tmp/bd.out" 2>&1
+[ $? -eq 2 ] && grep -q "HOLD_DESCENT '2' is not a share" "$tmp/bd.out" && [ ! -f "$tmp/bd.log" ]
+report $? "a HOLD_DESCENT that is no share (2): exit 2, nothing started"
 # a run of the pitch steps switched to the hold from its step 0.25 (the run pt, cut back to
 # that step, with pitch_hold naming it): the moment is measured on that step's walker
 mkdir -p "$tmp/sw"

@@ -112,7 +112,9 @@
 # by that share of the moment the step takes away, --start-pitch-spread, below), TWIN (a
 # weight, since session 14: the stages begun from then on search with the stability shaping
 # --twin TWIN; 20 for the runs begun from now on, none for those begun before, unless given;
-# set but empty: off; below), NMS (the binary, build/nmsgait).
+# set but empty: off; below), HOLD_DESCENT (empty: off; a share, since session 15: the hold
+# goes in one stage, sagittal-hd, by optimize --hold-descent, in the runs whose hold steps
+# have not begun, below), NMS (the binary, build/nmsgait).
 set -e
 cd "$(dirname "$0")/.."
 LEVELS=${LEVELS:-"0.7 0.5 0.35 0.25 0.15 0.08 0.04"}
@@ -172,6 +174,8 @@ HOLD_STEP=${HOLD_STEP:-0.25}
 HOLD_MIN_STEP=${HOLD_MIN_STEP:-0.0625}
 HOLD_DAMPING=${HOLD_DAMPING:-50}
 HOLD_SPREAD=${HOLD_SPREAD-}  # set: the hold steps' starts on a spread of holds (below); empty: off
+HOLD_DESCENT=${HOLD_DESCENT-}  # set: the hold in one stage of descent (below); empty: off
+stage_descent=     # the hold's descent of the stages started from here on (empty: none)
 pull_off=  # 1 once the pull steps of the sagittal plane are behind, or with NO_PULL (below)
 THORAX_MIN_STEP=${THORAX_MIN_STEP:-0.0625}
 NMS=${NMS:-./build/nmsgait}  # a frozen copy keeps a long run on one binary
@@ -206,10 +210,16 @@ fi
 if [ -n "$TWIN" ] && [ ! -f "$OUT/twin" ]; then echo "$TWIN" > "$OUT/twin"; fi
 twin=
 [ -f "$OUT/twin" ] && twin=$(cat "$OUT/twin")
+if [ -n "$HOLD_DESCENT" ] && ! awk -v d="$HOLD_DESCENT" 'BEGIN { exit !(d ~ /^[0-9]*[.]?[0-9]+$/ && d > 0 && d <= 1) }'; then
+  echo "acquire: HOLD_DESCENT '$HOLD_DESCENT' is not a share in (0, 1] (empty: off)" >&2
+  exit 2
+fi
 
 # the generation of a run's first walk (best score >= 1000), or nothing
 first_walk() { awk -F, 'NR > 1 && $3 >= 1000 { print $1; exit }' "$1/history.csv"; }
 done_gens() { tail -n 1 "$1/history.csv" | cut -d, -f1; }
+# the share of the hold a descent's best walked on (DIR/best.hold; 1 before it is written)
+hold_left() { awk '$1 == "share" { s = $2 + 0 } END { printf "%g", s == "" ? 1 : s }' "$1/best.hold" 2>/dev/null || echo 1; }
 # a number field of a summary.json, or nothing
 json_field() { sed -n "s/.*\"$2\":[[:space:]]*\([-0-9.eE+]*\).*/\1/p" "$1" 2>/dev/null || true; }
 # search_run PAR LEVEL HOLD PARTS_OFF OUT [OPTION...]: a run of PAR as the search evaluates
@@ -265,8 +275,9 @@ last_gain() { awk -F, 'NR > 1 { if ($3 != b) { b = $3; g = $1 } } END { print g 
 # not walked by MAX_GENERATIONS; 2, the same, but at MAX_GENERATIONS its best goes on
 # whether or not it walked (and it does not restart); 3, the same as 1, but a stage whose
 # restart stalls too (below), or that has not walked by MAX_GENERATIONS, gives up: it is
-# marked 'gave_up' and returns 1, and the caller takes a smaller step; 0, it runs
-# MAX_GENERATIONS.
+# marked 'gave_up' and returns 1, and the caller takes a smaller step; 4, the hold's descent
+# (stage_descent): the stage ends once its best walked on none of the hold (DIR/best.hold),
+# does not restart, and the script stops at MAX_GENERATIONS; 0, it runs MAX_GENERATIONS.
 # Sets STAGE_DIR to the directory whose best.par is the stage's result.  A stage whose best has
 # not improved for STALL generations without a walk restarts from its best with twice the
 # population (as IPOP-CMA-ES does), in NAME-r: a larger population copes better with a rugged,
@@ -318,7 +329,8 @@ stage() {
       ${fall_stall:+--fall-stall "$fall_stall"} \
       ${stage_hold:+--assist-pitch-moment "${stage_hold% *}" --assist-pitch-damping "${stage_hold#* }"} \
       ${stage_spread:+--start-pitch-spread "$stage_spread"} \
-      ${CYCLE_REF:+--rank-cycle "$CYCLE_REF"} ${twin:+--twin "$twin"} --starts 3 \
+      ${CYCLE_REF:+--rank-cycle "$CYCLE_REF"} ${twin:+--twin "$twin"} \
+      ${stage_descent:+--hold-descent "$stage_descent"} --starts 3 \
       ${7:+--population "$7"} --seed "$SEED" --generations "$first" --threads "$THREADS" \
       --out "$dir" || { echo "acquire: stage $1 failed to start"; exit 1; }
     if [ -n "$hips" ]; then echo "$hips" > "$dir/track_hips"; fi
@@ -326,7 +338,7 @@ stage() {
   while :; do
     g=$(done_gens "$dir")
     w=$(first_walk "$dir")
-    if [ "$5" != 2 ] && [ -z "$w" ] && [ $((g - $(last_gain "$dir"))) -ge "$STALL" ]; then
+    if [ "$5" != 2 ] && [ "$5" != 4 ] && [ -z "$w" ] && [ $((g - $(last_gain "$dir"))) -ge "$STALL" ]; then
       if [ "$5" = 3 ] && [ "${1%-r}" != "$1" ]; then
         echo "acquire: stage $1 stalled at generation $g without a walk; giving up on this step"
         touch "$dir/gave_up"
@@ -343,7 +355,9 @@ stage() {
         return $rc
       fi
     fi
-    if [ "$5" != 0 ] && [ -n "$w" ]; then
+    # the hold's descent: done once its best walked on none of the hold
+    if [ "$5" = 4 ] && [ -n "$w" ] && [ "$(hold_left "$dir")" = 0 ]; then break; fi
+    if [ "$5" != 0 ] && [ "$5" != 4 ] && [ -n "$w" ]; then
       [ "$g" -ge $((w + EXTRA)) ] && break
       # the population walks, not one lone candidate: hand on
       [ -n "$WALK_FRAC" ] && awk -v s="$(walk_share "$dir")" -v f="$WALK_FRAC" 'BEGIN { exit !(s >= f) }' && break
@@ -357,6 +371,7 @@ stage() {
         touch "$dir/gave_up"
         return 1
       fi
+      [ "$5" = 4 ] && { echo "acquire: stage $1 (the hold's descent) had its best on a share $(hold_left "$dir") of the hold after $g generations; stopping (raise GEN_STAGE and run again to continue it)"; exit 1; }
       [ "$5" = 1 ] && [ -z "$w" ] && { echo "acquire: stage $1 (assist $3) found no walk in $g generations; stopping (raise GEN_STAGE and run again to continue it)"; exit 1; }
       break
     fi
@@ -675,8 +690,31 @@ if [ "$PELVIS_PITCH_OFF" = 1 ] && { [ -f "$OUT/pitch_steps" ] || [ -n "$hold_fro
     hold_at
     stage sagittal-h-0 "$STAGE_DIR/best.par" 1 "$GEN_STAGE" 1 sagittal "" "$(hold_parts)"
     prev=$STAGE_DIR/best.par
-    cut_mode=sagittal
-    cut_steps sagittal-h "$HOLD_STEP" "$HOLD_MIN_STEP" hold_parts "the pitch hold" hold_at
+    # With HOLD_DESCENT (a share; off by default) the hold goes in one stage, sagittal-hd, on
+    # the whole hold at its start: optimize --hold-descent takes HOLD_DESCENT of it away after
+    # every generation in which a candidate walked (and gives half of that back after 10 in a
+    # row without), and the stage ends once its best walked on none of it.  The hold steps
+    # start the search anew at each step and wait 30 generations after its first walk (EXTRA);
+    # from acq71's h-0 walker, acq73's steps of 0.125 took 0.25 of the hold away in 62
+    # generations (docs/acquisition.md, "Session 15").  Only in a run whose hold steps have
+    # not begun (the file hold_descent keeps it for the run).
+    hd_begun=
+    for d in "$OUT"/sagittal-h-*; do
+      [ -d "$d" ] && [ "$d" != "$OUT/sagittal-h-0" ] && hd_begun=1
+    done
+    if [ -n "$HOLD_DESCENT" ] && [ ! -f "$OUT/hold_descent" ] && [ -z "$hd_begun" ]; then
+      echo "$HOLD_DESCENT" > "$OUT/hold_descent"
+    fi
+    if [ -f "$OUT/hold_descent" ]; then
+      cut=0
+      hold_at
+      stage_descent=$(cat "$OUT/hold_descent")
+      stage sagittal-hd "$prev" 1 "$GEN_STAGE" 4 sagittal "" "$(hold_parts)"
+      stage_descent=
+    else
+      cut_mode=sagittal
+      cut_steps sagittal-h "$HOLD_STEP" "$HOLD_MIN_STEP" hold_parts "the pitch hold" hold_at
+    fi
     cut_mode=
     stage_hold=
     stage_spread=
