@@ -89,7 +89,8 @@ static void optimize_usage(FILE *f) {
         "                 the hold (moment and damper), from 1; after a generation in which a\n"
         "                 candidate walked it goes down by D, after 10 on one share without a\n"
         "                 walk up by D / 2; a walk on less of it scores higher (0.9 of a walk's\n"
-        "                 rank); DIR/best.hold gives the best's share (in (0, 1]; off)\n"
+        "                 rank) and is kept as the best; DIR/best.hold gives the best's share\n"
+        "                 (D in (0, 1]; off; not with --start-pitch-spread)\n"
         "  --sigma        initial step (CMA-ES), or spread and mutation step (GA), in normalized\n"
         "                 units (default 0.01)\n"
         "  --out DIR      writes DIR/best.par, DIR/history.csv, DIR/checkpoint every generation\n"
@@ -427,6 +428,11 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                                               o.walk.sim.assist_pitch_damping != 0))) {
     fprintf(stderr, "nmsgait optimize: option --hold-descent: it takes the pitch hold away and "
                     "needs --assist > 0 and --assist-pitch-moment or --assist-pitch-damping\n");
+    return NMS_ERR_INPUT;
+  }
+  if (o.walk.hold_descent > 0 && o.walk.start_pitch_spread_Nm > 0) {
+    fprintf(stderr, "nmsgait optimize: options --hold-descent, --start-pitch-spread: the descent "
+                    "takes the whole hold away and the starts' spread would stay; use one\n");
     return NMS_ERR_INPUT;
   }
   if (o.walk.twin.weight > 0 && o.walk.max_time_s > NMS_TWIN_MAX_TIME_S) {

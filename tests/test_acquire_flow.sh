@@ -79,7 +79,8 @@ if [ "$cmd" = optimize ]; then
     if [ -n "$descent" ]; then
       awk -v d="$descent" -v g="$g" -v w="$wk" -v f="${FAKE_HOLD_FLOOR:-0}" 'BEGIN {
         k = w > 0 ? g - 2 : 0; s = 1 - d * k; if (s < f) s = f
-        printf "share %g\nmoment_Nm 0\ndamping_Nm_s_per_rad 0\n", s }' > "$dir/best.hold"
+        if (s <= 0 && ENVIRON["FAKE_HOLD_RESIDUE"] != "") s = 1.3877787807814457e-16
+        printf "share %.17g\nmoment_Nm 0\ndamping_Nm_s_per_rad 0\n", s }' > "$dir/best.hold"
     fi
   done
   touch "$dir/checkpoint"
@@ -792,6 +793,16 @@ FAKE_HOLD_FLOOR=0.5 env -u NO_PULL -u PITCH_STEP -u PITCH_HOLD HOLD_DESCENT=0.25
 [ $? -eq 1 ] && grep -q "stage sagittal-hd (the hold's descent) had its best on a share 0.5 of the hold after 20 generations" "$tmp/hf.out" &&
   ! grep -q -- '--out [^ ]*/frontal$' "$tmp/hf.log" && [ ! -f "$tmp/hf/sagittal-hd/done" ]
 report $? "a descent whose best stays on half of the hold stops the script at GEN_STAGE (exit 1), naming the share"
+# sagittal-h-0 restarted (sagittal-h-0-r) is not a hold step begun: the run is marked and the
+# descent follows; and a best on a residue of rounding (1.4e-16) is on none of the hold
+start "$tmp/hr"
+FAKE_NOWALK_DIR="sagittal-h-0" FAKE_HOLD_RESIDUE=1 env -u NO_PULL -u PITCH_STEP -u PITCH_HOLD \
+  HOLD_DESCENT=0.25 FAKE_LOG=$tmp/hr.log OUT=$tmp/hr NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_FINAL=5 \
+  LEVELS="0.5" STALL=3 HIPS_STEP=0.5 sh "$here/tools/acquire.sh" > "$tmp/hr.out" 2>&1
+[ $? -eq 0 ] && [ -d "$tmp/hr/sagittal-h-0-r" ] && [ "$(cat "$tmp/hr/hold_descent")" = 0.25 ] &&
+  grep -q -- "--out $tmp/hr/sagittal-hd\$" "$tmp/hr.log" && [ -f "$tmp/hr/sagittal-hd/done" ] &&
+  grep -q '^share 1.38' "$tmp/hr/sagittal-hd/best.hold" && grep -q -- "--out $tmp/hr/frontal\$" "$tmp/hr.log"
+report $? "after a restarted sagittal-h-0 the descent still follows; a share of 1.4e-16 ends it"
 # a run whose hold steps have begun (ph) goes on with them: HOLD_DESCENT does not mark it
 env -u NO_PULL -u PITCH_STEP -u PITCH_HOLD HOLD_DESCENT=0.25 FAKE_LOG=$tmp/ph2.log OUT=$tmp/ph \
   NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_FINAL=5 LEVELS="0.5" STALL=3 HIPS_STEP=0.5 \

@@ -100,7 +100,7 @@ static void dir(char *buf, size_t cap, const char *name) {
   snprintf(buf, cap, "%s/%s", tmpdir, name);
 }
 
-/* history.csv without its column wall_s (the last, or the one before the searched hold's) */
+/* history.csv without its column wall_s (the last, or the one before the hold share) */
 static char *history_sans_wall(const char *d) {
   char path[256];
   snprintf(path, sizeof path, "%s/history.csv", d);
@@ -531,6 +531,8 @@ static void test_cli_run(void **st) {
   expect_exit2("--hold-descent 1.5 --out x", "--hold-descent");
   expect_exit2("--hold-descent 0.01 --assist 1 --out x", "--hold-descent"); /* no hold */
   expect_exit2("--hold-descent 0.01 --assist-pitch-moment 10 --out x", "--assist"); /* no aid */
+  expect_exit2("--hold-descent 0.01 --assist 1 --assist-pitch-moment 10 --starts 3 "
+               "--start-pitch-spread 2 --out x", "--start-pitch-spread");
   expect_exit2("--generations 2", "--out");
   expect_exit2("--out", "--out");
   snprintf(args, sizeof args, "--params %s/missing.par --out %s/m", tmpdir, tmpdir);
@@ -556,21 +558,24 @@ static void test_cli_run(void **st) {
 
 
 /* The hold's descent: the cheap objective, but a candidate "walks" only on a share of at
- * least 0.4 of the hold, and the walks score by the share taken away as nms_walk_evaluate's
- * do (1000 + 0.9 (1 - s) + 0.1 rank); the falls do not see it. */
+ * least hold_min (0.4) of the hold, and the walks score by the share taken away as
+ * nms_walk_evaluate's do (1000 + 0.9 (1 - s) + 0.1 rank); the falls do not see it.  With
+ * hold_rank_top, the rank is 1 on the whole hold and 0 on any less. */
 typedef struct {
   int ncall;
   double share[8192];
 } hold_cfg;
+static double hold_min = 0.4;
+static int hold_rank_top = 0;
 
 static int cheap_hold(const nms_model *m, const nms_params *p, const nms_walk_options *o,
                       nms_walk_eval *ev, nms_error *err, void *user) {
   if (cheap(m, p, o, ev, err, NULL)) return -1;
   hold_cfg *c = user;
   if (c && c->ncall < 8192) c->share[c->ncall++] = o->hold_share;
-  ev->walked &= o->hold_share >= 0.4;
-  if (ev->walked)
-    ev->score = NMS_WALK_SCORE + 0.9 * (1.0 - o->hold_share) + 0.1 * ev->criterion / 100.0;
+  ev->walked &= o->hold_share >= hold_min;
+  double rank = hold_rank_top ? (o->hold_share == 1.0) : ev->criterion / 100.0;
+  if (ev->walked) ev->score = NMS_WALK_SCORE + 0.9 * (1.0 - o->hold_share) + 0.1 * rank;
   else if (ev->score > NMS_WALK_SCORE)
     ev->score = ev->distance_m + 0.5 * ev->time_s;
   ev->hold_share = o->hold_share;
@@ -672,9 +677,60 @@ static void test_hold_descent(void **st) {
   assert_close(file_share(dr, 50.0, 10.0), best, 0.0);
   assert_close(rr.best.hold_share, best, 0.0);
   assert_close(rr.hold_share, r1.hold_share, 0.0);
-  /* refused: no hold, or a descent that is no share */
-  o.stop_after = 0;
+  /* a step of 0.1 (not exact in binary) reaches none of the hold, 0 exactly, where every
+   * candidate walks; and a walk on less of the hold is kept as the best though it scores
+   * less (rank 1 on the whole hold, 0 below: 1000.1 against 1000.09) */
   nms_error err = {0};
+  o.stop_after = 0;
+  hold_min = 0.0;
+  hold_rank_top = 1;
+  o.walk.hold_descent = 0.1;
+  o.walk.sim.assist_pitch_moment_Nm = 50.0;
+  o.walk.sim.assist_pitch_damping = 10.0;
+  o.generations = 60;
+  o.objective_user = NULL;
+  dir(d2, sizeof d2, "hold_tenth");
+  run_ok(&start, &o, d2, &r2);
+  hold_min = 0.4;
+  hold_rank_top = 0;
+  printf("descent 0.1: the best on %.17g of the hold, the next generation on %.17g\n",
+         r2.best.hold_share, r2.hold_share);
+  assert_true(r2.best.walked);
+  assert_true(r2.hold_share == 0.0 && r2.best.hold_share == 0.0);
+  assert_true(file_share(d2, 50.0, 10.0) == 0.0);
+  /* the first walk on 0.9 (1000.09) replaced the one on the whole hold (1000.1): the
+   * history's best score falls once */
+  snprintf(path, sizeof path, "%s/history.csv", d2);
+  h = slurp(path, NULL);
+  int falls = 0, zero = 0;
+  double prev = -INFINITY;
+  for (char *line = strchr(h, '\n') + 1; *line; line = strchr(line, '\n') + 1) {
+    double b = atof(strchr(strchr(line, ',') + 1, ',') + 1);
+    char *nl = strchr(line, '\n'), *last = nl;
+    while (last[-1] != ',') last--;
+    double row_share = atof(last);
+    assert_false(row_share > 0 && row_share < 1e-9); /* (no residue: 1 - 10 x 0.1 is 1.4e-16) */
+    zero += row_share == 0.0;
+    if (b < prev) {
+      falls++;
+      assert_close(prev, NMS_WALK_SCORE + 0.1, 1e-9);
+      assert_close(b, NMS_WALK_SCORE + 0.9 * 0.1, 1e-9);
+    }
+    prev = b;
+  }
+  free(h);
+  assert_int_equal(falls, 1);
+  assert_true(zero > 0);
+  /* refused: no hold, or a descent that is no share, or one with the starts' spread */
+  o.walk.hold_descent = D;
+  o.walk.start_pitch_spread_Nm = 5.0;
+  o.walk.starts = 3;
+  dir(d2, sizeof d2, "hold_spread");
+  assert_int_equal(nms_optimize(model, &start, &o, d2, &r2, &err), -1);
+  assert_int_equal(err.code, NMS_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "spread"));
+  o.walk.start_pitch_spread_Nm = 0.0;
+  o.walk.starts = 1;
   dir(d2, sizeof d2, "hold_bad");
   o.walk.hold_descent = 1.5;
   assert_int_equal(nms_optimize(model, &start, &o, d2, &r2, &err), -1);
@@ -961,8 +1017,8 @@ static void test_checkpoint_v6s13(void **st) {
 }
 
 /* A version-6 checkpoint of session 14's layout (tests/data/checkpoint-v6s14: written by the
- * build of session 14, before the searched hold; as checkpoint-v6s13, with the twin 5 and a
- * push, t 0.1 s, 0.1 s, 20 N forward, as well): its options read as given, the searched hold
+ * build of session 14, before the hold's descent; as checkpoint-v6s13, with the twin 5 and a
+ * push, t 0.1 s, 0.1 s, 20 N forward, as well): its options read as given, the descent
  * off, and generation 3 is the session-14 build's. */
 static void test_checkpoint_v6s14(void **st) {
   (void)st;

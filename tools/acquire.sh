@@ -220,6 +220,8 @@ first_walk() { awk -F, 'NR > 1 && $3 >= 1000 { print $1; exit }' "$1/history.csv
 done_gens() { tail -n 1 "$1/history.csv" | cut -d, -f1; }
 # the share of the hold a descent's best walked on (DIR/best.hold; 1 before it is written)
 hold_left() { awk '$1 == "share" { s = $2 + 0 } END { printf "%g", s == "" ? 1 : s }' "$1/best.hold" 2>/dev/null || echo 1; }
+# and whether it is none (below 1e-9)
+hold_none() { awk -v s="$(hold_left "$1")" 'BEGIN { exit !(s < 1e-9) }'; }
 # a number field of a summary.json, or nothing
 json_field() { sed -n "s/.*\"$2\":[[:space:]]*\([-0-9.eE+]*\).*/\1/p" "$1" 2>/dev/null || true; }
 # search_run PAR LEVEL HOLD PARTS_OFF OUT [OPTION...]: a run of PAR as the search evaluates
@@ -356,7 +358,7 @@ stage() {
       fi
     fi
     # the hold's descent: done once its best walked on none of the hold
-    if [ "$5" = 4 ] && [ -n "$w" ] && [ "$(hold_left "$dir")" = 0 ]; then break; fi
+    if [ "$5" = 4 ] && [ -n "$w" ] && hold_none "$dir"; then break; fi
     if [ "$5" != 0 ] && [ "$5" != 4 ] && [ -n "$w" ]; then
       [ "$g" -ge $((w + EXTRA)) ] && break
       # the population walks, not one lone candidate: hand on
@@ -700,7 +702,8 @@ if [ "$PELVIS_PITCH_OFF" = 1 ] && { [ -f "$OUT/pitch_steps" ] || [ -n "$hold_fro
     # not begun (the file hold_descent keeps it for the run).
     hd_begun=
     for d in "$OUT"/sagittal-h-*; do
-      [ -d "$d" ] && [ "$d" != "$OUT/sagittal-h-0" ] && hd_begun=1
+      # (sagittal-h-0 and its restarts are before the steps)
+      case ${d##*/} in sagittal-h-0 | sagittal-h-0-r*) ;; *) [ -d "$d" ] && hd_begun=1 ;; esac
     done
     if [ -n "$HOLD_DESCENT" ] && [ ! -f "$OUT/hold_descent" ] && [ -z "$hd_begun" ]; then
       echo "$HOLD_DESCENT" > "$OUT/hold_descent"

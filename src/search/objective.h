@@ -175,8 +175,9 @@ typedef struct {
    * every generation in which a candidate walked, and raises by half of that after
    * NMS_HOLD_WAIT_GENS generations in a row on one share without a walk; a walk scores
    *   1000 + NMS_HOLD_WALK_SHARE (1 - hold_share) + (1 - NMS_HOLD_WALK_SHARE) rank,
-   * rank the assisted walk's (above), so that a walk on less of the hold ranks first and the
-   * best kept is the walker on the least.  It takes the hold away in small steps, each
+   * rank the assisted walk's (above), so that a walk on less of the hold ranks first (within
+   * a generation the term is one constant; search/optimize keeps as the best the walk on the
+   * least share, whatever the ranks).  It takes the hold away in small steps, each
    * taken as soon as something walks, where the recipe's hold steps take fixed shares in
    * stages, each of which waits 30 generations after its first walk and starts the search
    * anew (docs/acquisition.md, "Session 15").  (A first form, the share a searched

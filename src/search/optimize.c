@@ -378,10 +378,12 @@ static int get_run(nms_rbuf *b, run_t *r, unsigned ver, char *why, size_t cap) {
   const int hold = o->walk.hold_descent > 0;
   if (!(o->walk.hold_descent >= 0 && o->walk.hold_descent <= 1) ||
       (hold && !(o->walk.hold_share >= 0 && o->walk.hold_share <= 1))) {
-    snprintf(why, cap, "bad hold descent %g or share %g", o->walk.hold_descent,
-             o->walk.hold_share);
+    snprintf(why, cap, "bad hold descent %g or share %g (written by another build? resume it "
+             "with the build that wrote it)", o->walk.hold_descent, o->walk.hold_share);
     return -1;
   }
+  /* (a layout before the descent reads its share as 0: it means the whole hold, unused) */
+  if (!hold) o->walk.hold_share = 1.0;
   r->best_hold_share = hold ? nms_rbuf_f64(b) : 1.0;
   if (!(r->best_hold_share >= 0 && r->best_hold_share <= 1)) {
     snprintf(why, cap, "bad share of the hold %g", r->best_hold_share);
@@ -389,7 +391,8 @@ static int get_run(nms_rbuf *b, run_t *r, unsigned ver, char *why, size_t cap) {
   }
   r->best_ev.hold_share = r->best_hold_share;
   uint64_t nh = nms_rbuf_u64(b);
-  if (b->err || nh > (uint64_t)NMS_OPT_MAX_GENERATIONS || nh > (b->len - b->pos) / 104) {
+  if (b->err || nh > (uint64_t)NMS_OPT_MAX_GENERATIONS ||
+      nh > (b->len - b->pos) / (hold ? 112 : 104)) {
     snprintf(why, cap, "truncated or bad state section");
     return -1;
   }
@@ -898,7 +901,16 @@ static int run_loop(const nms_model *m, run_t *r, const char *dir, const nms_opt
     }
     if (r->opt.algorithm == NMS_ALG_GA) nms_ga_tell(r->ga, f);
     else nms_cmaes_tell(r->es, f);
-    if (!r->has_best || score[gbest] > r->best_score) {
+    int better = !r->has_best || score[gbest] > r->best_score;
+    /* with the hold's descent, a walk on less of the hold replaces a walk on more whatever
+     * their ranks (the score's 0.9 (1 - share) alone would let a better rank one step up
+     * win: 0.1 rank can outweigh 0.9 D), and never the other way round */
+    if (r->opt.walk.hold_descent > 0 && r->has_best && r->best_ev.walked && !rc[gbest] &&
+        ev[gbest].walked) {
+      const double s = r->opt.walk.hold_share;
+      better = s < r->best_hold_share || (s == r->best_hold_share && score[gbest] > r->best_score);
+    }
+    if (better) {
       candidate_params(r, &r->base, X + (size_t)gbest * n, cand);
       r->best_params = *cand;
       r->best_score = score[gbest];
@@ -950,6 +962,9 @@ static int run_loop(const nms_model *m, run_t *r, const char *dir, const nms_opt
         k++;
       if (walked) w->hold_share = fmax(0.0, w->hold_share - w->hold_descent);
       else if (k >= NMS_HOLD_WAIT_GENS) w->hold_share = fmin(1.0, w->hold_share + 0.5 * w->hold_descent);
+      /* (repeated steps of D leave a residue where they should reach 0: 1 - 10 x 0.1 is
+       * 1.4e-16; none of the hold is 0) */
+      if (w->hold_share < 1e-9) w->hold_share = 0.0;
     }
     if (write_outputs(r, dir, err)) goto done;
     session_gens++;
@@ -1047,6 +1062,12 @@ int nms_optimize(const nms_model *m, const nms_params *start, const nms_optimize
   if (!(o->walk.hold_descent >= 0 && o->walk.hold_descent <= 1)) {
     nms_error_set(err, NMS_ERR_INPUT, "optimize: the hold's descent %g is not a share in [0, 1]",
                   o->walk.hold_descent);
+    run_free(r);
+    return -1;
+  }
+  if (o->walk.hold_descent > 0 && o->walk.start_pitch_spread_Nm != 0) {
+    nms_error_set(err, NMS_ERR_INPUT, "optimize: the hold's descent takes the whole hold away, "
+                  "and the starts' pitch spread would stay: use one or the other");
     run_free(r);
     return -1;
   }
