@@ -203,14 +203,16 @@ if [ -z "${TWIN+set}" ]; then
   TWIN=
   [ -d "$OUT/sagittal" ] || TWIN=20
 fi
-if [ -n "$TWIN" ] && ! awk -v w="$TWIN" 'BEGIN { exit !(w ~ /^[0-9]*[.]?[0-9]+$/ && w > 0 && w <= 100) }'; then
+# num_in VALUE HI: VALUE is a plain number in (0, HI]
+num_in() { awk -v v="$1" -v h="$2" 'BEGIN { exit !(v ~ /^[0-9]*[.]?[0-9]+$/ && v > 0 && v <= h) }'; }
+if [ -n "$TWIN" ] && ! num_in "$TWIN" 100; then
   echo "acquire: TWIN '$TWIN' is not a weight in (0, 100] (empty: off)" >&2
   exit 2
 fi
 if [ -n "$TWIN" ] && [ ! -f "$OUT/twin" ]; then echo "$TWIN" > "$OUT/twin"; fi
 twin=
 [ -f "$OUT/twin" ] && twin=$(cat "$OUT/twin")
-if [ -n "$HOLD_DESCENT" ] && ! awk -v d="$HOLD_DESCENT" 'BEGIN { exit !(d ~ /^[0-9]*[.]?[0-9]+$/ && d > 0 && d <= 1) }'; then
+if [ -n "$HOLD_DESCENT" ] && ! num_in "$HOLD_DESCENT" 1; then
   echo "acquire: HOLD_DESCENT '$HOLD_DESCENT' is not a share in (0, 1] (empty: off)" >&2
   exit 2
 fi
@@ -697,8 +699,9 @@ if [ "$PELVIS_PITCH_OFF" = 1 ] && { [ -f "$OUT/pitch_steps" ] || [ -n "$hold_fro
     # every generation in which a candidate walked (and gives half of that back after 10 in a
     # row without), and the stage ends once its best walked on none of it.  The hold steps
     # start the search anew at each step and wait 30 generations after its first walk (EXTRA);
-    # from acq71's h-0 walker, acq73's steps of 0.125 took 0.25 of the hold away in 62
-    # generations (docs/acquisition.md, "Session 15").  Only in a run whose hold steps have
+    # from acq71's h-0 walker, acq73's steps of 0.125 walked with 0.25 of the hold away at
+    # generation 50 and then stalled, the descent hd (0.02) had 0.44 away at generation 140
+    # (docs/acquisition.md, "Session 15").  Only in a run whose hold steps have
     # not begun (the file hold_descent keeps it for the run).
     hd_begun=
     for d in "$OUT"/sagittal-h-*; do

@@ -65,8 +65,7 @@ typedef struct {
   int has_best;
   double best_score;
   nms_walk_eval best_ev;
-  nms_params best_params;
-  double best_hold_share; /* with the hold's descent: the share best.par walked on (best.hold) */
+  nms_params best_params; /* (with the hold's descent, best_ev.hold_share is its share) */
   hist_row *hist;
   size_t nhist, caphist;
   nms_cmaes *es;
@@ -321,7 +320,7 @@ static void put_run(nms_wbuf *b, const run_t *r) {
   put_params(b, &r->best_params);
   /* (only a run with the hold's descent, which no earlier build wrote, has these) */
   const int hold = o->walk.hold_descent > 0;
-  if (hold) nms_wbuf_f64(b, r->best_hold_share);
+  if (hold) nms_wbuf_f64(b, r->best_ev.hold_share);
   nms_wbuf_u64(b, (uint64_t)r->nhist);
   for (size_t i = 0; i < r->nhist; i++) put_row(b, &r->hist[i], hold);
   if (o->algorithm == NMS_ALG_GA) nms_ga_save(r->ga, b);
@@ -384,12 +383,11 @@ static int get_run(nms_rbuf *b, run_t *r, unsigned ver, char *why, size_t cap) {
   }
   /* (a layout before the descent reads its share as 0: it means the whole hold, unused) */
   if (!hold) o->walk.hold_share = 1.0;
-  r->best_hold_share = hold ? nms_rbuf_f64(b) : 1.0;
-  if (!(r->best_hold_share >= 0 && r->best_hold_share <= 1)) {
-    snprintf(why, cap, "bad share of the hold %g", r->best_hold_share);
+  r->best_ev.hold_share = hold ? nms_rbuf_f64(b) : 1.0;
+  if (!(r->best_ev.hold_share >= 0 && r->best_ev.hold_share <= 1)) {
+    snprintf(why, cap, "bad share of the hold %g", r->best_ev.hold_share);
     return -1;
   }
-  r->best_ev.hold_share = r->best_hold_share;
   uint64_t nh = nms_rbuf_u64(b);
   if (b->err || nh > (uint64_t)NMS_OPT_MAX_GENERATIONS ||
       nh > (b->len - b->pos) / (hold ? 112 : 104)) {
@@ -565,8 +563,8 @@ static int write_outputs(const run_t *r, const char *dir, nms_error *err) {
       const nms_options *o = &r->opt.walk.sim;
       char t[256];
       int k = snprintf(t, sizeof t, "share %.17g\nmoment_Nm %.17g\ndamping_Nm_s_per_rad %.17g\n",
-                       r->best_hold_share, o->assist_pitch_moment_Nm * r->best_hold_share,
-                       o->assist_pitch_damping * r->best_hold_share);
+                       r->best_ev.hold_share, o->assist_pitch_moment_Nm * r->best_ev.hold_share,
+                       o->assist_pitch_damping * r->best_ev.hold_share);
       if (write_atomic(dir, "best.hold", t, (size_t)k, err)) return -1;
     }
   }
@@ -908,7 +906,8 @@ static int run_loop(const nms_model *m, run_t *r, const char *dir, const nms_opt
     if (r->opt.walk.hold_descent > 0 && r->has_best && r->best_ev.walked && !rc[gbest] &&
         ev[gbest].walked) {
       const double s = r->opt.walk.hold_share;
-      better = s < r->best_hold_share || (s == r->best_hold_share && score[gbest] > r->best_score);
+      better = s < r->best_ev.hold_share ||
+               (s == r->best_ev.hold_share && score[gbest] > r->best_score);
     }
     if (better) {
       candidate_params(r, &r->base, X + (size_t)gbest * n, cand);
@@ -916,7 +915,7 @@ static int run_loop(const nms_model *m, run_t *r, const char *dir, const nms_opt
       r->best_score = score[gbest];
       r->best_ev = ev[gbest];
       if (rc[gbest]) memset(&r->best_ev, 0, sizeof r->best_ev), r->best_ev.score = -INFINITY;
-      r->best_hold_share = r->best_ev.hold_share = r->opt.walk.hold_share;
+      r->best_ev.hold_share = r->opt.walk.hold_share;
       r->has_best = 1;
     }
     /* the paper's initial-condition update */
@@ -957,7 +956,8 @@ static int run_loop(const nms_model *m, run_t *r, const char *dir, const nms_opt
     if (r->opt.walk.hold_descent > 0) {
       nms_walk_options *w = &r->opt.walk;
       size_t k = 0;
-      while (k < r->nhist && r->hist[r->nhist - 1 - k].hold_share == w->hold_share &&
+      while (k < NMS_HOLD_WAIT_GENS && k < r->nhist &&
+             r->hist[r->nhist - 1 - k].hold_share == w->hold_share &&
              r->hist[r->nhist - 1 - k].walked_count == 0)
         k++;
       if (walked) w->hold_share = fmax(0.0, w->hold_share - w->hold_descent);
@@ -1079,7 +1079,7 @@ int nms_optimize(const nms_model *m, const nms_params *start, const nms_optimize
     return -1;
   }
   /* (the descent starts from the whole of the stage's hold) */
-  r->opt.walk.hold_share = r->best_hold_share = 1.0;
+  r->opt.walk.hold_share = r->best_ev.hold_share = 1.0;
   int maxpop = o->algorithm == NMS_ALG_GA ? NMS_GA_MAXPOP : NMS_CMA_MAXLAMBDA;
   int minpop = o->algorithm == NMS_ALG_GA ? 4 : 2;
   int L = o->population ? o->population : nms_optimize_default_population(o->algorithm, r->n);
