@@ -91,6 +91,10 @@ static void optimize_usage(FILE *f) {
         "                 walk up by D / 2; a walk on less of it scores higher (0.9 of a walk's\n"
         "                 rank) and is kept as the best; DIR/best.hold gives the best's share\n"
         "                 (D in (0, 1]; off; not with --start-pitch-spread)\n"
+        "  --descent-of LIST  with --hold-descent: what the descent takes away, the pitch hold\n"
+        "                 (hold) and parts of the aid by their --assist-off names, e.g.\n"
+        "                 \"thorax\" or \"hold,thorax\" (a part at its stage level times the\n"
+        "                 share; best.hold gives cut_PART, its --assist-off share) (hold)\n"
         "  --sigma        initial step (CMA-ES), or spread and mutation step (GA), in normalized\n"
         "                 units (default 0.01)\n"
         "  --out DIR      writes DIR/best.par, DIR/history.csv, DIR/checkpoint every generation\n"
@@ -231,9 +235,12 @@ static void report(const nms_optimize_result *r, const char *dir) {
   else
     printf("best score %.10g: falls after %d steps, %.2f m in %.2f s (no candidate walked yet)\n",
            r->best_score, r->best.steps, r->best.distance_m, r->best.time_s);
-  if (r->hold_descent > 0)
-    printf("the best's share of the pitch hold: %.6g (best.hold); the next generation's: %.6g\n",
-           r->best.hold_share, r->hold_share);
+  if (r->hold_descent > 0) {
+    char what[128];
+    nms_descent_format(r->descent_of, what, sizeof what);
+    printf("the best's share of the descended aid (%s): %.6g (best.hold); the next "
+           "generation's: %.6g\n", what, r->best.hold_share, r->hold_share);
+  }
   if (r->failed_evaluations)
     printf("%ld evaluations failed (scored -inf; see the messages above)\n", r->failed_evaluations);
   printf("outputs in %s/ (best.par, history.csv, checkpoint)\n", dir);
@@ -268,7 +275,7 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                         "--rank-cycle", "--starts", "--start-pitch-spread",
                                         "--assist-off", "--assist-pitch-moment",
                                         "--assist-pitch-damping", "--push", "--twin",
-                                        "--hold-descent"};
+                                        "--hold-descent", "--descent-of"};
     int ok = 0;
     for (size_t k = 0; k < sizeof known / sizeof *known; k++) ok |= !strcmp(a, known[k]);
     if (!ok) {
@@ -376,6 +383,12 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     } else if (!strcmp(a, "--hold-descent")) {
       if (parse_pos(a, v, 1.0, &d)) return NMS_ERR_INPUT;
       o.walk.hold_descent = d;
+    } else if (!strcmp(a, "--descent-of")) {
+      nms_error derr;
+      if (nms_descent_parse(v, &o.walk.descent_of, &derr)) {
+        fprintf(stderr, "nmsgait optimize: option --descent-of: %s\n", derr.msg);
+        return NMS_ERR_INPUT;
+      }
     } else if (!strcmp(a, "--push")) {
       if (npush == NMS_MAX_PUSH) return opt_fail(a, v, "is one push too many (at most 16)");
       push_spec[npush++] = v;
@@ -424,13 +437,19 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                     "pitch hold is a part of the aid and needs --assist > 0\n");
     return NMS_ERR_INPUT;
   }
-  if (o.walk.hold_descent > 0 && !(o.walk.sim.assist > 0 && (o.walk.sim.assist_pitch_moment_Nm != 0 ||
-                                                              o.walk.sim.assist_pitch_damping != 0))) {
+  if (o.walk.descent_of && !(o.walk.hold_descent > 0)) {
+    fprintf(stderr, "nmsgait optimize: option --descent-of: it says what the descent takes away "
+                    "and needs --hold-descent\n");
+    return NMS_ERR_INPUT;
+  }
+  const int hold_down = o.walk.hold_descent > 0 && (nms_descent_mask(&o.walk) & NMS_DESCENT_HOLD);
+  if (hold_down && !(o.walk.sim.assist > 0 && (o.walk.sim.assist_pitch_moment_Nm != 0 ||
+                                               o.walk.sim.assist_pitch_damping != 0))) {
     fprintf(stderr, "nmsgait optimize: option --hold-descent: it takes the pitch hold away and "
                     "needs --assist > 0 and --assist-pitch-moment or --assist-pitch-damping\n");
     return NMS_ERR_INPUT;
   }
-  if (o.walk.hold_descent > 0 && o.walk.start_pitch_spread_Nm > 0) {
+  if (hold_down && o.walk.start_pitch_spread_Nm > 0) {
     fprintf(stderr, "nmsgait optimize: options --hold-descent, --start-pitch-spread: the descent "
                     "takes the whole hold away and the starts' spread would stay; use one\n");
     return NMS_ERR_INPUT;

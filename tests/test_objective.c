@@ -717,6 +717,87 @@ static void test_hold_descent(void **st) {
   nms_model_free(m);
 }
 
+/* What the descent takes away (descent_of): the thorax spring at a share of its stage level
+ * is the run with that part's --assist-off share set by hand (1 - s (1 - c)), the hold
+ * untouched; with the hold too, both scaled; and the list's reader and writer. */
+static void test_descent_of(void **st) {
+  (void)st;
+  nms_error err;
+  nms_params p;
+  nms_walk_options o;
+  nms_model *m = reference_setup(&p, &o);
+  nms_options_default(&o.sim);
+  o.sim.assist = 1.0;
+  o.sim.locked = NMS_LOCK_SAGITTAL;
+  o.steps = 1;
+  o.min_distance_m = -100.0;
+  o.min_time_s = 0.0;
+  o.sim.assist_pitch_moment_Nm = 60.0;
+  o.sim.assist_pitch_damping = 30.0;
+  o.sim.assist_cut[NMS_ASSIST_thorax] = 0.2; /* the stage has 0.8 of the thorax spring */
+  const uint64_t masks[] = {NMS_DESCENT_PART(NMS_ASSIST_thorax),
+                            NMS_DESCENT_HOLD | NMS_DESCENT_PART(NMS_ASSIST_thorax)};
+  const double s = 0.35;
+  for (int i = 0; i < 2; i++) {
+    nms_walk_options hand = o, srch = o;
+    hand.sim.assist_cut[NMS_ASSIST_thorax] = 1.0 - 0.35 * 0.8; /* 0.72 of it away */
+    if (masks[i] & NMS_DESCENT_HOLD) {
+      hand.sim.assist_pitch_moment_Nm *= s;
+      hand.sim.assist_pitch_damping *= s;
+    }
+    srch.hold_descent = 0.1;
+    srch.hold_share = s;
+    srch.descent_of = masks[i];
+    nms_walk_eval eh, es;
+    assert_int_equal(nms_walk_evaluate(m, &p, &hand, &eh, &err), 0);
+    assert_int_equal(nms_walk_evaluate(m, &p, &srch, &es, &err), 0);
+    printf("  mask %#llx: %s %.4f m in %.4f s, load %.6f (by hand %.6f)\n",
+           (unsigned long long)masks[i], es.walked ? "walks" : "falls", es.distance_m, es.time_s,
+           es.assist_load, eh.assist_load);
+    assert_true(eh.walked && es.walked);
+    assert_true(es.distance_m == eh.distance_m && es.time_s == eh.time_s &&
+                es.assist_load == eh.assist_load);
+    assert_close(es.score, NMS_WALK_SCORE + 0.9 * (1.0 - s) + 0.1 * (eh.score - NMS_WALK_SCORE),
+                 1e-12);
+  }
+  /* the thorax spring's share changes the run (else the above would not test it), and the
+   * hold alone (descent_of 0) leaves the thorax spring as the stage has it */
+  nms_walk_options thor = o, hold0 = o, hand0 = o;
+  thor.sim.assist_cut[NMS_ASSIST_thorax] = 0.72;
+  hold0.hold_descent = 0.1;
+  hold0.hold_share = s;
+  hand0.sim.assist_pitch_moment_Nm *= s;
+  hand0.sim.assist_pitch_damping *= s;
+  nms_walk_eval et, ef, e0, eh0;
+  assert_int_equal(nms_walk_evaluate(m, &p, &thor, &et, &err), 0);
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &ef, &err), 0);
+  assert_int_equal(nms_walk_evaluate(m, &p, &hold0, &e0, &err), 0);
+  assert_int_equal(nms_walk_evaluate(m, &p, &hand0, &eh0, &err), 0);
+  assert_true(et.assist_load != ef.assist_load);
+  assert_true(e0.assist_load == eh0.assist_load && e0.distance_m == eh0.distance_m);
+  assert_true(nms_descent_mask(&hold0) == NMS_DESCENT_HOLD);
+  nms_model_free(m);
+
+  /* the list */
+  uint64_t mk = 0;
+  char buf[128];
+  assert_int_equal(nms_descent_parse("hold,thorax", &mk, &err), 0);
+  assert_true(mk == (NMS_DESCENT_HOLD | NMS_DESCENT_PART(NMS_ASSIST_thorax)));
+  nms_descent_format(mk, buf, sizeof buf);
+  assert_string_equal(buf, "hold,thorax");
+  assert_int_equal(nms_descent_parse("pelvis_pitch,harness", &mk, &err), 0);
+  assert_true(mk == (NMS_DESCENT_PART(NMS_ASSIST_pelvis_pitch) | NMS_DESCENT_PART(NMS_ASSIST_harness)));
+  nms_descent_format(mk, buf, sizeof buf);
+  assert_string_equal(buf, "harness,pelvis_pitch");
+  const char *bad[] = {"", "holdx", "thorax,thorax", "thorax=0.5", "none", "hold,", ",hold", "pelvis_pitc"};
+  for (size_t k = 0; k < sizeof bad / sizeof *bad; k++) {
+    uint64_t keep = 42;
+    assert_int_equal(nms_descent_parse(bad[k], &keep, &err), -1);
+    assert_true(keep == 42);
+    printf("  '%s': %s\n", bad[k], err.msg);
+  }
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_fall_score),
@@ -726,6 +807,7 @@ int main(void) {
       cmocka_unit_test(test_start_pitch_spread),
       cmocka_unit_test(test_twin),
       cmocka_unit_test(test_hold_descent),
+      cmocka_unit_test(test_descent_of),
       cmocka_unit_test(test_track_limit),
       cmocka_unit_test(test_track_hips),
       cmocka_unit_test(test_track_pelvis),

@@ -486,8 +486,8 @@ static void test_cli_run(void **st) {
   int rc = sh(cmd, err, sizeof err);
   if (rc) fail_msg("exit %d: %s", rc, err);
   double wall = now() - t0;
+  /* (speed is nmsgait bench's to measure, not a test's) */
   printf("nmsgait optimize, 2 generations x 4 evaluations: %.2f s\n", wall);
-  assert_true(wall < 30);
   snprintf(path, sizeof path, "%s/best.par", d);
   nms_params p;
   nms_error e = {0};
@@ -533,6 +533,13 @@ static void test_cli_run(void **st) {
   expect_exit2("--hold-descent 0.01 --assist-pitch-moment 10 --out x", "--assist"); /* no aid */
   expect_exit2("--hold-descent 0.01 --assist 1 --assist-pitch-moment 10 --starts 3 "
                "--start-pitch-spread 2 --out x", "--start-pitch-spread");
+  expect_exit2("--descent-of thorax --assist 1 --out x", "--descent-of"); /* no descent */
+  expect_exit2("--hold-descent 0.01 --assist 1 --descent-of thorax,frob --out x", "frob");
+  expect_exit2("--hold-descent 0.01 --assist 1 --descent-of thorax=0.5 --out x", "thorax=0.5");
+  expect_exit2("--hold-descent 0.01 --assist 1 --descent-of hold --out x", "--hold-descent");
+  /* (a part the stage does not have: the library's check, named) */
+  expect_exit2("--hold-descent 0.01 --assist 1 --assist-off thorax --descent-of thorax --out x",
+               "part thorax");
   expect_exit2("--generations 2", "--out");
   expect_exit2("--out", "--out");
   snprintf(args, sizeof args, "--params %s/missing.par --out %s/m", tmpdir, tmpdir);
@@ -740,6 +747,81 @@ static void test_hold_descent(void **st) {
   assert_int_equal(nms_optimize(model, &start, &o, d2, &r2, &err), -1);
   assert_int_equal(err.code, NMS_ERR_INPUT);
   assert_non_null(strstr(err.msg, "hold's descent"));
+}
+
+/* A descent of a part of the aid (descent_of: the thorax spring, of which the stage has
+ * 0.8), without a hold: the shares follow the descent's rule as for the hold (the cheap
+ * objective walks from 0.4 on); best.hold gives the share and the thorax spring's
+ * --assist-off share it comes to, 1 - s 0.8, and no hold; the checkpoint keeps what the
+ * descent takes away (peek), and a stop and resume gives the same files; refused: a part the
+ * stage does not have, a set without a descent, bits of no part. */
+static void test_descent_of_part(void **st) {
+  (void)st;
+  nms_params start;
+  start_params(&start);
+  nms_optimize_options o;
+  static hold_cfg c;
+  memset(&c, 0, sizeof c);
+  const double D = 0.0625;
+  const int G = 60;
+  options(&o, NMS_ALG_CMAES, G, 1, NULL);
+  o.objective = cheap_hold;
+  o.objective_user = &c;
+  o.walk.sim.assist = 1.0;
+  o.walk.sim.assist_cut[NMS_ASSIST_thorax] = 0.2;
+  o.walk.hold_descent = D;
+  o.walk.descent_of = NMS_DESCENT_PART(NMS_ASSIST_thorax);
+  char d1[128], dr[128], path[256];
+  dir(d1, sizeof d1, "descent_thorax");
+  dir(dr, sizeof dr, "descent_thorax_r");
+  nms_optimize_result r1, rr;
+  run_ok(&start, &o, d1, &r1);
+  assert_int_equal(c.ncall, G * r1.population);
+  assert_true(r1.descent_of == NMS_DESCENT_PART(NMS_ASSIST_thorax));
+  assert_true(r1.best.walked);
+  assert_true(r1.best.hold_share >= 0.4 && r1.best.hold_share < 0.4 + D);
+  snprintf(path, sizeof path, "%s/best.hold", d1);
+  char *s = slurp(path, NULL);
+  double share = NAN, cut = NAN;
+  assert_int_equal(sscanf(s, "share %lf\ncut_thorax %lf\n", &share, &cut), 2);
+  assert_null(strstr(s, "moment_Nm"));
+  free(s);
+  printf("thorax descent %.4f: best.par on %.4f of the stage's thorax spring, --assist-off "
+         "thorax=%.6f\n", D, share, cut);
+  assert_close(share, r1.best.hold_share, 0.0);
+  assert_close(cut, 1.0 - share * 0.8, 1e-15);
+  /* the checkpoint keeps it */
+  nms_optimize_options peek;
+  int done = 0;
+  nms_error err = {0};
+  if (nms_optimize_peek(d1, &peek, &done, &err)) fail_msg("peek: %s", err.msg);
+  assert_true(peek.walk.descent_of == NMS_DESCENT_PART(NMS_ASSIST_thorax));
+  assert_close(peek.walk.hold_descent, D, 0.0);
+  o.objective_user = NULL;
+  o.stop_after = 17;
+  run_ok(&start, &o, dr, &rr);
+  nms_optimize_options ses = o;
+  ses.stop_after = 0;
+  resume_ok(dr, 0, &ses, &rr);
+  same_result(d1, dr);
+  assert_close(rr.best.hold_share, r1.best.hold_share, 0.0);
+  /* refused */
+  o.stop_after = 0;
+  char d2[128];
+  dir(d2, sizeof d2, "descent_refused");
+  nms_optimize_result r2;
+  o.walk.sim.assist_cut[NMS_ASSIST_thorax] = 1.0;
+  assert_int_equal(nms_optimize(model, &start, &o, d2, &r2, &err), -1);
+  assert_int_equal(err.code, NMS_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "part thorax"));
+  o.walk.sim.assist_cut[NMS_ASSIST_thorax] = 0.2;
+  o.walk.hold_descent = 0.0;
+  assert_int_equal(nms_optimize(model, &start, &o, d2, &r2, &err), -1);
+  assert_int_equal(err.code, NMS_ERR_INPUT);
+  o.walk.hold_descent = D;
+  o.walk.descent_of = NMS_DESCENT_HOLD << 1;
+  assert_int_equal(nms_optimize(model, &start, &o, d2, &r2, &err), -1);
+  assert_int_equal(err.code, NMS_ERR_INPUT);
 }
 
 /* MPI: equal to the threaded run, when the MPI build exists */
@@ -1034,6 +1116,27 @@ static void test_checkpoint_v6s14(void **st) {
   assert_close(o.walk.hold_descent, 0.0, 0);
 }
 
+/* A version-6 checkpoint of session 15's layout (tests/data/checkpoint-v6s15: written by the
+ * build of session 15, before the descent's parts; as checkpoint-v6s14, without the starts'
+ * spread and with the hold's descent 0.5, its share still 1 as nothing walks in 0.3 s): its
+ * options read as given, the descent taking the hold alone away (descent_of 0), and
+ * generation 3 is the session-15 build's. */
+static void test_checkpoint_v6s15(void **st) {
+  (void)st;
+  nms_optimize_options o;
+  resume_old_checkpoint("v6s15", &o,
+                        "3,12,0.858746860879,0.835396804843,0.858746860879,0,0.187764987376,"
+                        "0.2216,7.42589059543,5.5479260509e+16,1.80247294634e-07,"
+                        "0.0062840445815,");
+  check_v6_options(&o, 0.0);
+  assert_close(o.walk.twin.weight, 5.0, 0);
+  assert_int_equal(o.walk.sim.npush, 1);
+  assert_close(o.walk.hold_descent, 0.5, 0);
+  assert_close(o.walk.hold_share, 1.0, 0);
+  assert_true(o.walk.descent_of == 0);
+  assert_true(nms_descent_mask(&o.walk) == NMS_DESCENT_HOLD);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_threads),
@@ -1050,6 +1153,8 @@ int main(void) {
       cmocka_unit_test(test_checkpoint_v6),
       cmocka_unit_test(test_checkpoint_v6s13),
       cmocka_unit_test(test_checkpoint_v6s14),
+      cmocka_unit_test(test_checkpoint_v6s15),
+      cmocka_unit_test(test_descent_of_part),
       cmocka_unit_test(test_cli_run),
       cmocka_unit_test(test_mpi),
   };

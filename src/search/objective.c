@@ -7,9 +7,76 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "assist.h"
 #include "controller.h"
 #include "model.h"
 #include "passive.h"
+
+uint64_t nms_descent_mask(const nms_walk_options *o) {
+  return o->descent_of ? o->descent_of : NMS_DESCENT_HOLD;
+}
+
+int nms_descent_parse(const char *list, uint64_t *mask, nms_error *err) {
+  uint64_t m = 0;
+  const char *p = list ? list : "";
+  if (!*p) {
+    nms_error_set(err, NMS_ERR_INPUT, "an empty list (hold, or parts of the aid as --assist-off "
+                  "names them)");
+    return -1;
+  }
+  for (;;) {
+    size_t n = strcspn(p, ",");
+    uint64_t bit = 0;
+    if (n == 4 && !strncmp(p, "hold", 4)) {
+      bit = NMS_DESCENT_HOLD;
+    } else if (n > 0 && !memchr(p, '=', n)) {
+      /* a part of the aid, by the names assist_parse_off knows */
+      char one[64];
+      double cut[NMS_ASSIST_NPART];
+      nms_error e2;
+      if (n < sizeof one) {
+        memcpy(one, p, n);
+        one[n] = '\0';
+        if (strcmp(one, "none") && !assist_parse_off(one, cut, &e2))
+          for (int k = 0; k < NMS_ASSIST_NPART; k++)
+            if (cut[k] > 0) bit = NMS_DESCENT_PART(k);
+      }
+    }
+    if (!bit) {
+      if (n == 0)
+        nms_error_set(err, NMS_ERR_INPUT, "an empty item in '%s' (hold, or parts of the aid as "
+                      "--assist-off names them)", list);
+      else
+        nms_error_set(err, NMS_ERR_INPUT, "'%.*s' is neither the hold nor a part of the aid "
+                      "(hold, thorax, pelvis, heading, harness, pull, hips, pelvis_pitch)", (int)n, p);
+      return -1;
+    }
+    if (m & bit) {
+      nms_error_set(err, NMS_ERR_INPUT, "'%.*s' is named twice", (int)n, p);
+      return -1;
+    }
+    m |= bit;
+    if (!p[n]) break;
+    p += n + 1;
+  }
+  *mask = m;
+  return 0;
+}
+
+void nms_descent_format(uint64_t mask, char *buf, size_t cap) {
+  if (!cap) return;
+  buf[0] = '\0';
+  size_t len = 0;
+  if (mask & NMS_DESCENT_HOLD) len += (size_t)snprintf(buf, cap, "hold");
+  for (int k = 0; k < NMS_ASSIST_NPART && len < cap; k++)
+    if (mask & NMS_DESCENT_PART(k)) {
+      double cut[NMS_ASSIST_NPART] = {0};
+      char one[64];
+      cut[k] = 1.0;
+      assist_format_off(cut, one, sizeof one);
+      len += (size_t)snprintf(buf + len, cap - len, "%s%s", len ? "," : "", one);
+    }
+}
 
 void nms_walk_options_default(nms_walk_options *o) {
   memset(o, 0, sizeof *o);
@@ -282,10 +349,17 @@ static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk
   nms_controller c;
   if (nms_controller_make(p, &c, err)) return -1;
   nms_options opt = o->sim;
-  /* the hold's descent: the search's current share of the stage's hold (hold_descent) */
+  /* the hold's descent: the search's current share of the stage's hold (hold_descent), and
+   * of the parts of the aid it takes away (descent_of) */
   const double share = o->hold_descent > 0 ? fmin(fmax(o->hold_share, 0.0), 1.0) : 1.0;
-  opt.assist_pitch_moment_Nm *= share;
-  opt.assist_pitch_damping *= share;
+  const uint64_t dm = nms_descent_mask(o);
+  if (dm & NMS_DESCENT_HOLD) {
+    opt.assist_pitch_moment_Nm *= share;
+    opt.assist_pitch_damping *= share;
+  }
+  if (share < 1.0)
+    for (int k = 0; k < NMS_ASSIST_NPART; k++)
+      if (dm & NMS_DESCENT_PART(k)) opt.assist_cut[k] = 1.0 - share * (1.0 - opt.assist_cut[k]);
   opt.assist_pitch_moment_Nm += pitch_extra_Nm;
   opt.duration_s = o->max_time_s;
   /* the run goes on to max_time_s even after the steps: a walk that falls right after its

@@ -33,6 +33,9 @@
 #ifndef NMS_SEARCH_OBJECTIVE_H
 #define NMS_SEARCH_OBJECTIVE_H
 
+#include <stddef.h>
+#include <stdint.h>
+
 #include "io/params.h"
 #include "nmsgait.h"
 
@@ -170,7 +173,8 @@ typedef struct {
   nms_twin twin;        /* stability shaping (nms_twin); weight 0 = off.  A checkpoint of a
                            build without it reads with it off */
   /* The hold's descent (optional, with the aid and a pitch hold in sim): the candidates walk
-   * on a share hold_share in [0, 1] of sim's hold (moment and damper both scaled), the same
+   * on a share hold_share in [0, 1] of sim's hold (moment and damper both scaled; or of what
+   * descent_of names, below), the same
    * for a whole generation, which the search (search/optimize) lowers by hold_descent after
    * every generation in which a candidate walked, and raises by half of that after
    * NMS_HOLD_WAIT_GENS generations in a row on one share without a walk; a walk scores
@@ -189,7 +193,30 @@ typedef struct {
                            run option, stored) */
   double hold_share;    /* the share the evaluation walks on (the search's current share, 1
                            at its start and outside it; stored with the run) */
+  /* What the descent takes away (session 16): a set of NMS_DESCENT_* bits, the pitch hold
+   * (NMS_DESCENT_HOLD: moment and damper scaled by hold_share) and parts of the aid (bit k,
+   * the part k of NMS_ASSIST_PARTS: its level scaled by hold_share, an --assist-off share
+   * of 1 - hold_share (1 - cut) where the stage's is cut).  0 is the hold alone: the
+   * descents of session 15, whose checkpoints end before this field and read it as 0.
+   * In the sagittal plane the thorax spring is less of a crutch than the hold: with half of
+   * it away (unsearched) the stable hold walker hd's best on 0.54 of the hold walks 9.8 s, with
+   * a sixteenth of the hold away acq71's h-0 walker 5.4 s (docs/acquisition.md, "Session
+   * 16").  Last in the struct */
+  uint64_t descent_of;
 } nms_walk_options;
+
+/* the bits of nms_walk_options.descent_of: bit k (k < NMS_ASSIST_NPART) the aid's part k */
+#define NMS_DESCENT_PART(k) (UINT64_C(1) << (k))
+#define NMS_DESCENT_HOLD (UINT64_C(1) << NMS_ASSIST_NPART)
+/* what a descent takes away: o->descent_of, or the hold when that is 0 */
+uint64_t nms_descent_mask(const nms_walk_options *o);
+/* Parses a comma-separated list of what the descent takes away, "hold" (the pitch hold) and
+ * parts of the aid by their --assist-off names (assist.h), e.g. "hold,thorax", into *mask;
+ * on an unknown or repeated name or an empty item, returns -1 with a message that names it,
+ * leaving *mask unchanged. */
+int nms_descent_parse(const char *list, uint64_t *mask, nms_error *err);
+/* The list form of a mask ("hold,thorax"), into buf. */
+void nms_descent_format(uint64_t mask, char *buf, size_t cap);
 
 #define NMS_HOLD_WAIT_GENS 10 /* generations on one share without a walk before it rises */
 /* With hold_descent, the share of a walk's score above 1000 that goes to the hold taken away. */

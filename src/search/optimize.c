@@ -14,6 +14,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "assist.h"
 #include "search/cmaes.h"
 #include "search/ga.h"
 
@@ -193,7 +194,8 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
   /* the layouts of earlier builds end before a field appended since (each off at 0): the
    * joint-limit shaping (session 4), the hip shaping and the limit-cycle rank (session 5),
    * the pelvis shaping (session 7), the trunk shaping (session 8), the starts' pitch spread
-   * (session 13), the twin (session 14), the hold's descent (session 15);
+   * (session 13), the twin (session 14), the hold's descent (session 15), what the descent
+   * takes away (session 16: read as 0, the hold alone);
    * and they lack fields inserted inside nms_options since, all of them just before
    * fall_height_frac: in version 5 (sessions 10 to 12) the pitch hold (two doubles,
    * assist_pitch_moment_Nm and assist_pitch_damping), in version 4 (sessions 9 and 10) also
@@ -204,7 +206,8 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
    * new part not cut, the new criteria off).  The size alone cannot tell the
    * versions apart (a version-1 layout with every field is as long as a version-2 one without
    * the last) */
-  const size_t known[] = {sizeof *w, offsetof(nms_walk_options, hold_descent),
+  const size_t known[] = {sizeof *w, offsetof(nms_walk_options, descent_of),
+                          offsetof(nms_walk_options, hold_descent),
                           offsetof(nms_walk_options, twin),
                           offsetof(nms_walk_options, start_pitch_spread_Nm),
                           offsetof(nms_walk_options, track_trunk),
@@ -379,6 +382,12 @@ static int get_run(nms_rbuf *b, run_t *r, unsigned ver, char *why, size_t cap) {
       (hold && !(o->walk.hold_share >= 0 && o->walk.hold_share <= 1))) {
     snprintf(why, cap, "bad hold descent %g or share %g (written by another build? resume it "
              "with the build that wrote it)", o->walk.hold_descent, o->walk.hold_share);
+    return -1;
+  }
+  /* what the descent takes away: the hold and the aid's parts, nothing without it */
+  if ((o->walk.descent_of & ~((NMS_DESCENT_HOLD << 1) - 1)) || (o->walk.descent_of && !hold)) {
+    snprintf(why, cap, "bad set 0x%llx of what the descent takes away (written by another "
+             "build? resume it with the build that wrote it)", (unsigned long long)o->walk.descent_of);
     return -1;
   }
   /* (a layout before the descent reads its share as 0: it means the whole hold, unused) */
@@ -558,14 +567,28 @@ static int write_outputs(const run_t *r, const char *dir, nms_error *err) {
     char path[2100];
     path_in(path, sizeof path, dir, "best.par");
     if (nms_params_write(path, &r->best_params, err)) return -1;
-    /* with the hold's descent, the hold best.par walked on (the share and what it comes to) */
+    /* with the hold's descent, the aid best.par walked on: the share, the hold it comes to
+     * and, for each part of the aid the descent takes away, the share of it taken away (as
+     * --assist-off writes it: cut_thorax 0.25 is thorax=0.25) */
     if (r->opt.walk.hold_descent > 0) {
       const nms_options *o = &r->opt.walk.sim;
-      char t[256];
-      int k = snprintf(t, sizeof t, "share %.17g\nmoment_Nm %.17g\ndamping_Nm_s_per_rad %.17g\n",
-                       r->best_ev.hold_share, o->assist_pitch_moment_Nm * r->best_ev.hold_share,
-                       o->assist_pitch_damping * r->best_ev.hold_share);
-      if (write_atomic(dir, "best.hold", t, (size_t)k, err)) return -1;
+      const double sh = r->best_ev.hold_share;
+      const uint64_t dm = nms_descent_mask(&r->opt.walk);
+      char t[1024];
+      size_t k = (size_t)snprintf(t, sizeof t, "share %.17g\n", sh);
+      if (dm & NMS_DESCENT_HOLD)
+        k += (size_t)snprintf(t + k, sizeof t - k, "moment_Nm %.17g\ndamping_Nm_s_per_rad %.17g\n",
+                              o->assist_pitch_moment_Nm * sh, o->assist_pitch_damping * sh);
+      for (int p = 0; p < NMS_ASSIST_NPART; p++)
+        if (dm & NMS_DESCENT_PART(p)) {
+          double one[NMS_ASSIST_NPART] = {0};
+          char name[64];
+          one[p] = 1.0;
+          assist_format_off(one, name, sizeof name);
+          k += (size_t)snprintf(t + k, sizeof t - k, "cut_%s %.17g\n", name,
+                                sh < 1.0 ? 1.0 - sh * (1.0 - o->assist_cut[p]) : o->assist_cut[p]);
+        }
+      if (write_atomic(dir, "best.hold", t, k, err)) return -1;
     }
   }
   if (write_history(r, dir, err)) return -1;
@@ -989,6 +1012,7 @@ done:
     res->failed_evaluations = (long)r->failed;
     res->hold_descent = r->opt.walk.hold_descent;
     res->hold_share = r->opt.walk.hold_share;
+    res->descent_of = nms_descent_mask(&r->opt.walk);
   }
   free(X), free(f), free(score), free(ev), free(rc), free(msg), free(cand);
   return status;
@@ -1065,19 +1089,40 @@ int nms_optimize(const nms_model *m, const nms_params *start, const nms_optimize
     run_free(r);
     return -1;
   }
-  if (o->walk.hold_descent > 0 && o->walk.start_pitch_spread_Nm != 0) {
+  const uint64_t dm = nms_descent_mask(&o->walk);
+  if ((o->walk.descent_of & ~((NMS_DESCENT_HOLD << 1) - 1)) ||
+      (o->walk.descent_of && !(o->walk.hold_descent > 0))) {
+    nms_error_set(err, NMS_ERR_INPUT, "optimize: what the descent takes away (0x%llx) is set "
+                  "without a descent, or names no part of the aid", (unsigned long long)o->walk.descent_of);
+    run_free(r);
+    return -1;
+  }
+  if (o->walk.hold_descent > 0 && (dm & NMS_DESCENT_HOLD) && o->walk.start_pitch_spread_Nm != 0) {
     nms_error_set(err, NMS_ERR_INPUT, "optimize: the hold's descent takes the whole hold away, "
                   "and the starts' pitch spread would stay: use one or the other");
     run_free(r);
     return -1;
   }
-  if (o->walk.hold_descent > 0 && !(o->walk.sim.assist > 0 && (o->walk.sim.assist_pitch_moment_Nm != 0 ||
-                                                               o->walk.sim.assist_pitch_damping != 0))) {
+  if (o->walk.hold_descent > 0 && (dm & NMS_DESCENT_HOLD) &&
+      !(o->walk.sim.assist > 0 && (o->walk.sim.assist_pitch_moment_Nm != 0 ||
+                                   o->walk.sim.assist_pitch_damping != 0))) {
     nms_error_set(err, NMS_ERR_INPUT, "optimize: the hold's descent needs the aid on and a pitch "
                   "hold (a moment or a damper) to take away");
     run_free(r);
     return -1;
   }
+  for (int p = 0; p < NMS_ASSIST_NPART; p++)
+    if (o->walk.hold_descent > 0 && (dm & NMS_DESCENT_PART(p)) &&
+        !(o->walk.sim.assist > 0 && o->walk.sim.assist_cut[p] < 1.0)) {
+      double one[NMS_ASSIST_NPART] = {0};
+      char name[64];
+      one[p] = 1.0;
+      assist_format_off(one, name, sizeof name);
+      nms_error_set(err, NMS_ERR_INPUT, "optimize: the descent takes the aid's part %s away, and "
+                    "the stage has none of it (the aid off, or --assist-off %s)", name, name);
+      run_free(r);
+      return -1;
+    }
   /* (the descent starts from the whole of the stage's hold) */
   r->opt.walk.hold_share = r->best_ev.hold_share = 1.0;
   int maxpop = o->algorithm == NMS_ALG_GA ? NMS_GA_MAXPOP : NMS_CMA_MAXLAMBDA;

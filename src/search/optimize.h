@@ -78,6 +78,7 @@ typedef struct {
   long failed_evaluations;  /* the objective returned an error (scored -inf) */
   double hold_descent;      /* the run's hold descent (0: off); best.hold_share is best.par's */
   double hold_share;        /* and the share the next generation will run on */
+  uint64_t descent_of;      /* and what it takes away (nms_descent_mask: never 0 with it) */
 } nms_optimize_result;
 
 /* A new run from start (values, bounds, searched flags, initial state) into out_dir (created
