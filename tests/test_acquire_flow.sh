@@ -813,6 +813,51 @@ mkdir -p "$tmp/bd"
 OUT=$tmp/bd HOLD_DESCENT=2 FAKE_LOG=$tmp/bd.log NMS=$tmp/nmsgait sh "$here/tools/acquire.sh" > "$tmp/bd.out" 2>&1
 [ $? -eq 2 ] && grep -q "HOLD_DESCENT '2' is not a share" "$tmp/bd.out" && [ ! -f "$tmp/bd.log" ]
 report $? "a HOLD_DESCENT that is no share (2): exit 2, nothing started"
+# THORAX_DESCENT=0.25 (the hd run otherwise): after the hold's descent the thorax spring goes
+# in one stage of descent in the sagittal plane, sagittal-td, with no hold, until its best
+# walks on none of it; every later stage has it off, and the trunk stage takes no steps of it
+start "$tmp/td"
+env -u NO_PULL -u PITCH_STEP -u PITCH_HOLD HOLD_DESCENT=0.25 THORAX_DESCENT=0.25 FAKE_LOG=$tmp/td.log \
+  OUT=$tmp/td NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_FINAL=5 LEVELS="0.5" STALL=3 HIPS_STEP=0.5 \
+  sh "$here/tools/acquire.sh" > "$tmp/td.out" 2>&1
+td_rc=$?
+stage_list "$tmp/td.log" | sed -n '5,$p' > "$tmp/td.stages"
+printf '%s\n' "sagittal-h-0 1 sagittal pelvis_pitch,pull" "sagittal-hd 1 sagittal pelvis_pitch,pull" \
+  "sagittal-td 1 sagittal pelvis_pitch,pull" "frontal 1 frontal thorax,pelvis_pitch,pull" \
+  "transverse 1 3d thorax,pelvis_pitch,pull" "trunk 1 3d thorax,pelvis_pitch,pull" \
+  "hips-0.5 1 3d thorax,harness,hips=0.5,heading=0.5,pelvis_pitch,pull" \
+  "hips-1 1 3d thorax,harness,hips=1,heading=1,pelvis_pitch,pull" \
+  "pelvis1-0.5 0.5 3d thorax,hips,heading,harness,pull,pelvis_pitch" "final 0 3d none" > "$tmp/td.expect"
+[ $td_rc -eq 0 ] && cmp -s "$tmp/td.stages" "$tmp/td.expect" &&
+  grep "^optimize --params $tmp/td/sagittal-hd/best.par .*--out $tmp/td/sagittal-td\$" "$tmp/td.log" |
+    grep -q -- '--hold-descent 0.25 --descent-of thorax ' &&
+  grep -- "--out $tmp/td/sagittal-td\$" "$tmp/td.log" | grep -q -v -- '--assist-pitch' &&
+  [ "$(grep -c -- '--descent-of' "$tmp/td.log")" -eq 1 ] &&
+  [ -f "$tmp/td/sagittal-td/done" ] && [ "$(cat "$tmp/td/thorax_descent")" = 0.25 ] &&
+  ! grep -q -- "--out $tmp/td/trunk-" "$tmp/td.log"
+report $? "THORAX_DESCENT=0.25: after the hold's descent one stage of the thorax spring's descent in the sagittal plane, no hold; the spring off from the frontal stage on, no trunk steps; the run marked"
+diff "$tmp/td.stages" "$tmp/td.expect" | head -8
+sh "$here/tools/save_state.sh" "$tmp/td" "$tmp/saved-td" > /dev/null
+[ "$(cat "$tmp/saved-td/thorax_descent")" = 0.25 ] && grep -q '^share 0$' "$tmp/saved-td/sagittal-td/best.hold"
+report $? "save_state keeps the thorax mark and the stage's best.hold"
+# a thorax descent that stops on half of the spring: the script stops at GEN_STAGE, naming it
+start "$tmp/tf"
+FAKE_HOLD_FLOOR=0.5 FAKE_NOWALK_DIR= env -u NO_PULL -u PITCH_STEP -u PITCH_HOLD THORAX_DESCENT=0.25 \
+  FAKE_LOG=$tmp/tf.log OUT=$tmp/tf NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_FINAL=5 LEVELS="0.5" \
+  STALL=3 HIPS_STEP=0.5 HOLD_STEP=1 sh "$here/tools/acquire.sh" > "$tmp/tf.out" 2>&1
+[ $? -eq 1 ] && grep -q "stage sagittal-td (the thorax spring's descent) had its best on a share 0.5 of the thorax spring after 20 generations" "$tmp/tf.out" &&
+  ! grep -q -- '--out [^ ]*/frontal$' "$tmp/tf.log"
+report $? "a thorax descent whose best stays on half of the spring stops the script at GEN_STAGE (exit 1), naming the spring"
+# a run whose frontal stage has begun (hd) goes on without it, unmarked
+env -u NO_PULL -u PITCH_STEP -u PITCH_HOLD THORAX_DESCENT=0.25 FAKE_LOG=$tmp/hd2.log OUT=$tmp/hd \
+  NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_FINAL=5 LEVELS="0.5" STALL=3 HIPS_STEP=0.5 \
+  sh "$here/tools/acquire.sh" > "$tmp/hd2.out" 2>&1
+[ $? -eq 0 ] && [ ! -f "$tmp/hd/thorax_descent" ] && ! grep -q -- 'sagittal-td' "$tmp/hd2.log"
+report $? "a run whose frontal stage has begun goes on without the thorax descent, unmarked"
+mkdir -p "$tmp/bx"
+OUT=$tmp/bx THORAX_DESCENT=x FAKE_LOG=$tmp/bx.log NMS=$tmp/nmsgait sh "$here/tools/acquire.sh" > "$tmp/bx.out" 2>&1
+[ $? -eq 2 ] && grep -q "THORAX_DESCENT 'x' is not a share" "$tmp/bx.out" && [ ! -f "$tmp/bx.log" ]
+report $? "a THORAX_DESCENT that is no share (x): exit 2, nothing started"
 # a run of the pitch steps switched to the hold from its step 0.25 (the run pt, cut back to
 # that step, with pitch_hold naming it): the moment is measured on that step's walker
 mkdir -p "$tmp/sw"

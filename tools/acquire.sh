@@ -114,7 +114,10 @@
 # --twin TWIN; 20 for the runs begun from now on, none for those begun before, unless given;
 # set but empty: off; below), HOLD_DESCENT (empty: off; a share, since session 15: the hold
 # goes in one stage, sagittal-hd, by optimize --hold-descent, in the runs whose hold steps
-# have not begun, below), NMS (the binary, build/nmsgait).
+# have not begun, below), THORAX_DESCENT (empty: off; a share, since session 16: the thorax
+# spring goes next, still in the sagittal plane, in one stage of descent, sagittal-td, and
+# stays off from then on, in the runs whose frontal stage has not begun, below), NMS (the
+# binary, build/nmsgait).
 set -e
 cd "$(dirname "$0")/.."
 LEVELS=${LEVELS:-"0.7 0.5 0.35 0.25 0.15 0.08 0.04"}
@@ -176,6 +179,9 @@ HOLD_DAMPING=${HOLD_DAMPING:-50}
 HOLD_SPREAD=${HOLD_SPREAD-}  # set: the hold steps' starts on a spread of holds (below); empty: off
 HOLD_DESCENT=${HOLD_DESCENT-}  # set: the hold in one stage of descent (below); empty: off
 stage_descent=     # the hold's descent of the stages started from here on (empty: none)
+stage_descent_of=  # and what it takes away (--descent-of; empty: the hold)
+THORAX_DESCENT=${THORAX_DESCENT-}  # set: the thorax spring in a sagittal descent (below); empty: off
+thorax_off=  # 1 once the thorax spring is gone in the sagittal plane (THORAX_DESCENT, below)
 pull_off=  # 1 once the pull steps of the sagittal plane are behind, or with NO_PULL (below)
 THORAX_MIN_STEP=${THORAX_MIN_STEP:-0.0625}
 NMS=${NMS:-./build/nmsgait}  # a frozen copy keeps a long run on one binary
@@ -214,6 +220,10 @@ twin=
 [ -f "$OUT/twin" ] && twin=$(cat "$OUT/twin")
 if [ -n "$HOLD_DESCENT" ] && ! num_in "$HOLD_DESCENT" 1; then
   echo "acquire: HOLD_DESCENT '$HOLD_DESCENT' is not a share in (0, 1] (empty: off)" >&2
+  exit 2
+fi
+if [ -n "$THORAX_DESCENT" ] && ! num_in "$THORAX_DESCENT" 1; then
+  echo "acquire: THORAX_DESCENT '$THORAX_DESCENT' is not a share in (0, 1] (empty: off)" >&2
   exit 2
 fi
 
@@ -287,7 +297,7 @@ last_gain() { awk -F, 'NR > 1 { if ($3 != b) { b = $3; g = $1 } } END { print g 
 # population (as IPOP-CMA-ES does), in NAME-r: a larger population copes better with a rugged,
 # noisy landscape.
 stage() {
-  local dir w g l next pop rc hips pelv trk first
+  local dir w g l next pop rc hips pelv trk first dn
   dir=$OUT/$1
   if [ -f "$dir/restarted_to" ]; then
     rc=0
@@ -334,7 +344,7 @@ stage() {
       ${stage_hold:+--assist-pitch-moment "${stage_hold% *}" --assist-pitch-damping "${stage_hold#* }"} \
       ${stage_spread:+--start-pitch-spread "$stage_spread"} \
       ${CYCLE_REF:+--rank-cycle "$CYCLE_REF"} ${twin:+--twin "$twin"} \
-      ${stage_descent:+--hold-descent "$stage_descent"} --starts 3 \
+      ${stage_descent:+--hold-descent "$stage_descent"} ${stage_descent_of:+--descent-of "$stage_descent_of"} --starts 3 \
       ${7:+--population "$7"} --seed "$SEED" --generations "$first" --threads "$THREADS" \
       --out "$dir" || { echo "acquire: stage $1 failed to start"; exit 1; }
     if [ -n "$hips" ]; then echo "$hips" > "$dir/track_hips"; fi
@@ -375,7 +385,12 @@ stage() {
         touch "$dir/gave_up"
         return 1
       fi
-      [ "$5" = 4 ] && { echo "acquire: stage $1 (the hold's descent) had its best on a share $(hold_left "$dir") of the hold after $g generations; stopping (raise GEN_STAGE and run again to continue it)"; exit 1; }
+      if [ "$5" = 4 ]; then
+        dn="the hold"
+        [ -n "$stage_descent_of" ] && dn="the $stage_descent_of spring"
+        echo "acquire: stage $1 ($dn's descent) had its best on a share $(hold_left "$dir") of $dn after $g generations; stopping (raise GEN_STAGE and run again to continue it)"
+        exit 1
+      fi
       [ "$5" = 1 ] && [ -z "$w" ] && { echo "acquire: stage $1 (assist $3) found no walk in $g generations; stopping (raise GEN_STAGE and run again to continue it)"; exit 1; }
       break
     fi
@@ -454,6 +469,15 @@ pp() {
       *,pelvis_pitch,* | *,pelvis_pitch=*) ;;
       ,none,) pp_parts=pelvis_pitch ;;
       *) pp_parts="$pp_parts,pelvis_pitch" ;;
+    esac
+  fi
+  # and the thorax spring, once it is gone in the sagittal plane (THORAX_DESCENT), wholly
+  if [ "$thorax_off" = 1 ]; then
+    case ",$pp_parts," in
+      *,thorax,*) ;;
+      *,thorax=*) pp_parts=$(echo ",$pp_parts," | sed 's/,thorax=[^,]*,/,thorax,/; s/^,//; s/,$//') ;;
+      ,none,) pp_parts=thorax ;;
+      *) pp_parts="thorax,$pp_parts" ;;
     esac
   fi
   # and the pull, once the sagittal pull steps are behind (PULL_SAGITTAL), unless named
@@ -731,6 +755,31 @@ elif [ "$PELVIS_PITCH_OFF" = 1 ] && { [ -d "$OUT/sagittal-p" ] || [ ! -f "$OUT/s
   stage sagittal-p "$STAGE_DIR/best.par" 1 "$GEN_STAGE" 1 sagittal "" "$(pp none)"
   stage_sigma=$SIGMA
 fi
+# With THORAX_DESCENT (a share; off by default) the thorax spring goes next, still in the
+# sagittal plane, in one stage of descent, sagittal-td (optimize --hold-descent
+# THORAX_DESCENT --descent-of thorax: THORAX_DESCENT of it away after every generation in
+# which a candidate walked, half of that back after 10 in a row without), which ends once its
+# best walked on none of it; from then on every stage has the thorax spring off (its parts
+# off name it), and the trunk stage takes no steps of it.  In the sagittal plane the spring
+# is less of a crutch than the hold: hd's best on 0.54 of the hold, unsearched, walked 13.4 s
+# with a quarter of it away and 9.8 s with half (with a sixteenth of the hold away acq71's
+# h-0 walker fell at 5.4 s); from acq74's best on 0.41 of the hold, td took ... (docs/
+# acquisition.md, "Session 16"), where the 3-D trunk steps of the chains before stalled at
+# its last quarter (the trunk pitching forward).  Only in a run whose frontal stage has not
+# begun (the file thorax_descent keeps it for the run).
+if [ -n "$THORAX_DESCENT" ] && [ ! -f "$OUT/thorax_descent" ] && [ ! -f "$OUT/start_frontal.par" ]; then
+  echo "$THORAX_DESCENT" > "$OUT/thorax_descent"
+fi
+if [ -f "$OUT/thorax_descent" ]; then
+  stage_sigma=$STEP_SIGMA
+  stage_descent=$(cat "$OUT/thorax_descent")
+  stage_descent_of=thorax
+  stage sagittal-td "$STAGE_DIR/best.par" 1 "$GEN_STAGE" 4 sagittal "" "$(pp none)"
+  stage_descent=
+  stage_descent_of=
+  stage_sigma=$SIGMA
+  thorax_off=1
+fi
 # With PULL_SAGITTAL (1; 0, the default, until a chain has gone through it) the pull toward
 # 1.3 m/s goes next, in steps in the sagittal plane (stages sagittal-pull-CUT, as the thorax
 # steps: PULL_STEP, halving to PULL_MIN_STEP after a step that gives up), and stays off from
@@ -921,7 +970,7 @@ fi
 # walk in 110 generations (nor did acq57's in three tries).  Empty for off (one trunk stage),
 # and a run whose trunk stage began before the steps goes on without them.
 thorax_parts() { pp "thorax=$1"; }
-if [ -n "$THORAX_STEP" ] && [ ! -d "$OUT/trunk" ]; then
+if [ -n "$THORAX_STEP" ] && [ ! -d "$OUT/trunk" ] && [ "$thorax_off" != 1 ]; then
   prev=$OUT/start_trunk.par
   reached=0
   stage_sigma=$STEP_SIGMA

@@ -5,7 +5,7 @@
 # track_hips, fall_pelvis, fall_twist, fall_stall, pitch_hold, start_pitch_spread (a stage
 # marked gave_up by hand, with no history, too), and the run's own fall_pelvis, fall_twist,
 # fall_stall, pull_sagittal, no_pull, pitch_steps, pitch_hold, pitch_hold_moment,
-# hold_spread, twin, hold_descent and a branch's note BRANCH;
+# hold_spread, twin, hold_descent, thorax_descent and a branch's note BRANCH;
 # not the re-runs (best-run, pitch_hold_run) nor the lock.  To resume:
 #   cp -r search-state/NAME runs/NAME && OUT=runs/NAME tools/acquire.sh
 #   tools/save_state.sh runs/acq41 search-state/acq41
@@ -16,7 +16,7 @@ src=$1 dst=$2
 mkdir -p "$dst"
 for f in "$src"/*.par "$src/fall_pelvis" "$src/fall_twist" "$src/fall_stall" "$src/pull_sagittal" \
   "$src/no_pull" "$src/pitch_steps" "$src/pitch_hold" "$src/pitch_hold_moment" "$src/hold_spread" \
-  "$src/twin" "$src/hold_descent" "$src/BRANCH"; do
+  "$src/twin" "$src/hold_descent" "$src/thorax_descent" "$src/BRANCH"; do
   [ -f "$f" ] && cp "$f" "$dst/"
 done
 for d in "$src"/*/; do
