@@ -86,11 +86,12 @@ static void optimize_usage(FILE *f) {
         "                 at most 16; each must start before --max-time): a walk must also\n"
         "                 walk through the pushes (off)\n"
         "  --hold-descent D  with the aid and a pitch hold: the candidates walk on a share of\n"
-        "                 the hold (moment and damper), from 1; after a generation in which a\n"
+        "                 the hold (moment and damper; or of what --descent-of names), from 1;\n"
+        "                 after a generation in which a\n"
         "                 candidate walked it goes down by D, after 10 on one share without a\n"
         "                 walk up by D / 2; a walk on less of it scores higher (0.9 of a walk's\n"
         "                 rank) and is kept as the best; DIR/best.hold gives the best's share\n"
-        "                 (D in (0, 1]; off; not with --start-pitch-spread)\n"
+        "                 (D in (0, 1]; off; with the hold, not with --start-pitch-spread)\n"
         "  --descent-of LIST  with --hold-descent: what the descent takes away, the pitch hold\n"
         "                 (hold) and parts of the aid by their --assist-off names, e.g.\n"
         "                 \"thorax\" or \"hold,thorax\" (a part at its stage level times the\n"
@@ -437,21 +438,9 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                     "pitch hold is a part of the aid and needs --assist > 0\n");
     return NMS_ERR_INPUT;
   }
-  if (o.walk.descent_of && !(o.walk.hold_descent > 0)) {
-    fprintf(stderr, "nmsgait optimize: option --descent-of: it says what the descent takes away "
-                    "and needs --hold-descent\n");
-    return NMS_ERR_INPUT;
-  }
-  const int hold_down = o.walk.hold_descent > 0 && (nms_descent_mask(&o.walk) & NMS_DESCENT_HOLD);
-  if (hold_down && !(o.walk.sim.assist > 0 && (o.walk.sim.assist_pitch_moment_Nm != 0 ||
-                                               o.walk.sim.assist_pitch_damping != 0))) {
-    fprintf(stderr, "nmsgait optimize: option --hold-descent: it takes the pitch hold away and "
-                    "needs --assist > 0 and --assist-pitch-moment or --assist-pitch-damping\n");
-    return NMS_ERR_INPUT;
-  }
-  if (hold_down && o.walk.start_pitch_spread_Nm > 0) {
-    fprintf(stderr, "nmsgait optimize: options --hold-descent, --start-pitch-spread: the descent "
-                    "takes the whole hold away and the starts' spread would stay; use one\n");
+  char dwhy[256];
+  if (nms_descent_check(&o.walk, dwhy, sizeof dwhy)) {
+    fprintf(stderr, "nmsgait optimize: option %s\n", dwhy);
     return NMS_ERR_INPUT;
   }
   if (o.walk.twin.weight > 0 && o.walk.max_time_s > NMS_TWIN_MAX_TIME_S) {

@@ -846,8 +846,28 @@ FAKE_HOLD_FLOOR=0.5 FAKE_NOWALK_DIR= env -u NO_PULL -u PITCH_STEP -u PITCH_HOLD 
   FAKE_LOG=$tmp/tf.log OUT=$tmp/tf NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_FINAL=5 LEVELS="0.5" \
   STALL=3 HIPS_STEP=0.5 HOLD_STEP=1 sh "$here/tools/acquire.sh" > "$tmp/tf.out" 2>&1
 [ $? -eq 1 ] && grep -q "stage sagittal-td (the thorax spring's descent) had its best on a share 0.5 of the thorax spring after 20 generations" "$tmp/tf.out" &&
-  ! grep -q -- '--out [^ ]*/frontal$' "$tmp/tf.log"
+  ! grep -q -- '--out [^ ]*/frontal$' "$tmp/tf.log" && [ ! -f "$tmp/tf/sagittal-td/done" ]
 report $? "a thorax descent whose best stays on half of the spring stops the script at GEN_STAGE (exit 1), naming the spring"
+# resumed without THORAX_DESCENT, the marked run keeps the spring off (its last two stages
+# run again)
+rm -rf "$tmp/td/pelvis1-0.5" "$tmp/td/final" "$tmp/td/final_start.par"
+env -u NO_PULL -u PITCH_STEP -u PITCH_HOLD FAKE_LOG=$tmp/td2.log OUT=$tmp/td NMS=$tmp/nmsgait EXTRA=2 \
+  GEN_STAGE=20 GEN_FINAL=5 LEVELS="0.5" STALL=3 HIPS_STEP=0.5 sh "$here/tools/acquire.sh" > "$tmp/td2.out" 2>&1
+[ $? -eq 0 ] && [ "$(stage_list "$tmp/td2.log" | head -n 1)" = "pelvis1-0.5 0.5 3d thorax,hips,heading,harness,pull,pelvis_pitch" ] &&
+  [ "$(grep -c '^optimize --params' "$tmp/td2.log")" -eq 2 ]
+report $? "a marked run resumed without THORAX_DESCENT keeps the thorax spring off"
+# a run whose sagittal pull steps have begun (ps, cut back to its first step) goes on
+# without it, unmarked
+mkdir -p "$tmp/pq"
+cp "$tmp/ps"/start.par "$tmp/ps"/start_sagittal.par "$tmp/ps"/fit.par "$tmp/pq/" 2>/dev/null
+for f in pull_sagittal fall_stall twin; do [ -f "$tmp/ps/$f" ] && cp "$tmp/ps/$f" "$tmp/pq/"; done
+cp -r "$tmp/ps/sagittal" "$tmp/ps/sagittal-p" "$tmp/ps/sagittal-pull-0.25" "$tmp/pq/"
+rm -f "$tmp/pq/sagittal-pull-0.25/done"
+FAKE_LOG=$tmp/pq.log OUT=$tmp/pq NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_FINAL=5 LEVELS="0.5" \
+  STALL=60 HIPS_STEP=0.5 PULL_SAGITTAL=1 THORAX_DESCENT=0.25 sh "$here/tools/acquire.sh" > "$tmp/pq.out" 2>&1
+[ $? -eq 0 ] && [ -f "$tmp/pq/pull_sagittal" ] && [ ! -f "$tmp/pq/thorax_descent" ] &&
+  ! grep -q -- 'sagittal-td' "$tmp/pq.log" && grep -q -- "--out $tmp/pq/sagittal-pull-1\$" "$tmp/pq.log"
+report $? "a run whose sagittal pull steps have begun goes on without the thorax descent, unmarked"
 # a run whose frontal stage has begun (hd) goes on without it, unmarked
 env -u NO_PULL -u PITCH_STEP -u PITCH_HOLD THORAX_DESCENT=0.25 FAKE_LOG=$tmp/hd2.log OUT=$tmp/hd \
   NMS=$tmp/nmsgait EXTRA=2 GEN_STAGE=20 GEN_FINAL=5 LEVELS="0.5" STALL=3 HIPS_STEP=0.5 \

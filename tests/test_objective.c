@@ -776,6 +776,14 @@ static void test_descent_of(void **st) {
   assert_true(et.assist_load != ef.assist_load);
   assert_true(e0.assist_load == eh0.assist_load && e0.distance_m == eh0.distance_m);
   assert_true(nms_descent_mask(&hold0) == NMS_DESCENT_HOLD);
+  /* on the whole share, the stage's aid */
+  nms_walk_options whole = o;
+  whole.hold_descent = 0.1;
+  whole.hold_share = 1.0;
+  whole.descent_of = NMS_DESCENT_PART(NMS_ASSIST_thorax);
+  nms_walk_eval ew;
+  assert_int_equal(nms_walk_evaluate(m, &p, &whole, &ew, &err), 0);
+  assert_true(ew.assist_load == ef.assist_load && ew.distance_m == ef.distance_m);
   nms_model_free(m);
 
   /* the list */

@@ -818,10 +818,19 @@ static void test_descent_of_part(void **st) {
   o.walk.hold_descent = 0.0;
   assert_int_equal(nms_optimize(model, &start, &o, d2, &r2, &err), -1);
   assert_int_equal(err.code, NMS_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "needs --hold-descent"));
   o.walk.hold_descent = D;
-  o.walk.descent_of = NMS_DESCENT_HOLD << 1;
+  o.walk.descent_of = NMS_DESCENT_PART(NMS_ASSIST_NPART); /* no part of the aid */
   assert_int_equal(nms_optimize(model, &start, &o, d2, &r2, &err), -1);
   assert_int_equal(err.code, NMS_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "name nothing"));
+  /* without the hold in it, a descent needs no pitch hold and goes with the starts' spread */
+  o.walk.descent_of = NMS_DESCENT_PART(NMS_ASSIST_thorax);
+  o.walk.starts = 3;
+  o.walk.start_pitch_spread_Nm = 2.0;
+  o.generations = 2;
+  dir(d2, sizeof d2, "descent_spread");
+  run_ok(&start, &o, d2, &r2);
 }
 
 /* MPI: equal to the threaded run, when the MPI build exists */

@@ -766,8 +766,9 @@ fi
 # h-0 walker fell at 5.4 s); from acq74's best on 0.41 of the hold, td took ... (docs/
 # acquisition.md, "Session 16"), where the 3-D trunk steps of the chains before stalled at
 # its last quarter (the trunk pitching forward).  Only in a run whose frontal stage has not
-# begun (the file thorax_descent keeps it for the run).
-if [ -n "$THORAX_DESCENT" ] && [ ! -f "$OUT/thorax_descent" ] && [ ! -f "$OUT/start_frontal.par" ]; then
+# begun nor its sagittal pull steps (the file thorax_descent keeps it for the run).
+if [ -n "$THORAX_DESCENT" ] && [ ! -f "$OUT/thorax_descent" ] && [ ! -f "$OUT/start_frontal.par" ] &&
+   [ ! -f "$OUT/pull_sagittal" ]; then
   echo "$THORAX_DESCENT" > "$OUT/thorax_descent"
 fi
 if [ -f "$OUT/thorax_descent" ]; then
@@ -968,7 +969,9 @@ fi
 # walked 12 s with the spring, 9.9 s with a quarter of it cut, 6.3 s with half, 0.8 s with
 # three quarters and 0.37 s without it, and its trunk stage, the spring gone at once, found no
 # walk in 110 generations (nor did acq57's in three tries).  Empty for off (one trunk stage),
-# and a run whose trunk stage began before the steps goes on without them.
+# and a run whose trunk stage began before the steps goes on without them.  In a run whose
+# thorax spring went in the sagittal plane (THORAX_DESCENT) it is off already: the trunk stage
+# is one stage that searches the trunk's parameters in 3-D with nothing new taken away.
 thorax_parts() { pp "thorax=$1"; }
 if [ -n "$THORAX_STEP" ] && [ ! -d "$OUT/trunk" ] && [ "$thorax_off" != 1 ]; then
   prev=$OUT/start_trunk.par

@@ -43,12 +43,13 @@ int nms_descent_parse(const char *list, uint64_t *mask, nms_error *err) {
       }
     }
     if (!bit) {
+      char known[160];
+      nms_descent_format(NMS_DESCENT_ALL, known, sizeof known);
       if (n == 0)
-        nms_error_set(err, NMS_ERR_INPUT, "an empty item in '%s' (hold, or parts of the aid as "
-                      "--assist-off names them)", list);
+        nms_error_set(err, NMS_ERR_INPUT, "an empty item in '%s' (%s)", list, known);
       else
-        nms_error_set(err, NMS_ERR_INPUT, "'%.*s' is neither the hold nor a part of the aid "
-                      "(hold, thorax, pelvis, heading, harness, pull, hips, pelvis_pitch)", (int)n, p);
+        nms_error_set(err, NMS_ERR_INPUT, "'%.*s' is neither the hold nor a part of the aid (%s; "
+                      "a part goes wholly, no NAME=F)", (int)n, p, known);
       return -1;
     }
     if (m & bit) {
@@ -76,6 +77,48 @@ void nms_descent_format(uint64_t mask, char *buf, size_t cap) {
       assist_format_off(cut, one, sizeof one);
       len += (size_t)snprintf(buf + len, cap - len, "%s%s", len ? "," : "", one);
     }
+}
+
+int nms_descent_check(const nms_walk_options *o, char *why, size_t cap) {
+  if (!(o->hold_descent >= 0 && o->hold_descent <= 1)) {
+    snprintf(why, cap, "--hold-descent: %g is not a share in (0, 1]", o->hold_descent);
+    return -1;
+  }
+  if (o->descent_of & ~NMS_DESCENT_ALL) {
+    snprintf(why, cap, "--descent-of: bits %#llx name nothing this build knows",
+             (unsigned long long)(o->descent_of & ~NMS_DESCENT_ALL));
+    return -1;
+  }
+  if (!(o->hold_descent > 0)) {
+    if (o->descent_of) {
+      snprintf(why, cap, "--descent-of: it says what the descent takes away and needs "
+               "--hold-descent");
+      return -1;
+    }
+    return 0;
+  }
+  const uint64_t dm = nms_descent_mask(o);
+  if (dm & NMS_DESCENT_HOLD) {
+    if (!(o->sim.assist > 0 && (o->sim.assist_pitch_moment_Nm != 0 || o->sim.assist_pitch_damping != 0))) {
+      snprintf(why, cap, "--hold-descent: the hold's descent needs the aid on (--assist) and a "
+               "pitch hold (--assist-pitch-moment, --assist-pitch-damping) to take away");
+      return -1;
+    }
+    if (o->start_pitch_spread_Nm != 0) {
+      snprintf(why, cap, "--hold-descent, --start-pitch-spread: the hold's descent takes the "
+               "whole hold away, and the starts' pitch spread would stay: use one or the other");
+      return -1;
+    }
+  }
+  for (int k = 0; k < NMS_ASSIST_NPART; k++)
+    if ((dm & NMS_DESCENT_PART(k)) && !(o->sim.assist > 0 && o->sim.assist_cut[k] < 1.0)) {
+      char name[64];
+      nms_descent_format(NMS_DESCENT_PART(k), name, sizeof name);
+      snprintf(why, cap, "--descent-of: the descent takes the aid's part %s away, and the stage "
+               "has none of it (the aid off, or --assist-off %s)", name, name);
+      return -1;
+    }
+  return 0;
 }
 
 void nms_walk_options_default(nms_walk_options *o) {

@@ -172,9 +172,9 @@ typedef struct {
                            the struct: a checkpoint of a build without it reads with it off */
   nms_twin twin;        /* stability shaping (nms_twin); weight 0 = off.  A checkpoint of a
                            build without it reads with it off */
-  /* The hold's descent (optional, with the aid and a pitch hold in sim): the candidates walk
-   * on a share hold_share in [0, 1] of sim's hold (moment and damper both scaled; or of what
-   * descent_of names, below), the same
+  /* The hold's descent (optional, with the aid, and a pitch hold in sim where it takes the
+   * hold away): the candidates walk on a share hold_share in [0, 1] of sim's hold (moment
+   * and damper both scaled), or of what descent_of names (below), the same
    * for a whole generation, which the search (search/optimize) lowers by hold_descent after
    * every generation in which a candidate walked, and raises by half of that after
    * NMS_HOLD_WAIT_GENS generations in a row on one share without a walk; a walk scores
@@ -187,8 +187,7 @@ typedef struct {
    * anew (docs/acquisition.md, "Session 15").  (A first form, the share a searched
    * coordinate of each candidate, went slower: the falls, which the hold does not score,
    * still last longer on more of it and pulled the share up.)  Falls score as without it.
-   * The two fields last in the struct: a checkpoint of a build without them reads with it
-   * off */
+   * A checkpoint of a build without the two fields reads with it off */
   double hold_descent;  /* the share taken away after a generation that walked (0 = off; a
                            run option, stored) */
   double hold_share;    /* the share the evaluation walks on (the search's current share, 1
@@ -201,13 +200,21 @@ typedef struct {
    * In the sagittal plane the thorax spring is less of a crutch than the hold: with half of
    * it away (unsearched) the stable hold walker hd's best on 0.54 of the hold walks 9.8 s, with
    * a sixteenth of the hold away acq71's h-0 walker 5.4 s (docs/acquisition.md, "Session
-   * 16").  Last in the struct */
+   * 16").  Last in the struct; a checkpoint of a build without it reads it as 0 */
   uint64_t descent_of;
 } nms_walk_options;
 
-/* the bits of nms_walk_options.descent_of: bit k (k < NMS_ASSIST_NPART) the aid's part k */
+/* the bits of nms_walk_options.descent_of: bit k (k < NMS_ASSIST_NPART) the aid's part k,
+ * bit 63 the hold (fixed, so that a part added to the aid later does not take its place in
+ * the stored checkpoints) */
 #define NMS_DESCENT_PART(k) (UINT64_C(1) << (k))
-#define NMS_DESCENT_HOLD (UINT64_C(1) << NMS_ASSIST_NPART)
+#define NMS_DESCENT_HOLD (UINT64_C(1) << 63)
+#define NMS_DESCENT_ALL (NMS_DESCENT_HOLD | (NMS_DESCENT_PART(NMS_ASSIST_NPART) - 1))
+/* Whether o's descent is one the search can run: off (then descent_of 0), or hold_descent in
+ * (0, 1] with the aid on and, for each thing descent_of names, something of it to take away
+ * (the hold: a moment or a damper, and no starts' pitch spread, which would stay; a part:
+ * not wholly cut).  0, or -1 with the reason, naming the option, in why. */
+int nms_descent_check(const nms_walk_options *o, char *why, size_t cap);
 /* what a descent takes away: o->descent_of, or the hold when that is 0 */
 uint64_t nms_descent_mask(const nms_walk_options *o);
 /* Parses a comma-separated list of what the descent takes away, "hold" (the pitch hold) and

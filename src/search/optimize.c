@@ -384,10 +384,12 @@ static int get_run(nms_rbuf *b, run_t *r, unsigned ver, char *why, size_t cap) {
              "with the build that wrote it)", o->walk.hold_descent, o->walk.hold_share);
     return -1;
   }
-  /* what the descent takes away: the hold and the aid's parts, nothing without it */
-  if ((o->walk.descent_of & ~((NMS_DESCENT_HOLD << 1) - 1)) || (o->walk.descent_of && !hold)) {
-    snprintf(why, cap, "bad set 0x%llx of what the descent takes away (written by another "
-             "build? resume it with the build that wrote it)", (unsigned long long)o->walk.descent_of);
+  /* what the descent takes away, and that there is something of it to take: as a new run
+   * checks it (nms_descent_check) */
+  char dwhy[256];
+  if (nms_descent_check(&o->walk, dwhy, sizeof dwhy)) {
+    snprintf(why, cap, "the run's descent: %s (written by another build? resume it with the "
+             "build that wrote it)", dwhy);
     return -1;
   }
   /* (a layout before the descent reads its share as 0: it means the whole hold, unused) */
@@ -1083,46 +1085,12 @@ int nms_optimize(const nms_model *m, const nms_params *start, const nms_optimize
     run_free(r);
     return -1;
   }
-  if (!(o->walk.hold_descent >= 0 && o->walk.hold_descent <= 1)) {
-    nms_error_set(err, NMS_ERR_INPUT, "optimize: the hold's descent %g is not a share in [0, 1]",
-                  o->walk.hold_descent);
+  char dwhy[256];
+  if (nms_descent_check(&o->walk, dwhy, sizeof dwhy)) {
+    nms_error_set(err, NMS_ERR_INPUT, "optimize: %s", dwhy);
     run_free(r);
     return -1;
   }
-  const uint64_t dm = nms_descent_mask(&o->walk);
-  if ((o->walk.descent_of & ~((NMS_DESCENT_HOLD << 1) - 1)) ||
-      (o->walk.descent_of && !(o->walk.hold_descent > 0))) {
-    nms_error_set(err, NMS_ERR_INPUT, "optimize: what the descent takes away (0x%llx) is set "
-                  "without a descent, or names no part of the aid", (unsigned long long)o->walk.descent_of);
-    run_free(r);
-    return -1;
-  }
-  if (o->walk.hold_descent > 0 && (dm & NMS_DESCENT_HOLD) && o->walk.start_pitch_spread_Nm != 0) {
-    nms_error_set(err, NMS_ERR_INPUT, "optimize: the hold's descent takes the whole hold away, "
-                  "and the starts' pitch spread would stay: use one or the other");
-    run_free(r);
-    return -1;
-  }
-  if (o->walk.hold_descent > 0 && (dm & NMS_DESCENT_HOLD) &&
-      !(o->walk.sim.assist > 0 && (o->walk.sim.assist_pitch_moment_Nm != 0 ||
-                                   o->walk.sim.assist_pitch_damping != 0))) {
-    nms_error_set(err, NMS_ERR_INPUT, "optimize: the hold's descent needs the aid on and a pitch "
-                  "hold (a moment or a damper) to take away");
-    run_free(r);
-    return -1;
-  }
-  for (int p = 0; p < NMS_ASSIST_NPART; p++)
-    if (o->walk.hold_descent > 0 && (dm & NMS_DESCENT_PART(p)) &&
-        !(o->walk.sim.assist > 0 && o->walk.sim.assist_cut[p] < 1.0)) {
-      double one[NMS_ASSIST_NPART] = {0};
-      char name[64];
-      one[p] = 1.0;
-      assist_format_off(one, name, sizeof name);
-      nms_error_set(err, NMS_ERR_INPUT, "optimize: the descent takes the aid's part %s away, and "
-                    "the stage has none of it (the aid off, or --assist-off %s)", name, name);
-      run_free(r);
-      return -1;
-    }
   /* (the descent starts from the whole of the stage's hold) */
   r->opt.walk.hold_share = r->best_ev.hold_share = 1.0;
   int maxpop = o->algorithm == NMS_ALG_GA ? NMS_GA_MAXPOP : NMS_CMA_MAXLAMBDA;
