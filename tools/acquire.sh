@@ -763,9 +763,10 @@ fi
 # off name it), and the trunk stage takes no steps of it.  In the sagittal plane the spring
 # is less of a crutch than the hold: hd's best on 0.54 of the hold, unsearched, walked 13.4 s
 # with a quarter of it away and 9.8 s with half (with a sixteenth of the hold away acq71's
-# h-0 walker fell at 5.4 s); from acq74's best on 0.41 of the hold, td took ... (docs/
-# acquisition.md, "Session 16"), where the 3-D trunk steps of the chains before stalled at
-# its last quarter (the trunk pitching forward).  Only in a run whose frontal stage has not
+# h-0 walker fell at 5.4 s); from acq74's best on 0.41 of the hold, td took half of the
+# spring away in 55 generations and then stalled (docs/acquisition.md, "Session 16"), where
+# the 3-D trunk steps of the chains before stalled at its last quarter (the trunk pitching
+# forward).  Only in a run whose frontal stage has not
 # begun nor its sagittal pull steps (the file thorax_descent keeps it for the run).
 if [ -n "$THORAX_DESCENT" ] && [ ! -f "$OUT/thorax_descent" ] && [ ! -f "$OUT/start_frontal.par" ] &&
    [ ! -f "$OUT/pull_sagittal" ]; then
