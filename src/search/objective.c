@@ -64,6 +64,10 @@ int nms_descent_parse(const char *list, uint64_t *mask, nms_error *err) {
   return 0;
 }
 
+double nms_descent_cut(double cut, double share) {
+  return share < 1.0 ? 1.0 - share * (1.0 - cut) : cut;
+}
+
 void nms_descent_format(uint64_t mask, char *buf, size_t cap) {
   if (!cap) return;
   buf[0] = '\0';
@@ -400,9 +404,8 @@ static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk
     opt.assist_pitch_moment_Nm *= share;
     opt.assist_pitch_damping *= share;
   }
-  if (share < 1.0)
-    for (int k = 0; k < NMS_ASSIST_NPART; k++)
-      if (dm & NMS_DESCENT_PART(k)) opt.assist_cut[k] = 1.0 - share * (1.0 - opt.assist_cut[k]);
+  for (int k = 0; k < NMS_ASSIST_NPART; k++)
+    if (dm & NMS_DESCENT_PART(k)) opt.assist_cut[k] = nms_descent_cut(opt.assist_cut[k], share);
   opt.assist_pitch_moment_Nm += pitch_extra_Nm;
   opt.duration_s = o->max_time_s;
   /* the run goes on to max_time_s even after the steps: a walk that falls right after its

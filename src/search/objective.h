@@ -222,6 +222,9 @@ uint64_t nms_descent_mask(const nms_walk_options *o);
  * on an unknown or repeated name or an empty item, returns -1 with a message that names it,
  * leaving *mask unchanged. */
 int nms_descent_parse(const char *list, uint64_t *mask, nms_error *err);
+/* The --assist-off share of a part of the aid that a descent on share s leaves, the stage
+ * having cut c of it: 1 - s (1 - c), and c itself on the whole share. */
+double nms_descent_cut(double cut, double share);
 /* The list form of a mask ("hold,thorax"), into buf. */
 void nms_descent_format(uint64_t mask, char *buf, size_t cap);
 

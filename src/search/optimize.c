@@ -14,7 +14,6 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "assist.h"
 #include "search/cmaes.h"
 #include "search/ga.h"
 
@@ -583,12 +582,10 @@ static int write_outputs(const run_t *r, const char *dir, nms_error *err) {
                               o->assist_pitch_moment_Nm * sh, o->assist_pitch_damping * sh);
       for (int p = 0; p < NMS_ASSIST_NPART; p++)
         if (dm & NMS_DESCENT_PART(p)) {
-          double one[NMS_ASSIST_NPART] = {0};
           char name[64];
-          one[p] = 1.0;
-          assist_format_off(one, name, sizeof name);
+          nms_descent_format(NMS_DESCENT_PART(p), name, sizeof name);
           k += (size_t)snprintf(t + k, sizeof t - k, "cut_%s %.17g\n", name,
-                                sh < 1.0 ? 1.0 - sh * (1.0 - o->assist_cut[p]) : o->assist_cut[p]);
+                                nms_descent_cut(o->assist_cut[p], sh));
         }
       if (write_atomic(dir, "best.hold", t, k, err)) return -1;
     }
