@@ -81,6 +81,10 @@ static void optimize_usage(FILE *f) {
         "                 start's score: W / K in the mean of K starts).  A stable gait\n"
         "                 keeps its twin, a chaotic one loses it within seconds (in (0, 100];\n"
         "                 off)\n"
+        "  --twin-starts first|all  with --twin and --starts K: the twin follows the first\n"
+        "                 start alone (first, the default) or every start (all: a walk must\n"
+        "                 keep its twin from each start, and each start's fall earns its\n"
+        "                 own twin's W per second)\n"
         "  --push SPEC    a push in every evaluation, from every start, as simulate's --push\n"
         "                 (t, dur, fx, fy, fz, body; e.g. \"t=4,dur=0.2,fx=-60\"; repeatable,\n"
         "                 at most 16; each must start before --max-time): a walk must also\n"
@@ -276,7 +280,7 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                         "--rank-cycle", "--starts", "--start-pitch-spread",
                                         "--assist-off", "--assist-pitch-moment",
                                         "--assist-pitch-damping", "--push", "--twin",
-                                        "--hold-descent", "--descent-of"};
+                                        "--twin-starts", "--hold-descent", "--descent-of"};
     int ok = 0;
     for (size_t k = 0; k < sizeof known / sizeof *known; k++) ok |= !strcmp(a, known[k]);
     if (!ok) {
@@ -381,6 +385,12 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     } else if (!strcmp(a, "--twin")) {
       if (parse_pos(a, v, 100, &d)) return NMS_ERR_INPUT;
       o.walk.twin.weight = d;
+    } else if (!strcmp(a, "--twin-starts")) {
+      if (strcmp(v, "first") && strcmp(v, "all")) {
+        fprintf(stderr, "nmsgait optimize: option --twin-starts: '%s' is neither first nor all\n", v);
+        return NMS_ERR_INPUT;
+      }
+      o.walk.twin_every_start = !strcmp(v, "all");
     } else if (!strcmp(a, "--hold-descent")) {
       if (parse_pos(a, v, 1.0, &d)) return NMS_ERR_INPUT;
       o.walk.hold_descent = d;
@@ -441,6 +451,10 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
   char dwhy[256];
   if (nms_descent_check(&o.walk, dwhy, sizeof dwhy)) {
     fprintf(stderr, "nmsgait optimize: option %s\n", dwhy);
+    return NMS_ERR_INPUT;
+  }
+  if (o.walk.twin_every_start && !(o.walk.twin.weight > 0)) {
+    fprintf(stderr, "nmsgait optimize: option --twin-starts all: it needs the twin (--twin W)\n");
     return NMS_ERR_INPUT;
   }
   if (o.walk.twin.weight > 0 && o.walk.max_time_s > NMS_TWIN_MAX_TIME_S) {

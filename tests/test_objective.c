@@ -659,6 +659,63 @@ static void test_twin(void **st) {
   nms_model_free(m);
 }
 
+/* The twin at every start (twin_every_start): each start runs its own twin, recomputed by
+ * hand from that start's initial speeds; a candidate walks only if every twin stays, and each
+ * start's fall earns weight * its own twin_s (the first start's alone without it, as in
+ * test_twin (3)); the figures reported stay the first start's. */
+static void test_twin_every_start(void **st) {
+  (void)st;
+  nms_error err;
+  nms_params p;
+  nms_walk_options o;
+  nms_model *m = reference_setup(&p, &o);
+  nms_options_default(&o.sim);
+  o.sim.assist = 1.0;
+  o.sim.locked = NMS_LOCK_SAGITTAL;
+  o.steps = 1; /* (walks from 3 starts without the twin: test_twin (3)) */
+  o.min_distance_m = -100.0;
+  o.min_time_s = 0.0;
+  o.starts = 3;
+  rec_t *r0 = malloc(sizeof *r0), *r1 = malloc(sizeof *r1);
+  nms_walk_eval off, first, every, falls;
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &off, &err), 0);
+  assert_true(off.walked);
+  nms_walk_options bar = o;
+  bar.steps = 100;
+  assert_int_equal(nms_walk_evaluate(m, &p, &bar, &falls, &err), 0);
+  assert_false(falls.walked);
+  o.twin.weight = 8.0;
+  o.twin.eps = 1e-3;
+  o.twin.threshold_rad = 0.05 * M_PI / 180;
+  double t[3], tsum = 0.0;
+  for (int k = 0; k < 3; k++) {
+    nms_params q = p;
+    double f = nms_walk_start_factor(k);
+    for (int i = 1; i <= NMS_NQ; i++) q.init_qd[i] *= f;
+    t[k] = twin_by_hand(m, &q, &o, r0, r1);
+    tsum += t[k];
+  }
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &first, &err), 0);
+  o.twin_every_start = 1;
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &every, &err), 0);
+  printf("  twins leave at %.4f, %.4f, %.4f s: the first's alone %.4f, every start's %.4f (falls "
+         "%.4f)\n", t[0], t[1], t[2], first.score, every.score, falls.score);
+  assert_true(t[1] != t[0] && t[2] != t[0]); /* (the starts' twins are their own) */
+  assert_false(every.walked);
+  assert_close(first.score, falls.score + 8.0 * t[0] / 3.0, 1e-9);
+  assert_close(every.score, falls.score + 8.0 * tsum / 3.0, 1e-9);
+  assert_close(every.twin_s, t[0], 1e-12);
+  assert_true(every.time_s == off.time_s && every.distance_m == off.distance_m);
+  /* every twin stays (no change): it walks, with the rank it has without the twin */
+  o.twin.eps = 0.0;
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &every, &err), 0);
+  assert_true(every.walked && every.twin_stayed);
+  assert_close(every.score, off.score, 1e-12);
+  free(r0);
+  free(r1);
+  nms_model_free(m);
+}
+
 /* The hold's descent (hold_descent): an evaluation on a share s of the stage's hold is the
  * evaluation with the hold's moment and damper scaled by s by hand (the same run), its fall
  * scores are the plain ones, and a walk's rank is 0.9 (1 - s) + 0.1 times the walk's own;
@@ -814,6 +871,7 @@ int main(void) {
       cmocka_unit_test(test_starts),
       cmocka_unit_test(test_start_pitch_spread),
       cmocka_unit_test(test_twin),
+      cmocka_unit_test(test_twin_every_start),
       cmocka_unit_test(test_hold_descent),
       cmocka_unit_test(test_descent_of),
       cmocka_unit_test(test_track_limit),

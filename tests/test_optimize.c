@@ -540,6 +540,8 @@ static void test_cli_run(void **st) {
   /* (a part the stage does not have: the library's check, named) */
   expect_exit2("--hold-descent 0.01 --assist 1 --assist-off thorax --descent-of thorax --out x",
                "part thorax");
+  expect_exit2("--twin-starts every --twin 5 --out x", "--twin-starts");
+  expect_exit2("--twin-starts all --starts 3 --out x", "--twin-starts"); /* no twin */
   expect_exit2("--generations 2", "--out");
   expect_exit2("--out", "--out");
   snprintf(args, sizeof args, "--params %s/missing.par --out %s/m", tmpdir, tmpdir);
@@ -747,6 +749,43 @@ static void test_hold_descent(void **st) {
   assert_int_equal(nms_optimize(model, &start, &o, d2, &r2, &err), -1);
   assert_int_equal(err.code, NMS_ERR_INPUT);
   assert_non_null(strstr(err.msg, "hold's descent"));
+}
+
+/* The twin at every start (nms_walk_options.twin_every_start; its evaluation: test_objective
+ * test_twin_every_start): the checkpoint keeps it, a resume goes on with it, and a run that
+ * asks for it without the twin is refused. */
+static void test_twin_every_start_stored(void **st) {
+  (void)st;
+  nms_params start;
+  start_params(&start);
+  nms_optimize_options o;
+  static cheap_cfg c;
+  memset(&c, 0, sizeof c);
+  options(&o, NMS_ALG_CMAES, 2, 1, &c);
+  o.walk.starts = 2;
+  o.walk.twin.weight = 5.0;
+  o.walk.twin_every_start = 1;
+  char d[128];
+  dir(d, sizeof d, "twin_every_start");
+  nms_optimize_result r;
+  run_ok(&start, &o, d, &r);
+  nms_optimize_options peek;
+  int done = 0;
+  nms_error err = {0};
+  if (nms_optimize_peek(d, &peek, &done, &err)) fail_msg("peek: %s", err.msg);
+  assert_int_equal(done, 2);
+  assert_int_equal(peek.walk.twin_every_start, 1);
+  nms_optimize_options ses = o;
+  resume_ok(d, 3, &ses, &r);
+  if (nms_optimize_peek(d, &peek, &done, &err)) fail_msg("peek: %s", err.msg);
+  assert_int_equal(done, 3);
+  assert_int_equal(peek.walk.twin_every_start, 1);
+  o.walk.twin.weight = 0.0;
+  char d2[128];
+  dir(d2, sizeof d2, "twin_every_start_refused");
+  assert_int_equal(nms_optimize(model, &start, &o, d2, &r, &err), -1);
+  assert_int_equal(err.code, NMS_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "twin at every start"));
 }
 
 /* A descent of a part of the aid (descent_of: the thorax spring, of which the stage has
@@ -1146,6 +1185,25 @@ static void test_checkpoint_v6s15(void **st) {
   assert_true(nms_descent_mask(&o.walk) == NMS_DESCENT_HOLD);
 }
 
+/* A version-6 checkpoint of session 16's layout (tests/data/checkpoint-v6s16: written by the
+ * build of session 16, before the twin at every start; as checkpoint-v6s15, with the parts'
+ * descent "hold,harness" as well, u0 alone searched): its options read as given, the twin at the first start alone, and generation 3 is
+ * the session-16 build's. */
+static void test_checkpoint_v6s16(void **st) {
+  (void)st;
+  nms_optimize_options o;
+  resume_old_checkpoint("v6s16", &o,
+                        "3,12,0.759585804968,0.759255586832,0.759585804968,0,0.153816599454,"
+                        "0.1644,2.35910607657,6.02448095673e+15,1.65988753443e-06,"
+                        "0.0360415803277,");
+  check_v6_options(&o, 0.0);
+  assert_close(o.walk.twin.weight, 5.0, 0);
+  assert_int_equal(o.walk.sim.npush, 1);
+  assert_close(o.walk.hold_descent, 0.5, 0);
+  assert_true(o.walk.descent_of == (NMS_DESCENT_HOLD | NMS_DESCENT_PART(NMS_ASSIST_harness)));
+  assert_int_equal(o.walk.twin_every_start, 0);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_threads),
@@ -1163,6 +1221,8 @@ int main(void) {
       cmocka_unit_test(test_checkpoint_v6s13),
       cmocka_unit_test(test_checkpoint_v6s14),
       cmocka_unit_test(test_checkpoint_v6s15),
+      cmocka_unit_test(test_checkpoint_v6s16),
+      cmocka_unit_test(test_twin_every_start_stored),
       cmocka_unit_test(test_descent_of_part),
       cmocka_unit_test(test_cli_run),
       cmocka_unit_test(test_mpi),

@@ -386,7 +386,8 @@ static int twin_run(const nms_model *m, const nms_params *p, const nms_walk_opti
 }
 
 /* pitch_extra_Nm: added to the aid's pitch hold (a start's share of start_pitch_spread_Nm);
- * tw: with the twin on, the first start's sample buffer (else NULL); may_walk: 0 when the
+ * tw: with the twin on, the sample buffer of the first start (and, with twin_every_start, of
+ * each start; else NULL); may_walk: 0 when the
  * twin is on and the first start did not walk with its twin (then no start walks: a lucky
  * start earns nothing a stable first start has not shown) */
 static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk_options *o,
@@ -527,10 +528,13 @@ int nms_walk_evaluate(const nms_model *m, const nms_params *p, const nms_walk_op
     }
   }
   int rc0 = evaluate_once(m, p, o, 0.0, tw.rec ? &tw : NULL, 1, ev, err);
-  free(tw.rec);
-  if (rc0) return -1;
   int K = o->starts > 1 ? o->starts : 1;
-  if (K == 1) return 0;
+  if (rc0 || K == 1) {
+    free(tw.rec);
+    return rc0 ? -1 : 0;
+  }
+  /* the other starts' twins, with twin_every_start (in the first's buffer) */
+  twin_ctx *twk = tw.rec && o->twin_every_start ? &tw : NULL;
   /* more starts: the same parameters from the initial state with its velocities scaled (and
    * with start_pitch_spread_Nm, the pitch hold shifted, the faster starts' up); the score is
    * the mean (a walk from only some starts ranks between walks and falls), and a
@@ -539,23 +543,25 @@ int nms_walk_evaluate(const nms_model *m, const nms_params *p, const nms_walk_op
   int all = ev->walked;
   nms_params *q = malloc(sizeof *q);
   if (!q) {
+    free(tw.rec);
     nms_error_set(err, NMS_ERR_INTERNAL, "out of memory");
     return -1;
   }
-  for (int k = 1; k < K; k++) {
+  int rc = 0;
+  for (int k = 1; k < K && !rc; k++) {
     *q = *p;
     double f = nms_walk_start_factor(k);
     for (int i = 1; i <= NMS_NQ; i++) q->init_qd[i] *= f;
     nms_walk_eval e;
-    if (evaluate_once(m, q, o, nms_walk_start_pitch(o, k), NULL,
-                      !(o->twin.weight > 0) || ev->walked, &e, err)) {
-      free(q);
-      return -1;
-    }
+    /* (with twk, evaluate_once records this start's run anew and twin_run compares its twin) */
+    rc = evaluate_once(m, q, o, nms_walk_start_pitch(o, k), twk,
+                       !(o->twin.weight > 0) || ev->walked, &e, err);
     sum += e.score;
     all &= e.walked;
   }
   free(q);
+  free(tw.rec);
+  if (rc) return -1;
   ev->score = sum / K;
   ev->walked = all;
   return 0;

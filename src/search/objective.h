@@ -123,7 +123,8 @@ double nms_assisted_walk_rank(double load, double tracking_s, double max_time_s,
  * out and twin_s is the whole run; every walker of sessions 12 and 13 lost its twin within
  * 0.7-4.5 s, the difference growing in single support, led by the swing ankle
  * (docs/acquisition.md, "Session 14"): walks that lasted the horizon by luck, which the
- * survival score cannot tell from a stable gait.  With weight > 0 the first start walks only
+ * survival score cannot tell from a stable gait.  (With nms_walk_options.twin_every_start
+ * every start runs its own twin, below.)  With weight > 0 the first start walks only
  * if its twin stays to that run's last sample, the other starts only if the first walked (a
  * lucky start earns no walk's score), and a fall or not-yet-walk also earns weight *
  * min(twin_s, 20 s) (in the first start's score: weight / K a second in the mean of K
@@ -200,8 +201,19 @@ typedef struct {
    * In the sagittal plane the thorax spring is less of a crutch than the hold: with half of
    * it away (unsearched) the stable hold walker hd's best on 0.54 of the hold walks 9.8 s, with
    * a sixteenth of the hold away acq71's h-0 walker 5.4 s (docs/acquisition.md, "Session
-   * 16").  Last in the struct; a checkpoint of a build without it reads it as 0 */
+   * 16").  A checkpoint of a build without it reads it as 0 */
   uint64_t descent_of;
+  /* The twin at every start (session 17; with twin.weight > 0 and starts > 1): 0, the twin
+   * follows the first start alone (sessions 14-16); 1, every start runs its own twin, and a
+   * walk must keep the twin at each start (each start's fall earns its own twin's score).
+   * The other starts' runs were not checked: acq74's best on 0.24 of the hold keeps its twin
+   * at the first start (the difference growing at 0.57 /s) but its start from 0.9 of the
+   * initial speeds loses it within 2.3 s (4 /s) and, re-evaluated from its best.par, falls
+   * at 8.9 s there (as does a candidate within 1e-12 of it): it had walked from that start
+   * by luck.  1 of 24 candidates within a CMA-ES sigma of 0.0002 of it walks from all three
+   * starts (docs/acquisition.md, "Session 17").  Last in the struct; a checkpoint of a build without
+   * it reads it as 0 */
+  int twin_every_start;
 } nms_walk_options;
 
 /* the bits of nms_walk_options.descent_of: bit k (k < NMS_ASSIST_NPART) the aid's part k,

@@ -194,7 +194,8 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
    * joint-limit shaping (session 4), the hip shaping and the limit-cycle rank (session 5),
    * the pelvis shaping (session 7), the trunk shaping (session 8), the starts' pitch spread
    * (session 13), the twin (session 14), the hold's descent (session 15), what the descent
-   * takes away (session 16: read as 0, the hold alone);
+   * takes away (session 16: read as 0, the hold alone), the twin at every start (session 17:
+   * read as 0, the first start's alone);
    * and they lack fields inserted inside nms_options since, all of them just before
    * fall_height_frac: in version 5 (sessions 10 to 12) the pitch hold (two doubles,
    * assist_pitch_moment_Nm and assist_pitch_damping), in version 4 (sessions 9 and 10) also
@@ -205,7 +206,8 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
    * new part not cut, the new criteria off).  The size alone cannot tell the
    * versions apart (a version-1 layout with every field is as long as a version-2 one without
    * the last) */
-  const size_t known[] = {sizeof *w, offsetof(nms_walk_options, descent_of),
+  const size_t known[] = {sizeof *w, offsetof(nms_walk_options, twin_every_start),
+                          offsetof(nms_walk_options, descent_of),
                           offsetof(nms_walk_options, hold_descent),
                           offsetof(nms_walk_options, twin),
                           offsetof(nms_walk_options, start_pitch_spread_Nm),
@@ -389,6 +391,11 @@ static int get_run(nms_rbuf *b, run_t *r, unsigned ver, char *why, size_t cap) {
   if (nms_descent_check(&o->walk, dwhy, sizeof dwhy)) {
     snprintf(why, cap, "the run's descent: %s (written by another build? resume it with the "
              "build that wrote it)", dwhy);
+    return -1;
+  }
+  if (o->walk.twin_every_start != 0 && o->walk.twin_every_start != 1) {
+    snprintf(why, cap, "bad twin_every_start %d (written by another build? resume it with the "
+             "build that wrote it)", o->walk.twin_every_start);
     return -1;
   }
   /* (a layout before the descent reads its share as 0: it means the whole hold, unused) */
@@ -1085,6 +1092,12 @@ int nms_optimize(const nms_model *m, const nms_params *start, const nms_optimize
   char dwhy[256];
   if (nms_descent_check(&o->walk, dwhy, sizeof dwhy)) {
     nms_error_set(err, NMS_ERR_INPUT, "optimize: %s", dwhy);
+    run_free(r);
+    return -1;
+  }
+  if (o->walk.twin_every_start && !(o->walk.twin.weight > 0)) {
+    nms_error_set(err, NMS_ERR_INPUT, "optimize: the twin at every start needs the twin "
+                  "(its weight is %g)", o->walk.twin.weight);
     run_free(r);
     return -1;
   }
