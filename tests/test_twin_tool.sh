@@ -37,6 +37,25 @@ tb=$(sed -n 's/^twin_s \([^ ]*\) .*/\1/p' "$tmp/b.out")
 echo "  0.05 deg: twin_s $ta s after 1e-3, $tb s after 1e-2"
 awk -v a="$ta" -v b="$tb" -v e="$end" 'BEGIN { exit !(b < a && a < e) }'
 report $? "a larger change leaves sooner, both before the end"
+# the starts' twins (optimize --twin-starts all): default.par itself (a step of 1e-12, so
+# that the candidates are it and keep their order), two starts, the second from 1.1 of the
+# initial speeds; with every start's twin the score is W * twin_s(1.1) / 2 more
+for a in first all; do
+  "$NMS" optimize --params params/default.par --assist 1 --stage sagittal --population 4 \
+    --generations 1 --seed 3 --max-time 1 --threads 1 --sigma 1e-12 --starts 2 --twin 8 \
+    --twin-starts $a --out "$tmp/s$a" > /dev/null 2>&1 ||
+    { echo "  FAIL: optimize (twin starts $a) failed"; exit 1; }
+done
+sf=$(sed -n 2p "$tmp/sfirst/history.csv" | cut -d, -f3)
+sa=$(sed -n 2p "$tmp/sall/history.csv" | cut -d, -f3)
+SPEED=1.1 NMS=$NMS sh tools/twin.sh params/default.par 1e-6 -- $opts > "$tmp/s.out"
+t1=$(sed -n 's/^twin_s \([^ ]*\) .*/\1/p' "$tmp/s.out")
+echo "  two starts, scores $sf and $sa (every start's twin): twin_s $(awk -v a="$sf" -v b="$sa" 'BEGIN { print 2 * (b - a) / 8 }') s at the second; tools/twin.sh SPEED=1.1: $t1 s"
+awk -v a="$sf" -v b="$sa" -v t="$t1" 'BEGIN { d = 2 * (b - a) / 8; exit !(t > 0 && d - t < 1e-6 && t - d < 1e-6) }'
+report $? "SPEED=1.1: the tool's twin_s is the search's at the second start (the score's difference)"
+SPEED=0 NMS=$NMS sh tools/twin.sh "$tmp/o0/best.par" -- $opts > /dev/null 2>&1
+[ $? -eq 2 ]
+report $? "a bad SPEED: exit 2"
 NMS=$NMS sh tools/twin.sh "$tmp/o0/best.par" abc -- $opts > /dev/null 2>&1
 [ $? -eq 2 ]
 report $? "a bad EPS: exit 2"

@@ -11,6 +11,9 @@
 # A stable gait (a limit cycle) keeps its twin to the end; every walker of sessions 12 and 13
 # lost it within 0.7-4.5 s, the difference growing at 1.8-9.5 /s.
 #   tools/twin.sh BEST.par [EPS [DEG]] -- [nmsgait simulate options]
+# SPEED=F (default 1) runs the search's start of initial speeds times F (optimize --starts K:
+# F = 1, 1.1, 0.9, 1.2, ...) and its twin (those speeds + EPS), as optimize --twin-starts all
+# does at that start.
 # (paths as seen from where it is run; the binary is NMS, else build/nmsgait beside the script).
 # The set must give its initial state inline (as best.par does), not through state_file.
 # e.g. tools/twin.sh search-state/acq67/sagittal-h-1-r/best.par -- --assist 1 --hold sagittal \
@@ -28,16 +31,22 @@ if [ $# -gt 0 ] && [ "$1" != -- ]; then deg=$1; shift; fi
 num='^[0-9]*[.]?[0-9]+([eE][-+]?[0-9]+)?$|^[0-9]+[.]([eE][-+]?[0-9]+)?$'
 awk -v e="$eps" -v d="$deg" -v re="$num" 'BEGIN { exit !(e ~ re && d ~ re && d + 0 > 0) }' ||
   { echo "tools/twin.sh: EPS '$eps' must be a number >= 0 and DEG '$deg' one > 0" >&2; exit 2; }
+speed=${SPEED:-1}
+awk -v f="$speed" -v re="$num" 'BEGIN { exit !(f ~ re && f + 0 > 0) }' ||
+  { echo "tools/twin.sh: SPEED '$speed' must be a number > 0" >&2; exit 2; }
 NMS=${NMS:-$here/build/nmsgait}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+# the start: each init_qd_i times SPEED (as the search's start does, in double precision)
+awk -v f="$speed" '/^init_qd_[0-9]+ / { sub(/^[^ ]+ +[^ ]+/, $1 " " sprintf("%.17g", $2 * f)) }
+  { print }' "$par" > "$tmp/start.par"
 # the twin: each init_qd_i (i = 1..25) + EPS; a speed the file leaves unset starts at 0
 awk -v e="$eps" '/^init_qd_[0-9]+ / { n = substr($1, 9) + 0; seen[n] = 1
                                         sub(/^[^ ]+ +[^ ]+/, $1 " " sprintf("%.17g", $2 + e)) }
   { print }
   END { for (i = 1; i <= 25; i++) if (!(i in seen)) printf "init_qd_%d %.17g\n", i, e }' \
-  "$par" > "$tmp/twin.par"
-"$NMS" simulate --params "$par" "$@" --out "$tmp/a" > /dev/null 2>&1 ||
+  "$tmp/start.par" > "$tmp/twin.par"
+"$NMS" simulate --params "$tmp/start.par" "$@" --out "$tmp/a" > /dev/null 2>&1 ||
   { echo "tools/twin.sh: nmsgait simulate failed on $par" >&2; exit 1; }
 "$NMS" simulate --params "$tmp/twin.par" "$@" --out "$tmp/b" > /dev/null 2>&1 ||
   { echo "tools/twin.sh: nmsgait simulate failed on the twin of $par" >&2; exit 1; }
