@@ -81,6 +81,12 @@ static void optimize_usage(FILE *f) {
         "                 start's score: W / K in the mean of K starts).  A stable gait\n"
         "                 keeps its twin, a chaotic one loses it within seconds (in (0, 100];\n"
         "                 off)\n"
+        "  --twin-eps E    with --twin: the twin's change of each initial speed (rad/s, m/s; in\n"
+        "                 (0, 1]; default 1e-6)\n"
+        "  --twin-threshold DEG  with --twin: the RMS difference at which the twin has left\n"
+        "                 (deg, in (0, 90]; default 1).  Over a 12 s run the defaults pass a\n"
+        "                 difference that grows up to roughly 0.9 /s; 1e-3 and 0.1 deg, up to\n"
+        "                 roughly 0.1 /s\n"
         "  --twin-starts first|all  with --twin and --starts K: the twin follows the first\n"
         "                 start alone (first, the default) or every start (all: a walk must\n"
         "                 keep its twin from each start, and each start's fall earns its\n"
@@ -262,6 +268,7 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
   long generations = 0, threads = 0;
   const char *push_spec[NMS_MAX_PUSH]; /* --push, parsed once the model is loaded */
   int npush = 0;
+  int twin_tuned = 0;              /* --twin-eps or --twin-threshold given */
   for (int i = 2; i < argc; i++) {
     const char *a = argv[i];
     if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
@@ -280,7 +287,8 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                         "--rank-cycle", "--starts", "--start-pitch-spread",
                                         "--assist-off", "--assist-pitch-moment",
                                         "--assist-pitch-damping", "--push", "--twin",
-                                        "--twin-starts", "--hold-descent", "--descent-of"};
+                                        "--twin-starts", "--twin-eps", "--twin-threshold",
+                                        "--hold-descent", "--descent-of"};
     int ok = 0;
     for (size_t k = 0; k < sizeof known / sizeof *known; k++) ok |= !strcmp(a, known[k]);
     if (!ok) {
@@ -385,6 +393,14 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     } else if (!strcmp(a, "--twin")) {
       if (parse_pos(a, v, 100, &d)) return NMS_ERR_INPUT;
       o.walk.twin.weight = d;
+    } else if (!strcmp(a, "--twin-eps")) {
+      if (parse_pos(a, v, 1.0, &d)) return NMS_ERR_INPUT;
+      o.walk.twin.eps = d;
+      twin_tuned = 1;
+    } else if (!strcmp(a, "--twin-threshold")) {
+      if (parse_pos(a, v, 90.0, &d)) return NMS_ERR_INPUT;
+      o.walk.twin.threshold_rad = d * M_PI / 180.0;
+      twin_tuned = 1;
     } else if (!strcmp(a, "--twin-starts")) {
       if (strcmp(v, "first") && strcmp(v, "all")) {
         fprintf(stderr, "nmsgait optimize: option --twin-starts: '%s' is neither first nor all\n", v);
@@ -451,6 +467,10 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
   char dwhy[256];
   if (nms_descent_check(&o.walk, dwhy, sizeof dwhy)) {
     fprintf(stderr, "nmsgait optimize: option %s\n", dwhy);
+    return NMS_ERR_INPUT;
+  }
+  if (twin_tuned && !(o.walk.twin.weight > 0)) {
+    fprintf(stderr, "nmsgait optimize: options --twin-eps and --twin-threshold: they need the twin (--twin W)\n");
     return NMS_ERR_INPUT;
   }
   if (o.walk.twin_every_start && !(o.walk.twin.weight > 0)) {

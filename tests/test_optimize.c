@@ -541,6 +541,9 @@ static void test_cli_run(void **st) {
   expect_exit2("--hold-descent 0.01 --assist 1 --assist-off thorax --descent-of thorax --out x",
                "part thorax");
   expect_exit2("--twin-starts every --twin 5 --out x", "--twin-starts");
+  expect_exit2("--twin-eps 0 --twin 5 --out x", "--twin-eps");
+  expect_exit2("--twin-threshold 100 --twin 5 --out x", "--twin-threshold");
+  expect_exit2("--twin-eps 1e-3 --out x", "--twin-eps"); /* no twin */
   expect_exit2("--twin-starts all --starts 3 --out x", "--twin-starts"); /* no twin */
   expect_exit2("--generations 2", "--out");
   expect_exit2("--out", "--out");

@@ -53,6 +53,22 @@ t1=$(sed -n 's/^twin_s \([^ ]*\) .*/\1/p' "$tmp/s.out")
 echo "  two starts, scores $sf and $sa (every start's twin): twin_s $(awk -v a="$sf" -v b="$sa" 'BEGIN { print 2 * (b - a) / 8 }') s at the second; tools/twin.sh SPEED=1.1: $t1 s"
 awk -v a="$sf" -v b="$sa" -v t="$t1" 'BEGIN { d = 2 * (b - a) / 8; exit !(t > 0 && d - t < 1e-6 && t - d < 1e-6) }'
 report $? "SPEED=1.1: the tool's twin_s is the search's at the second start (the score's difference)"
+# the twin's change and threshold (optimize --twin-eps, --twin-threshold): the search's twin_s
+# with 1e-3 and 0.05 deg is the tool's with them, shorter than the run (default.par as above)
+for e in 0 8; do
+  "$NMS" optimize --params params/default.par --assist 1 --stage sagittal --population 4 \
+    --generations 1 --seed 3 --max-time 1 --threads 1 --sigma 1e-12 \
+    $([ $e = 0 ] || echo --twin $e --twin-eps 1e-3 --twin-threshold 0.05) \
+    --out "$tmp/e$e" > /dev/null 2>&1 || { echo "  FAIL: optimize (twin $e, 1e-3) failed"; exit 1; }
+done
+e0=$(sed -n 2p "$tmp/e0/history.csv" | cut -d, -f3)
+e8=$(sed -n 2p "$tmp/e8/history.csv" | cut -d, -f3)
+NMS=$NMS sh tools/twin.sh params/default.par 1e-3 0.05 -- $opts > "$tmp/e.out"
+te=$(sed -n 's/^twin_s \([^ ]*\) .*/\1/p' "$tmp/e.out")
+ee=$(sed -n 's/^twin_s [^ ]* (the run: \([^ ]*\) s)/\1/p' "$tmp/e.out")
+echo "  --twin-eps 1e-3 --twin-threshold 0.05: twin_s $(awk -v a="$e0" -v b="$e8" 'BEGIN { print (b - a) / 8 }') s; tools/twin.sh 1e-3 0.05: $te s of $ee s"
+awk -v a="$e0" -v b="$e8" -v t="$te" -v r="$ee" 'BEGIN { d = (b - a) / 8; exit !(t > 0 && t < r && d - t < 1e-6 && t - d < 1e-6) }'
+report $? "the search's twin with --twin-eps and --twin-threshold is the tool's with them"
 SPEED=0 NMS=$NMS sh tools/twin.sh "$tmp/o0/best.par" -- $opts > /dev/null 2>&1
 [ $? -eq 2 ]
 report $? "a bad SPEED: exit 2"

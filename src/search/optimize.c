@@ -393,6 +393,14 @@ static int get_run(nms_rbuf *b, run_t *r, unsigned ver, char *why, size_t cap) {
              "build that wrote it)", dwhy);
     return -1;
   }
+  if (o->walk.twin.weight > 0 &&
+      !(o->walk.twin.eps > 0 && o->walk.twin.eps <= 1 && o->walk.twin.threshold_rad > 0 &&
+        o->walk.twin.threshold_rad <= M_PI / 2)) {
+    snprintf(why, cap, "bad twin change %g or threshold %g rad (written by another build? "
+             "resume it with the build that wrote it)", o->walk.twin.eps,
+             o->walk.twin.threshold_rad);
+    return -1;
+  }
   if (o->walk.twin_every_start != 0 && o->walk.twin_every_start != 1) {
     snprintf(why, cap, "bad twin_every_start %d (written by another build? resume it with the "
              "build that wrote it)", o->walk.twin_every_start);
