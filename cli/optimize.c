@@ -75,10 +75,11 @@ static void optimize_usage(FILE *f) {
         "                 faster starts the stronger hold: a walk must walk on a hold a little\n"
         "                 stronger and weaker too (in (0, 100] N m; off)\n"
         "  --twin W       stability shaping: the first start runs again with every initial\n"
-        "                 speed changed by 1e-6; twin_s is the time until the two runs differ\n"
-        "                 by 1 deg RMS.  No start walks unless the first walks and keeps its\n"
-        "                 twin to the end; a fall earns W per second of twin_s (in the first\n"
-        "                 start's score: W / K in the mean of K starts).  A stable gait\n"
+        "                 speed changed by 1e-6 (--twin-eps); twin_s is the time until the two\n"
+        "                 runs differ by 1 deg RMS (--twin-threshold).  No start walks unless\n"
+        "                 the first walks and keeps its twin to the end; a fall earns W per\n"
+        "                 second of twin_s (in the first start's score: W / K in the mean of\n"
+        "                 K starts; every start's with --twin-starts all).  A stable gait\n"
         "                 keeps its twin, a chaotic one loses it within seconds (in (0, 100];\n"
         "                 off)\n"
         "  --twin-eps E    with --twin: the twin's change of each initial speed (rad/s, m/s; in\n"
@@ -268,7 +269,7 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
   long generations = 0, threads = 0;
   const char *push_spec[NMS_MAX_PUSH]; /* --push, parsed once the model is loaded */
   int npush = 0;
-  int twin_tuned = 0;              /* --twin-eps or --twin-threshold given */
+  const char *twin_tuned = NULL;   /* --twin-eps or --twin-threshold, the last given */
   for (int i = 2; i < argc; i++) {
     const char *a = argv[i];
     if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
@@ -396,11 +397,11 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     } else if (!strcmp(a, "--twin-eps")) {
       if (parse_pos(a, v, 1.0, &d)) return NMS_ERR_INPUT;
       o.walk.twin.eps = d;
-      twin_tuned = 1;
+      twin_tuned = a;
     } else if (!strcmp(a, "--twin-threshold")) {
       if (parse_pos(a, v, 90.0, &d)) return NMS_ERR_INPUT;
       o.walk.twin.threshold_rad = d * M_PI / 180.0;
-      twin_tuned = 1;
+      twin_tuned = a;
     } else if (!strcmp(a, "--twin-starts")) {
       if (strcmp(v, "first") && strcmp(v, "all")) {
         fprintf(stderr, "nmsgait optimize: option --twin-starts: '%s' is neither first nor all\n", v);
@@ -470,15 +471,16 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     return NMS_ERR_INPUT;
   }
   if (twin_tuned && !(o.walk.twin.weight > 0)) {
-    fprintf(stderr, "nmsgait optimize: options --twin-eps and --twin-threshold: they need the twin (--twin W)\n");
+    fprintf(stderr, "nmsgait optimize: option %s: it needs the twin (--twin W)\n", twin_tuned);
     return NMS_ERR_INPUT;
   }
-  if (o.walk.twin_every_start && !(o.walk.twin.weight > 0)) {
-    fprintf(stderr, "nmsgait optimize: option --twin-starts all: it needs the twin (--twin W)\n");
+  if (o.walk.twin_every_start && (!(o.walk.twin.weight > 0) || o.walk.starts < 2)) {
+    fprintf(stderr, "nmsgait optimize: option --twin-starts all: it needs %s\n",
+            !(o.walk.twin.weight > 0) ? "the twin (--twin W)" : "more than one start (--starts K)");
     return NMS_ERR_INPUT;
   }
   if (o.walk.twin.weight > 0 && o.walk.max_time_s > NMS_TWIN_MAX_TIME_S) {
-    fprintf(stderr, "nmsgait optimize: option --twin: the twin records the first start's run, "
+    fprintf(stderr, "nmsgait optimize: option --twin: the twin records a start's run, "
                     "at most %g s (--max-time %g)\n", NMS_TWIN_MAX_TIME_S, o.walk.max_time_s);
     return NMS_ERR_INPUT;
   }

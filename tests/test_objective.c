@@ -566,6 +566,19 @@ static double twin_by_hand(const nms_model *m, const nms_params *p, const nms_wa
   return r0->t[n - 1];
 }
 
+/* the largest RMS difference of the twin from its run (after twin_by_hand's two runs) */
+static double twin_max_diff(const rec_t *r0, const rec_t *r1) {
+  long n = r0->n < r1->n ? r0->n : r1->n;
+  double mx = 0.0;
+  for (long k = 0; k < n; k++) {
+    double e2 = 0;
+    for (int i = 0; i < NMS_TWIN_NANG; i++)
+      e2 += (r1->a[k][i] - r0->a[k][i]) * (r1->a[k][i] - r0->a[k][i]);
+    mx = fmax(mx, sqrt(e2 / NMS_TWIN_NANG));
+  }
+  return mx;
+}
+
 static void test_twin(void **st) {
   (void)st;
   nms_error err;
@@ -711,6 +724,31 @@ static void test_twin_every_start(void **st) {
   assert_int_equal(nms_walk_evaluate(m, &p, &o, &every, &err), 0);
   assert_true(every.walked && every.twin_stayed);
   assert_close(every.score, off.score, 1e-12);
+  /* the first start's twin stays while another's leaves: a threshold between the first's
+   * largest difference and the other's (by hand): it walks with the first start's twin
+   * alone, and not with every start's */
+  o.twin.eps = 1e-3;
+  o.twin.threshold_rad = M_PI; /* (none leaves: the largest differences, whole runs) */
+  double mx[3];
+  for (int k = 0; k < 3; k++) {
+    nms_params q = p;
+    double f = nms_walk_start_factor(k);
+    for (int i = 1; i <= NMS_NQ; i++) q.init_qd[i] *= f;
+    twin_by_hand(m, &q, &o, r0, r1);
+    mx[k] = twin_max_diff(r0, r1);
+  }
+  int kx = mx[1] > mx[2] ? 1 : 2;
+  printf("  largest differences after 1e-3: %.3g, %.3g, %.3g deg\n", mx[0] * 180 / M_PI,
+         mx[1] * 180 / M_PI, mx[2] * 180 / M_PI);
+  assert_true(mx[kx] > 1.2 * mx[0]);
+  o.twin.threshold_rad = sqrt(mx[0] * mx[kx]);
+  o.twin_every_start = 0;
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &first, &err), 0);
+  o.twin_every_start = 1;
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &every, &err), 0);
+  assert_true(first.walked && first.twin_stayed);
+  assert_false(every.walked);
+  assert_true(every.twin_stayed); /* (the first start's, as reported) */
   free(r0);
   free(r1);
   nms_model_free(m);

@@ -545,6 +545,8 @@ static void test_cli_run(void **st) {
   expect_exit2("--twin-threshold 100 --twin 5 --out x", "--twin-threshold");
   expect_exit2("--twin-eps 1e-3 --out x", "--twin-eps"); /* no twin */
   expect_exit2("--twin-starts all --starts 3 --out x", "--twin-starts"); /* no twin */
+  expect_exit2("--twin-starts all --twin 5 --out x", "--twin-starts");   /* one start */
+  expect_exit2("--twin-threshold 0.5 --out x", "--twin-threshold");     /* no twin */
   expect_exit2("--generations 2", "--out");
   expect_exit2("--out", "--out");
   snprintf(args, sizeof args, "--params %s/missing.par --out %s/m", tmpdir, tmpdir);
@@ -755,8 +757,8 @@ static void test_hold_descent(void **st) {
 }
 
 /* The twin at every start (nms_walk_options.twin_every_start; its evaluation: test_objective
- * test_twin_every_start): the checkpoint keeps it, a resume goes on with it, and a run that
- * asks for it without the twin is refused. */
+ * test_twin_every_start): the checkpoint keeps it, a resume goes on with it, a change of 0
+ * runs and resumes, and the library refuses a twin it could not resume (nms_twin_check). */
 static void test_twin_every_start_stored(void **st) {
   (void)st;
   nms_params start;
@@ -783,12 +785,32 @@ static void test_twin_every_start_stored(void **st) {
   if (nms_optimize_peek(d, &peek, &done, &err)) fail_msg("peek: %s", err.msg);
   assert_int_equal(done, 3);
   assert_int_equal(peek.walk.twin_every_start, 1);
-  o.walk.twin.weight = 0.0;
+  /* a change of 0 (the twin is the run itself) is a run the library makes and resumes */
+  o.walk.twin.eps = 0.0;
+  char d0[128];
+  dir(d0, sizeof d0, "twin_every_start_eps0");
+  run_ok(&start, &o, d0, &r);
+  if (nms_optimize_peek(d0, &peek, &done, &err)) fail_msg("peek: %s", err.msg);
+  assert_close(peek.walk.twin.eps, 0.0, 0.0);
+  /* refused: without the twin, neither 0 nor 1, a change or threshold out of range */
   char d2[128];
   dir(d2, sizeof d2, "twin_every_start_refused");
+  o.walk.twin.weight = 0.0;
   assert_int_equal(nms_optimize(model, &start, &o, d2, &r, &err), -1);
   assert_int_equal(err.code, NMS_ERR_INPUT);
-  assert_non_null(strstr(err.msg, "twin at every start"));
+  assert_non_null(strstr(err.msg, "twin at every start needs the twin"));
+  o.walk.twin.weight = 5.0;
+  o.walk.twin_every_start = 2;
+  assert_int_equal(nms_optimize(model, &start, &o, d2, &r, &err), -1);
+  assert_non_null(strstr(err.msg, "neither 0 nor 1"));
+  o.walk.twin_every_start = 1;
+  o.walk.twin.eps = 2.0;
+  assert_int_equal(nms_optimize(model, &start, &o, d2, &r, &err), -1);
+  assert_non_null(strstr(err.msg, "change 2"));
+  o.walk.twin.eps = 1e-6;
+  o.walk.twin.threshold_rad = 0.0;
+  assert_int_equal(nms_optimize(model, &start, &o, d2, &r, &err), -1);
+  assert_non_null(strstr(err.msg, "threshold 0 rad"));
 }
 
 /* A descent of a part of the aid (descent_of: the thorax spring, of which the stage has

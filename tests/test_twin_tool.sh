@@ -38,20 +38,24 @@ echo "  0.05 deg: twin_s $ta s after 1e-3, $tb s after 1e-2"
 awk -v a="$ta" -v b="$tb" -v e="$end" 'BEGIN { exit !(b < a && a < e) }'
 report $? "a larger change leaves sooner, both before the end"
 # the starts' twins (optimize --twin-starts all): default.par itself (a step of 1e-12, so
-# that the candidates are it and keep their order), two starts, the second from 1.1 of the
-# initial speeds; with every start's twin the score is W * twin_s(1.1) / 2 more
+# that the candidates are it and keep their order: the same best.par), two starts, the second
+# from 1.1 of the initial speeds, a change of 1e-3 and 0.05 deg (so that the second start's
+# twin leaves before its run ends); with every start's twin the score is W * twin_s(1.1) / 2
+# more
 for a in first all; do
   "$NMS" optimize --params params/default.par --assist 1 --stage sagittal --population 4 \
     --generations 1 --seed 3 --max-time 1 --threads 1 --sigma 1e-12 --starts 2 --twin 8 \
-    --twin-starts $a --out "$tmp/s$a" > /dev/null 2>&1 ||
+    --twin-eps 1e-3 --twin-threshold 0.05 --twin-starts $a --out "$tmp/s$a" > /dev/null 2>&1 ||
     { echo "  FAIL: optimize (twin starts $a) failed"; exit 1; }
 done
 sf=$(sed -n 2p "$tmp/sfirst/history.csv" | cut -d, -f3)
 sa=$(sed -n 2p "$tmp/sall/history.csv" | cut -d, -f3)
-SPEED=1.1 NMS=$NMS sh tools/twin.sh params/default.par 1e-6 -- $opts > "$tmp/s.out"
+SPEED=1.1 NMS=$NMS sh tools/twin.sh "$tmp/sall/best.par" 1e-3 0.05 -- $opts > "$tmp/s.out"
 t1=$(sed -n 's/^twin_s \([^ ]*\) .*/\1/p' "$tmp/s.out")
-echo "  two starts, scores $sf and $sa (every start's twin): twin_s $(awk -v a="$sf" -v b="$sa" 'BEGIN { print 2 * (b - a) / 8 }') s at the second; tools/twin.sh SPEED=1.1: $t1 s"
-awk -v a="$sf" -v b="$sa" -v t="$t1" 'BEGIN { d = 2 * (b - a) / 8; exit !(t > 0 && d - t < 1e-6 && t - d < 1e-6) }'
+r1=$(sed -n 's/^twin_s [^ ]* (the run: \([^ ]*\) s)/\1/p' "$tmp/s.out")
+echo "  two starts, scores $sf and $sa (every start's twin): twin_s $(awk -v a="$sf" -v b="$sa" 'BEGIN { print 2 * (b - a) / 8 }') s at the second; tools/twin.sh SPEED=1.1: $t1 s of $r1 s"
+cmp -s "$tmp/sfirst/best.par" "$tmp/sall/best.par" &&
+  awk -v a="$sf" -v b="$sa" -v t="$t1" -v r="$r1" 'BEGIN { d = 2 * (b - a) / 8; exit !(t > 0 && t < r && d - t < 1e-6 && t - d < 1e-6) }'
 report $? "SPEED=1.1: the tool's twin_s is the search's at the second start (the score's difference)"
 # the twin's change and threshold (optimize --twin-eps, --twin-threshold): the search's twin_s
 # with 1e-3 and 0.05 deg is the tool's with them, shorter than the run (default.par as above)

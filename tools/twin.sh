@@ -13,7 +13,8 @@
 #   tools/twin.sh BEST.par [EPS [DEG]] -- [nmsgait simulate options]
 # SPEED=F (default 1) runs the search's start of initial speeds times F (optimize --starts K:
 # F = 1, 1.1, 0.9, 1.2, ...) and its twin (those speeds + EPS), as optimize --twin-starts all
-# does at that start.
+# does at that start (without --start-pitch-spread, whose shift of a start's pitch hold is
+# the search's, not the tool's: give that start's --assist-pitch-moment yourself).
 # (paths as seen from where it is run; the binary is NMS, else build/nmsgait beside the script).
 # The set must give its initial state inline (as best.par does), not through state_file.
 # e.g. tools/twin.sh search-state/acq67/sagittal-h-1-r/best.par -- --assist 1 --hold sagittal \

@@ -83,6 +83,31 @@ void nms_descent_format(uint64_t mask, char *buf, size_t cap) {
     }
 }
 
+int nms_twin_check(const nms_walk_options *o, char *why, size_t cap) {
+  const nms_twin *t = &o->twin;
+  if (!(t->weight >= 0 && t->weight <= 100)) {
+    snprintf(why, cap, "the twin's weight %g is not in [0, 100]", t->weight);
+    return -1;
+  }
+  if (o->twin_every_start != 0 && o->twin_every_start != 1) {
+    snprintf(why, cap, "the twin at every start is %d, neither 0 nor 1", (int)o->twin_every_start);
+    return -1;
+  }
+  if (!(t->weight > 0)) {
+    if (o->twin_every_start) {
+      snprintf(why, cap, "the twin at every start needs the twin (its weight is %g)", t->weight);
+      return -1;
+    }
+    return 0;
+  }
+  if (!(t->eps >= 0 && t->eps <= 1) || !(t->threshold_rad > 0 && t->threshold_rad <= M_PI / 2)) {
+    snprintf(why, cap, "the twin's change %g is not in [0, 1] or its threshold %g rad not in "
+             "(0, pi/2]", t->eps, t->threshold_rad);
+    return -1;
+  }
+  return 0;
+}
+
 int nms_descent_check(const nms_walk_options *o, char *why, size_t cap) {
   if (!(o->hold_descent >= 0 && o->hold_descent <= 1)) {
     snprintf(why, cap, "--hold-descent: %g is not a share in (0, 1]", o->hold_descent);
@@ -422,7 +447,10 @@ static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk
     opt.on_sample = eval_sample;
     opt.on_sample_ctx = &sc;
   }
-  if (tw) tw->n = 0;
+  if (tw) { /* (this start's run, recorded anew; not stayed until twin_run says so) */
+    tw->n = tw->k = 0;
+    tw->t_left = tw->t_last = -1.0;
+  }
   nms_result r;
   if (nms_simulate(m, &c, &opt, NULL, &r, err)) return -1;
   /* (a run that ended at its first step has no twin to follow: twin_s 0, not stayed) */
@@ -514,7 +542,7 @@ int nms_walk_evaluate(const nms_model *m, const nms_params *p, const nms_walk_op
   twin_ctx tw = {m, NULL, 0, 0, 0, 0.0, -1.0, -1.0};
   if (o->twin.weight > 0) {
     if (!(o->max_time_s > 0 && o->max_time_s <= NMS_TWIN_MAX_TIME_S)) {
-      nms_error_set(err, NMS_ERR_INPUT, "the twin records the first start's run: max_time_s "
+      nms_error_set(err, NMS_ERR_INPUT, "the twin records a start's run: max_time_s "
                     "%g s is not in (0, %g] s", o->max_time_s, NMS_TWIN_MAX_TIME_S);
       return -1;
     }

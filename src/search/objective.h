@@ -211,9 +211,11 @@ typedef struct {
    * initial speeds loses it within 2.3 s (4 /s) and, re-evaluated from its best.par, falls
    * at 8.9 s there (as does a candidate within 1e-12 of it): it had walked from that start
    * by luck.  1 of 24 candidates within a CMA-ES sigma of 0.0002 of it walks from all three
-   * starts (docs/acquisition.md, "Session 17").  Last in the struct; a checkpoint of a build without
-   * it reads it as 0 */
-  int twin_every_start;
+   * starts (docs/acquisition.md, "Session 17").  A checkpoint of a build without it reads
+   * it as 0.  (The explicit padding after it keeps the struct's size its end: a field
+   * appended later goes after it, so that sizes tell the layouts apart.) */
+  int32_t twin_every_start;
+  int32_t pad_after_twin_every_start;
 } nms_walk_options;
 
 /* the bits of nms_walk_options.descent_of: bit k (k < NMS_ASSIST_NPART) the aid's part k,
@@ -227,6 +229,12 @@ typedef struct {
  * (the hold: a moment or a damper, and no starts' pitch spread, which would stay; a part:
  * not wholly cut).  0, or -1 with the reason, naming the option, in why. */
 int nms_descent_check(const nms_walk_options *o, char *why, size_t cap);
+
+/* Whether o's twin is one the search can run: off (weight 0; then twin_every_start 0), or
+ * weight in (0, 100], eps in [0, 1] (0: the twin is the run itself), threshold_rad in
+ * (0, pi/2], twin_every_start 0 or 1.  0, or -1 with the reason in why.  Checked for a new
+ * run and for a resumed checkpoint alike. */
+int nms_twin_check(const nms_walk_options *o, char *why, size_t cap);
 /* what a descent takes away: o->descent_of, or the hold when that is 0 */
 uint64_t nms_descent_mask(const nms_walk_options *o);
 /* Parses a comma-separated list of what the descent takes away, "hold" (the pitch hold) and

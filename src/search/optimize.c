@@ -216,6 +216,10 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
                           offsetof(nms_walk_options, cycle_ref_rad),
                           offsetof(nms_walk_options, track_hips),
                           offsetof(nms_walk_options, limit_ref_bw_m)};
+  _Static_assert(sizeof(nms_walk_options) ==
+                     offsetof(nms_walk_options, pad_after_twin_every_start) + sizeof(int32_t),
+                 "the walk options end at their last field (no tail padding): a field appended "
+                 "later makes the struct longer, so that its size tells the layouts apart");
   const size_t gap_end = offsetof(nms_walk_options, sim) + offsetof(nms_options, fall_height_frac);
   _Static_assert(offsetof(nms_options, assist_cut) + sizeof(double) * NMS_ASSIST_NPART ==
                          offsetof(nms_options, fall_pelvis_deg) &&
@@ -393,17 +397,10 @@ static int get_run(nms_rbuf *b, run_t *r, unsigned ver, char *why, size_t cap) {
              "build that wrote it)", dwhy);
     return -1;
   }
-  if (o->walk.twin.weight > 0 &&
-      !(o->walk.twin.eps > 0 && o->walk.twin.eps <= 1 && o->walk.twin.threshold_rad > 0 &&
-        o->walk.twin.threshold_rad <= M_PI / 2)) {
-    snprintf(why, cap, "bad twin change %g or threshold %g rad (written by another build? "
-             "resume it with the build that wrote it)", o->walk.twin.eps,
-             o->walk.twin.threshold_rad);
-    return -1;
-  }
-  if (o->walk.twin_every_start != 0 && o->walk.twin_every_start != 1) {
-    snprintf(why, cap, "bad twin_every_start %d (written by another build? resume it with the "
-             "build that wrote it)", o->walk.twin_every_start);
+  /* the twin: as a new run checks it (nms_twin_check) */
+  if (nms_twin_check(&o->walk, dwhy, sizeof dwhy)) {
+    snprintf(why, cap, "the run's twin: %s (written by another build? resume it with the "
+             "build that wrote it)", dwhy);
     return -1;
   }
   /* (a layout before the descent reads its share as 0: it means the whole hold, unused) */
@@ -1103,9 +1100,8 @@ int nms_optimize(const nms_model *m, const nms_params *start, const nms_optimize
     run_free(r);
     return -1;
   }
-  if (o->walk.twin_every_start && !(o->walk.twin.weight > 0)) {
-    nms_error_set(err, NMS_ERR_INPUT, "optimize: the twin at every start needs the twin "
-                  "(its weight is %g)", o->walk.twin.weight);
+  if (nms_twin_check(&o->walk, dwhy, sizeof dwhy)) {
+    nms_error_set(err, NMS_ERR_INPUT, "optimize: %s", dwhy);
     run_free(r);
     return -1;
   }
