@@ -124,6 +124,19 @@ static nms_model *reference_setup(nms_params *p, nms_walk_options *o) {
   return m;
 }
 
+/* reference_setup for a walk in the sagittal plane on the aid, with the plain fall criteria
+ * and the walk's bar lowered to one heel strike: the set walks its 1 s (test_twin (3)) */
+static nms_model *sagittal_walk_setup(nms_params *p, nms_walk_options *o) {
+  nms_model *m = reference_setup(p, o);
+  nms_options_default(&o->sim);
+  o->sim.assist = 1.0;
+  o->sim.locked = NMS_LOCK_SAGITTAL;
+  o->steps = 1;
+  o->min_distance_m = -100.0;
+  o->min_time_s = 0.0;
+  return m;
+}
+
 /* The joint-limit shaping (limit_ref_bw_m): the evaluation's mean joint-limit load over its
  * output samples agrees with the run's time average of it, which simulate.c computes another
  * way (from every step's passive moments less their damping); a huge reference leaves the
@@ -681,13 +694,7 @@ static void test_twin_every_start(void **st) {
   nms_error err;
   nms_params p;
   nms_walk_options o;
-  nms_model *m = reference_setup(&p, &o);
-  nms_options_default(&o.sim);
-  o.sim.assist = 1.0;
-  o.sim.locked = NMS_LOCK_SAGITTAL;
-  o.steps = 1; /* (walks from 3 starts without the twin: test_twin (3)) */
-  o.min_distance_m = -100.0;
-  o.min_time_s = 0.0;
+  nms_model *m = sagittal_walk_setup(&p, &o);
   o.starts = 3;
   rec_t *r0 = malloc(sizeof *r0), *r1 = malloc(sizeof *r1);
   nms_walk_eval off, first, every, falls;
@@ -763,14 +770,8 @@ static void test_hold_descent(void **st) {
   nms_error err;
   nms_params p;
   nms_walk_options o;
-  nms_model *m = reference_setup(&p, &o);
+  nms_model *m = sagittal_walk_setup(&p, &o);
   assert_close(o.hold_share, 1.0, 0.0);
-  nms_options_default(&o.sim); /* (the plain fall criteria, as in test_twin) */
-  o.sim.assist = 1.0;
-  o.sim.locked = NMS_LOCK_SAGITTAL;
-  o.steps = 1; /* (the walk's bar lowered to one heel strike, as in test_twin) */
-  o.min_distance_m = -100.0;
-  o.min_time_s = 0.0;
   o.sim.assist_pitch_moment_Nm = 60.0;
   o.sim.assist_pitch_damping = 30.0;
   const double shares[] = {1.0, 0.35, 0.0};
@@ -820,13 +821,7 @@ static void test_descent_of(void **st) {
   nms_error err;
   nms_params p;
   nms_walk_options o;
-  nms_model *m = reference_setup(&p, &o);
-  nms_options_default(&o.sim);
-  o.sim.assist = 1.0;
-  o.sim.locked = NMS_LOCK_SAGITTAL;
-  o.steps = 1;
-  o.min_distance_m = -100.0;
-  o.min_time_s = 0.0;
+  nms_model *m = sagittal_walk_setup(&p, &o);
   o.sim.assist_pitch_moment_Nm = 60.0;
   o.sim.assist_pitch_damping = 30.0;
   o.sim.assist_cut[NMS_ASSIST_thorax] = 0.2; /* the stage has 0.8 of the thorax spring */
