@@ -92,6 +92,11 @@ static void optimize_usage(FILE *f) {
         "                 start alone (first, the default) or every start (all: a walk must\n"
         "                 keep its twin from each start, and each start's fall earns its\n"
         "                 own twin's W per second)\n"
+        "  --twin-rank R  with --twin: a walk's rank (an assisted walk's, or C) is divided by\n"
+        "                 1 + max(r, 0) / R, r its twin's growth rate (1/s; the slope of the\n"
+        "                 log difference between 1e-5 and 0.1 deg, as tools/twin.sh fits it),\n"
+        "                 so that a walk whose twin grows slower ranks first (R in (0, 100]\n"
+        "                 /s; off)\n"
         "  --push SPEC    a push in every evaluation, from every start, as simulate's --push\n"
         "                 (t, dur, fx, fy, fz, body; e.g. \"t=4,dur=0.2,fx=-60\"; repeatable,\n"
         "                 at most 16; each must start before --max-time): a walk must also\n"
@@ -247,6 +252,16 @@ static void report(const nms_optimize_result *r, const char *dir) {
   else
     printf("best score %.10g: falls after %d steps, %.2f m in %.2f s (no candidate walked yet)\n",
            r->best_score, r->best.steps, r->best.distance_m, r->best.time_s);
+  /* the twin, where the best was evaluated with it in this session (a checkpoint keeps
+   * neither figure) */
+  if (r->twin_on && isfinite(r->best.twin_s)) {
+    printf("the best's twin (its first start): kept %.4g s", r->best.twin_s);
+    if (isfinite(r->best.twin_rate_per_s))
+      printf(", the difference growing at %.4g /s\n", r->best.twin_rate_per_s);
+    else
+      printf(", no growth fitted (fewer than %d samples between %g and %g deg)\n",
+             NMS_TWIN_RATE_MIN_SAMPLES, NMS_TWIN_RATE_LO_DEG, NMS_TWIN_RATE_HI_DEG);
+  }
   if (r->hold_descent > 0) {
     char what[128];
     nms_descent_format(r->descent_of, what, sizeof what);
@@ -289,6 +304,7 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                         "--assist-off", "--assist-pitch-moment",
                                         "--assist-pitch-damping", "--push", "--twin",
                                         "--twin-starts", "--twin-eps", "--twin-threshold",
+                                        "--twin-rank",
                                         "--hold-descent", "--descent-of"};
     int ok = 0;
     for (size_t k = 0; k < sizeof known / sizeof *known; k++) ok |= !strcmp(a, known[k]);
@@ -408,6 +424,9 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
         return NMS_ERR_INPUT;
       }
       o.walk.twin_every_start = !strcmp(v, "all");
+    } else if (!strcmp(a, "--twin-rank")) {
+      if (parse_pos(a, v, NMS_TWIN_RATE_REF_MAX, &d)) return NMS_ERR_INPUT;
+      o.walk.twin_rate_ref_per_s = d;
     } else if (!strcmp(a, "--hold-descent")) {
       if (parse_pos(a, v, 1.0, &d)) return NMS_ERR_INPUT;
       o.walk.hold_descent = d;
@@ -468,6 +487,10 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
   char dwhy[256];
   if (nms_descent_check(&o.walk, dwhy, sizeof dwhy)) {
     fprintf(stderr, "nmsgait optimize: option %s\n", dwhy);
+    return NMS_ERR_INPUT;
+  }
+  if (o.walk.twin_rate_ref_per_s > 0 && !(o.walk.twin.weight > 0)) {
+    fprintf(stderr, "nmsgait optimize: option --twin-rank: it needs the twin (--twin W)\n");
     return NMS_ERR_INPUT;
   }
   if (twin_tuned && !(o.walk.twin.weight > 0)) {

@@ -761,6 +761,115 @@ static void test_twin_every_start(void **st) {
   nms_model_free(m);
 }
 
+/* the twin's growth rate by hand (after twin_by_hand's two runs): the least-squares slope of
+ * log(RMS difference in deg) over the samples, up to the first beyond the threshold, whose
+ * difference is within (1e-5, 0.1) deg (tools/twin.sh's window); n_fit: how many */
+static double twin_rate_by_hand(const rec_t *r0, const rec_t *r1, double threshold_rad,
+                                long *n_fit) {
+  long n = r0->n < r1->n ? r0->n : r1->n, k = 0;
+  double st = 0, sy = 0, stt = 0, sty = 0;
+  for (long j = 0; j < n; j++) {
+    double e2 = 0;
+    for (int i = 0; i < NMS_TWIN_NANG; i++)
+      e2 += (r1->a[j][i] - r0->a[j][i]) * (r1->a[j][i] - r0->a[j][i]);
+    double rms = sqrt(e2 / NMS_TWIN_NANG), deg = rms * 180 / M_PI, t = r0->t[j];
+    if (deg > 1e-5 && deg < 0.1) {
+      k++;
+      st += t, sy += log(deg), stt += t * t, sty += t * log(deg);
+    }
+    if (rms > threshold_rad) break;
+  }
+  *n_fit = k;
+  return k >= 10 ? (k * sty - st * sy) / (k * stt - st * st) : NAN;
+}
+
+/* The twin's growth in the rank (twin_rate_ref_per_s): the evaluation's growth rate is the
+ * fit by hand over the same two runs; with the reference R on, a walk's rank is its rank
+ * without it over 1 + max(r, 0) / R, at each start with its own twin (twin_every_start), else
+ * at the first start alone; a twin the fit cannot follow (a change of 0) leaves the rank as it
+ * is; and the check refuses a reference without the twin or out of (0, 100]. */
+static void test_twin_rate(void **st) {
+  (void)st;
+  nms_error err;
+  nms_params p;
+  nms_walk_options o;
+  nms_model *m = sagittal_walk_setup(&p, &o);
+  o.twin.weight = 8.0; /* (the default change 1e-6 and threshold 1 deg: the twin stays) */
+  rec_t *r0 = malloc(sizeof *r0), *r1 = malloc(sizeof *r1);
+  nms_walk_eval off, on;
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &off, &err), 0);
+  assert_true(off.walked && off.twin_stayed);
+  twin_by_hand(m, &p, &o, r0, r1);
+  long nfit;
+  double rate = twin_rate_by_hand(r0, r1, o.twin.threshold_rad, &nfit);
+  printf("  the twin grows at %.6f /s (by hand %.6f /s, %ld samples in the fit)\n",
+         off.twin_rate_per_s, rate, nfit);
+  assert_true(nfit >= 10 && rate > 0.1); /* (a growth the rank then divides by) */
+  assert_close(off.twin_rate_per_s, rate, 1e-9 * fabs(rate));
+  o.twin_rate_ref_per_s = 0.5;
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &on, &err), 0);
+  assert_true(on.walked);
+  assert_close(on.score - NMS_WALK_SCORE, (off.score - NMS_WALK_SCORE) / (1.0 + rate / 0.5),
+               1e-12);
+  /* a change of 0: the twin is the run itself, nothing to fit, the rank as without R */
+  nms_walk_options z = o;
+  z.twin.eps = 0.0;
+  nms_walk_eval ez, ez_off;
+  assert_int_equal(nms_walk_evaluate(m, &p, &z, &ez, &err), 0);
+  z.twin_rate_ref_per_s = 0.0;
+  assert_int_equal(nms_walk_evaluate(m, &p, &z, &ez_off, &err), 0);
+  assert_true(ez.walked && isnan(ez.twin_rate_per_s));
+  assert_close(ez.score, ez_off.score, 0.0);
+  /* three starts: each start's rank over its own twin's growth (twin_every_start), or the
+   * first start's alone (the others run no twin) */
+  o.starts = 3;
+  /* (the twin stays at every start, growing at its own rate) */
+  double want_every = 0.0, want_first = 0.0, rk[3];
+  for (int k = 0; k < 3; k++) {
+    nms_params q = p;
+    double f = nms_walk_start_factor(k);
+    for (int i = 1; i <= NMS_NQ; i++) q.init_qd[i] *= f;
+    nms_walk_options one = o;
+    one.starts = 1;
+    one.twin_rate_ref_per_s = 0.0;
+    nms_walk_eval e;
+    assert_int_equal(nms_walk_evaluate(m, &q, &one, &e, &err), 0);
+    assert_true(e.walked);
+    twin_by_hand(m, &q, &o, r0, r1);
+    rk[k] = twin_rate_by_hand(r0, r1, o.twin.threshold_rad, &nfit);
+    assert_true(nfit >= 10 && rk[k] > 0.1);
+    want_every += (e.score - NMS_WALK_SCORE) / (1.0 + rk[k] / 0.5) / 3.0;
+    want_first += (e.score - NMS_WALK_SCORE) / (k ? 1.0 : 1.0 + rk[0] / 0.5) / 3.0;
+  }
+  printf("  three starts: the twins grow at %.4f, %.4f, %.4f /s\n", rk[0], rk[1], rk[2]);
+  assert_true(rk[1] != rk[0] && rk[2] != rk[0]);
+  nms_walk_eval first, every;
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &first, &err), 0);
+  o.twin_every_start = 1;
+  assert_int_equal(nms_walk_evaluate(m, &p, &o, &every, &err), 0);
+  assert_true(first.walked && every.walked);
+  assert_close(first.score - NMS_WALK_SCORE, want_first, 1e-12);
+  assert_close(every.score - NMS_WALK_SCORE, want_every, 1e-12);
+  /* the check (nms_twin_check), for a new run and a resumed checkpoint alike */
+  char why[256];
+  assert_int_equal(nms_twin_check(&o, why, sizeof why), 0);
+  nms_walk_options bad = o;
+  bad.twin_rate_ref_per_s = -0.5;
+  assert_int_equal(nms_twin_check(&bad, why, sizeof why), -1);
+  bad.twin_rate_ref_per_s = 101.0;
+  assert_int_equal(nms_twin_check(&bad, why, sizeof why), -1);
+  bad.twin_rate_ref_per_s = NAN;
+  assert_int_equal(nms_twin_check(&bad, why, sizeof why), -1);
+  bad = o;
+  bad.twin_every_start = 0;
+  bad.twin.weight = 0.0;
+  assert_int_equal(nms_twin_check(&bad, why, sizeof why), -1);
+  assert_non_null(strstr(why, "rank"));
+  free(r0);
+  free(r1);
+  nms_model_free(m);
+}
+
 /* The hold's descent (hold_descent): an evaluation on a share s of the stage's hold is the
  * evaluation with the hold's moment and damper scaled by s by hand (the same run), its fall
  * scores are the plain ones, and a walk's rank is 0.9 (1 - s) + 0.1 times the walk's own;
@@ -905,6 +1014,7 @@ int main(void) {
       cmocka_unit_test(test_start_pitch_spread),
       cmocka_unit_test(test_twin),
       cmocka_unit_test(test_twin_every_start),
+      cmocka_unit_test(test_twin_rate),
       cmocka_unit_test(test_hold_descent),
       cmocka_unit_test(test_descent_of),
       cmocka_unit_test(test_track_limit),

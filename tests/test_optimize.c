@@ -547,6 +547,9 @@ static void test_cli_run(void **st) {
   expect_exit2("--twin-starts all --starts 3 --out x", "--twin-starts"); /* no twin */
   expect_exit2("--twin-starts all --twin 5 --out x", "--twin-starts");   /* one start */
   expect_exit2("--twin-threshold 0.5 --out x", "--twin-threshold");     /* no twin */
+  expect_exit2("--twin-rank 0.5 --out x", "--twin-rank");               /* no twin */
+  expect_exit2("--twin-rank 0 --twin 5 --out x", "--twin-rank");
+  expect_exit2("--twin-rank 101 --twin 5 --out x", "--twin-rank");
   expect_exit2("--generations 2", "--out");
   expect_exit2("--out", "--out");
   snprintf(args, sizeof args, "--params %s/missing.par --out %s/m", tmpdir, tmpdir);
@@ -757,7 +760,8 @@ static void test_hold_descent(void **st) {
 }
 
 /* The twin at every start (nms_walk_options.twin_every_start; its evaluation: test_objective
- * test_twin_every_start): the checkpoint keeps it, a resume goes on with it, a change of 0
+ * test_twin_every_start) and the twin's growth in the rank (twin_rate_ref_per_s;
+ * test_twin_rate): the checkpoint keeps them, a resume goes on with them, a change of 0
  * runs and resumes, and the library refuses a twin it could not resume (nms_twin_check). */
 static void test_twin_every_start_stored(void **st) {
   (void)st;
@@ -770,6 +774,7 @@ static void test_twin_every_start_stored(void **st) {
   o.walk.starts = 2;
   o.walk.twin.weight = 5.0;
   o.walk.twin_every_start = 1;
+  o.walk.twin_rate_ref_per_s = 0.7;
   char d[128];
   dir(d, sizeof d, "twin_every_start");
   nms_optimize_result r;
@@ -780,11 +785,13 @@ static void test_twin_every_start_stored(void **st) {
   if (nms_optimize_peek(d, &peek, &done, &err)) fail_msg("peek: %s", err.msg);
   assert_int_equal(done, 2);
   assert_int_equal(peek.walk.twin_every_start, 1);
+  assert_close(peek.walk.twin_rate_ref_per_s, 0.7, 0.0);
   nms_optimize_options ses = o;
   resume_ok(d, 3, &ses, &r);
   if (nms_optimize_peek(d, &peek, &done, &err)) fail_msg("peek: %s", err.msg);
   assert_int_equal(done, 3);
   assert_int_equal(peek.walk.twin_every_start, 1);
+  assert_close(peek.walk.twin_rate_ref_per_s, 0.7, 0.0);
   /* a change of 0 (the twin is the run itself) is a run the library makes and resumes */
   o.walk.twin.eps = 0.0;
   char d0[128];
@@ -799,7 +806,14 @@ static void test_twin_every_start_stored(void **st) {
   assert_int_equal(nms_optimize(model, &start, &o, d2, &r, &err), -1);
   assert_int_equal(err.code, NMS_ERR_INPUT);
   assert_non_null(strstr(err.msg, "twin at every start needs the twin"));
+  o.walk.twin_every_start = 0;
+  assert_int_equal(nms_optimize(model, &start, &o, d2, &r, &err), -1);
+  assert_non_null(strstr(err.msg, "twin in the rank needs the twin"));
   o.walk.twin.weight = 5.0;
+  o.walk.twin_rate_ref_per_s = 200.0;
+  assert_int_equal(nms_optimize(model, &start, &o, d2, &r, &err), -1);
+  assert_non_null(strstr(err.msg, "growth reference 200"));
+  o.walk.twin_rate_ref_per_s = 0.7;
   o.walk.twin_every_start = 2;
   assert_int_equal(nms_optimize(model, &start, &o, d2, &r, &err), -1);
   assert_non_null(strstr(err.msg, "neither 0 nor 1"));
@@ -1229,6 +1243,28 @@ static void test_checkpoint_v6s16(void **st) {
   assert_int_equal(o.walk.twin_every_start, 0);
 }
 
+/* A version-6 checkpoint of session 17's layout (tests/data/checkpoint-v6s17: written by the
+ * build of session 17, before the twin's growth in the rank; as checkpoint-v6s16, with the
+ * seed 5, the twin's change 1e-4 and threshold 0.5 deg, and the twin at every start): its
+ * options read as given, the growth off, and generation 3 is the session-17 build's. */
+static void test_checkpoint_v6s17(void **st) {
+  (void)st;
+  nms_optimize_options o;
+  resume_old_checkpoint("v6s17", &o,
+                        "3,12,1.16199651561,1.16051173151,1.16199651561,0,0.155418019917,"
+                        "0.1652,2.05822748712,6.03345828768e+15,1.65741858313e-06,"
+                        "0.0264224427022,");
+  check_v6_options(&o, 0.0);
+  assert_close(o.walk.twin.weight, 5.0, 0);
+  assert_close(o.walk.twin.eps, 1e-4, 0);
+  assert_close(o.walk.twin.threshold_rad, 0.5 * M_PI / 180.0, 1e-15);
+  assert_int_equal(o.walk.sim.npush, 1);
+  assert_close(o.walk.hold_descent, 0.5, 0);
+  assert_true(o.walk.descent_of == (NMS_DESCENT_HOLD | NMS_DESCENT_PART(NMS_ASSIST_harness)));
+  assert_int_equal(o.walk.twin_every_start, 1);
+  assert_close(o.walk.twin_rate_ref_per_s, 0.0, 0);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_threads),
@@ -1247,6 +1283,7 @@ int main(void) {
       cmocka_unit_test(test_checkpoint_v6s14),
       cmocka_unit_test(test_checkpoint_v6s15),
       cmocka_unit_test(test_checkpoint_v6s16),
+      cmocka_unit_test(test_checkpoint_v6s17),
       cmocka_unit_test(test_twin_every_start_stored),
       cmocka_unit_test(test_descent_of_part),
       cmocka_unit_test(test_cli_run),

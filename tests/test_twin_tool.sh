@@ -2,7 +2,8 @@
 # tools/twin.sh against the search's own twin (optimize --twin): the same candidate, searched
 # with and without --twin W, scores W * twin_s more (a fall); the tool, on that candidate's
 # best.par with the search's options, must report the same twin_s.  A change of 0 keeps the
-# twin to the end; a larger change leaves sooner.
+# twin to the end; a larger change leaves sooner.  The growth rate optimize reports for its
+# best (--twin-rank) is the tool's.
 here=$(cd "$(dirname "$0")/.." && pwd)
 NMS=${NMSGAIT_BIN:-$here/build/nmsgait}
 case $NMS in /*) ;; *) NMS=$here/$NMS ;; esac
@@ -73,6 +74,21 @@ ee=$(sed -n 's/^twin_s [^ ]* (the run: \([^ ]*\) s)/\1/p' "$tmp/e.out")
 echo "  --twin-eps 1e-3 --twin-threshold 0.05: twin_s $(awk -v a="$e0" -v b="$e8" 'BEGIN { print (b - a) / 8 }') s; tools/twin.sh 1e-3 0.05: $te s of $ee s"
 awk -v a="$e0" -v b="$e8" -v t="$te" -v r="$ee" 'BEGIN { d = (b - a) / 8; exit !(t > 0 && t < r && d - t < 1e-6 && t - d < 1e-6) }'
 report $? "the search's twin with --twin-eps and --twin-threshold is the tool's with them"
+# the twin's growth rate (optimize's summary, with --twin-rank: the rate the rank divides by)
+# against the tool's fit from the two runs' .sto files: start_reference.par walks its 1 s
+# (one heel strike asked for, the plain fall criteria), its twin kept
+wopts="--assist 1 --hold sagittal --duration 1 --fall-height 0.5"
+"$NMS" optimize --params params/start_reference.par --assist 1 --stage sagittal --population 4 \
+  --generations 1 --seed 3 --max-time 1 --steps 1 --threads 1 --fall-height 0.5 --fall-flight 0 \
+  --fall-tilt 0 --fall-yaw 0 --twin 8 --twin-rank 0.5 --out "$tmp/r" > "$tmp/r.out" 2>&1 ||
+  { echo "  FAIL: optimize (twin rank) failed"; exit 1; }
+rs=$(sed -n 's/^the best.s twin .*growing at \([^ ]*\) \/s$/\1/p' "$tmp/r.out")
+NMS=$NMS sh tools/twin.sh "$tmp/r/best.par" -- $wopts > "$tmp/r.tw"
+rt=$(sed -n 's/^rate \([^ ]*\) \/s$/\1/p' "$tmp/r.tw")
+echo "  a walk's twin grows at $rs /s (optimize); tools/twin.sh: $rt /s"
+grep -q '^best score 100[0-9][.].*walks' "$tmp/r.out" &&
+  awk -v a="$rs" -v b="$rt" 'BEGIN { d = a - b; exit !(a > 1 && (d < 0 ? -d : d) < 0.002 * a + 0.001) }'
+report $? "the search's growth rate is the tool's (a walk, its twin kept)"
 SPEED=0 NMS=$NMS sh tools/twin.sh "$tmp/o0/best.par" -- $opts > /dev/null 2>&1
 [ $? -eq 2 ]
 report $? "a bad SPEED: exit 2"

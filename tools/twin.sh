@@ -7,7 +7,8 @@
 #           1) RMS, else the last sample both runs have: the twin of optimize --twin;
 #   rate:   the growth rate of that difference (1/s), a least-squares fit of its logarithm
 #           over the samples where it is between 1e-5 and 1e-1 deg ("none" with fewer than
-#           10 such samples).
+#           10 such samples): the rate optimize --twin-rank ranks walks by, and reports
+#           for its best.
 # A stable gait (a limit cycle) keeps its twin to the end; every walker of sessions 12 and 13
 # lost it within 0.7-4.5 s, the difference growing at 1.8-9.5 /s.
 #   tools/twin.sh BEST.par [EPS [DEG]] -- [nmsgait simulate options]
@@ -67,6 +68,6 @@ awk -v deg="$deg" '
       if (rms > 1e-5 && rms < 1e-1) { k++; sx += t[1, r]; sy += log(rms); sxx += t[1, r] ^ 2; sxy += t[1, r] * log(rms) }
     }
     if (left == "") left = t[1, m]
-    rate = k >= 10 ? sprintf("%.2f /s", (k * sxy - sx * sy) / (k * sxx - sx * sx)) : "none"
+    rate = k >= 10 ? sprintf("%.3f /s", (k * sxy - sx * sy) / (k * sxx - sx * sx)) : "none"
     printf "twin_s %s (the run: %s s)\nrate %s\n", left + 0, t[1, n[1]] + 0, rate
   }' "$tmp/a/coordinates.sto" "$tmp/b/coordinates.sto"

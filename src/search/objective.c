@@ -93,9 +93,16 @@ int nms_twin_check(const nms_walk_options *o, char *why, size_t cap) {
     snprintf(why, cap, "the twin at every start is %d, neither 0 nor 1", (int)o->twin_every_start);
     return -1;
   }
+  if (!(o->twin_rate_ref_per_s == 0 ||
+        (o->twin_rate_ref_per_s > 0 && o->twin_rate_ref_per_s <= NMS_TWIN_RATE_REF_MAX))) {
+    snprintf(why, cap, "the twin's growth reference %g /s is neither 0 nor in (0, %g]",
+             o->twin_rate_ref_per_s, NMS_TWIN_RATE_REF_MAX);
+    return -1;
+  }
   if (!(t->weight > 0)) {
-    if (o->twin_every_start) {
-      snprintf(why, cap, "the twin at every start needs the twin (its weight is %g)", t->weight);
+    if (o->twin_every_start || o->twin_rate_ref_per_s > 0) {
+      snprintf(why, cap, "the twin %s needs the twin (its weight is %g)",
+               o->twin_every_start ? "at every start" : "in the rank", t->weight);
       return -1;
     }
     return 0;
@@ -341,7 +348,18 @@ typedef struct {
   double threshold_rad;
   double t_left;        /* the first sample time beyond the threshold (-1: none yet) */
   double t_last;        /* the last sample time compared */
+  /* the growth-rate fit (nms_walk_eval.twin_rate_per_s): the samples in its window, and the
+   * sums of t, y = log(difference in deg), t^2 and t y over them */
+  long nfit;
+  double st, sy, stt, sty;
 } twin_ctx;
+
+/* the fit's slope (1/s), NaN with too few samples */
+static double twin_rate(const twin_ctx *c) {
+  if (c->nfit < NMS_TWIN_RATE_MIN_SAMPLES) return NAN;
+  const double n = (double)c->nfit, den = n * c->stt - c->st * c->st;
+  return den > 0 ? (n * c->sty - c->st * c->sy) / den : NAN;
+}
 
 static void twin_angles(const nms_model *m, const double *x, double *a) {
   for (int i = 0; i < NMS_TWIN_NANG; i++) a[i] = x[m->coord[i].qpos];
@@ -360,7 +378,16 @@ static void twin_compare(void *ctx, double t, const double *x, int n) {
   const double *r = c->rec + c->k++ * NMS_TWIN_NANG;
   for (int i = 0; i < NMS_TWIN_NANG; i++) e2 += (a[i] - r[i]) * (a[i] - r[i]);
   c->t_last = t;
-  if (!(sqrt(e2 / NMS_TWIN_NANG) <= c->threshold_rad)) c->t_left = t; /* (NaN: left) */
+  const double rms = sqrt(e2 / NMS_TWIN_NANG), deg = rms * (180.0 / M_PI);
+  if (deg > NMS_TWIN_RATE_LO_DEG && deg < NMS_TWIN_RATE_HI_DEG) {
+    const double y = log(deg);
+    c->nfit++;
+    c->st += t;
+    c->sy += y;
+    c->stt += t * t;
+    c->sty += t * y;
+  }
+  if (!(rms <= c->threshold_rad)) c->t_left = t; /* (NaN: left) */
 }
 
 typedef struct {
@@ -402,6 +429,8 @@ static int twin_run(const nms_model *m, const nms_params *p, const nms_walk_opti
   t.on_sample_ctx = tw;
   tw->k = 0;
   tw->t_left = tw->t_last = -1.0;
+  tw->nfit = 0;
+  tw->st = tw->sy = tw->stt = tw->sty = 0.0;
   tw->threshold_rad = o->twin.threshold_rad;
   nms_result r;
   /* (a twin that diverges numerically ends there: its last compared sample counts) */
@@ -454,8 +483,16 @@ static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk
   nms_result r;
   if (nms_simulate(m, &c, &opt, NULL, &r, err)) return -1;
   /* (a run that ended at its first step has no twin to follow: twin_s 0, not stayed) */
-  if (tw && r.sim_time_s > 0 && twin_run(m, p, o, &opt, r.sim_time_s, tw, &ev->twin_s, err))
-    return -1;
+  ev->twin_rate_per_s = NAN;
+  if (tw && r.sim_time_s > 0) {
+    if (twin_run(m, p, o, &opt, r.sim_time_s, tw, &ev->twin_s, err)) return -1;
+    ev->twin_rate_per_s = twin_rate(tw);
+  }
+  /* the twin's growth in the rank (twin_rate_ref_per_s; a rate the fit could not give, no
+   * growth seen, leaves the rank as it is) */
+  const double grow = tw && o->twin_rate_ref_per_s > 0 && isfinite(ev->twin_rate_per_s)
+                          ? 1.0 + fmax(ev->twin_rate_per_s, 0.0) / o->twin_rate_ref_per_s
+                          : 1.0;
   ev->tracking = tc.sum;
   ev->limit_load = tc.n ? tc.limit_sum / (double)tc.n : 0.0;
   ev->steps = r.steps;
@@ -481,12 +518,14 @@ static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk
     /* a walk on a limit cycle before a chaotic one that happened to last the horizon */
     if (o->cycle_ref_rad > 0 && isfinite(r.stride_change_rad))
       rank /= 1.0 + r.stride_change_rad / o->cycle_ref_rad;
+    /* and one whose twin grows slower first (twin_rate_ref_per_s) */
+    rank /= grow;
     /* the hold's descent: the walk on less of it first */
     if (o->hold_descent > 0)
       rank = NMS_HOLD_WALK_SHARE * (1.0 - share) + (1.0 - NMS_HOLD_WALK_SHARE) * rank;
     ev->score = NMS_WALK_SCORE + rank;
   } else if (ev->walked) {
-    ev->score = NMS_WALK_SCORE + r.criterion;
+    ev->score = NMS_WALK_SCORE + r.criterion / grow;
   } else {
     /* distance counts up to a walking speed of 1.5 m/s over the time survived, so that a lunge
      * forward does not outrank staying up */
@@ -539,7 +578,7 @@ double nms_walk_start_pitch(const nms_walk_options *o, int k) {
 
 int nms_walk_evaluate(const nms_model *m, const nms_params *p, const nms_walk_options *o,
                       nms_walk_eval *ev, nms_error *err) {
-  twin_ctx tw = {m, NULL, 0, 0, 0, 0.0, -1.0, -1.0};
+  twin_ctx tw = {.m = m, .t_left = -1.0, .t_last = -1.0};
   if (o->twin.weight > 0) {
     if (!(o->max_time_s > 0 && o->max_time_s <= NMS_TWIN_MAX_TIME_S)) {
       nms_error_set(err, NMS_ERR_INPUT, "the twin records a start's run: max_time_s "

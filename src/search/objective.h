@@ -132,6 +132,13 @@ double nms_assisted_walk_rank(double load, double tracking_s, double max_time_s,
  * rank (session 14, tw20) still found a lucky 20 s walk from one start, its twin gone at
  * 1.3 s. */
 #define NMS_TWIN_NANG 22
+/* the window of the twin's growth-rate fit (nms_walk_eval.twin_rate_per_s, tools/twin.sh):
+ * above the first samples' difference after a change of 1e-6 (about 1e-6 deg at 0.01 s),
+ * below where the difference stops growing exponentially */
+#define NMS_TWIN_RATE_LO_DEG 1e-5
+#define NMS_TWIN_RATE_HI_DEG 1e-1
+#define NMS_TWIN_RATE_MIN_SAMPLES 10
+#define NMS_TWIN_RATE_REF_MAX 100.0 /* the largest twin_rate_ref_per_s (1/s) */
 #define NMS_TWIN_MAX_TIME_S 3600.0 /* the longest evaluation the twin records (63 MB) */
 typedef struct {
   double weight;        /* score per second of twin_s (falls, not-yet-walks); 0 = off */
@@ -216,6 +223,17 @@ typedef struct {
    * appended later goes after it, so that sizes tell the layouts apart.) */
   int32_t twin_every_start;
   int32_t pad_after_twin_every_start;
+  /* The twin's growth in the rank (session 18; with twin.weight > 0; 0 = off): a walk's rank
+   * (the assisted walk's, or the criterion C without the aid) is divided by
+   * 1 + max(r, 0) / twin_rate_ref_per_s at each start that runs a twin (every start with
+   * twin_every_start, else the first alone), r that twin's growth rate
+   * (nms_walk_eval.twin_rate_per_s; a rate the fit cannot give leaves the rank as it is).  The twin as a bar passes every walk whose difference stays under the
+   * threshold for the run, and every walker so far passed it growing at 0.36-0.90 /s: none
+   * a limit cycle, which would keep the difference from growing, and each fell within
+   * 13-21 s of 30 and from 0.9 or 1.1 of its initial speeds within 4.7 s
+   * (docs/acquisition.md, "Session 17").  In the rank, the search can climb toward walks
+   * whose twin grows slower.  A checkpoint of a build without it reads it as 0 */
+  double twin_rate_ref_per_s;
 } nms_walk_options;
 
 /* the bits of nms_walk_options.descent_of: bit k (k < NMS_ASSIST_NPART) the aid's part k,
@@ -230,9 +248,10 @@ typedef struct {
  * not wholly cut).  0, or -1 with the reason, naming the option, in why. */
 int nms_descent_check(const nms_walk_options *o, char *why, size_t cap);
 
-/* Whether o's twin is one the search can run: off (weight 0; then twin_every_start 0), or
- * weight in (0, 100], eps in [0, 1] (0: the twin is the run itself), threshold_rad in
- * (0, pi/2], twin_every_start 0 or 1.  0, or -1 with the reason in why.  Checked for a new
+/* Whether o's twin is one the search can run: off (weight 0; then twin_every_start 0 and
+ * twin_rate_ref_per_s 0), or weight in (0, 100], eps in [0, 1] (0: the twin is the run
+ * itself), threshold_rad in (0, pi/2], twin_every_start 0 or 1, twin_rate_ref_per_s 0 or in
+ * (0, NMS_TWIN_RATE_REF_MAX].  0, or -1 with the reason in why.  Checked for a new
  * run and for a resumed checkpoint alike. */
 int nms_twin_check(const nms_walk_options *o, char *why, size_t cap);
 /* what a descent takes away: o->descent_of, or the hold when that is 0 */
@@ -275,6 +294,13 @@ typedef struct {
   double twin_s;        /* with twin.weight > 0: the time the twin stayed with the first
                            start's run (s; 0 when off) */
   int twin_stayed;      /* and whether it stayed to that run's last sample */
+  double twin_rate_per_s; /* with twin.weight > 0: the difference's growth rate (1/s), the
+                           least-squares slope of log(RMS difference) over the samples, up to
+                           the twin's leaving, where the difference is within
+                           [NMS_TWIN_RATE_LO_DEG, NMS_TWIN_RATE_HI_DEG] (as tools/twin.sh
+                           fits it); NaN with fewer than NMS_TWIN_RATE_MIN_SAMPLES such
+                           samples (a twin that stays below the window: no growth seen) or
+                           with the twin off */
   double hold_share;    /* with hold_descent: the share of the hold it walked on (else 1) */
   int has_mid_state;    /* the state at the middle right heel strike, for the paper's
                            initial-condition update */

@@ -195,7 +195,8 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
    * the pelvis shaping (session 7), the trunk shaping (session 8), the starts' pitch spread
    * (session 13), the twin (session 14), the hold's descent (session 15), what the descent
    * takes away (session 16: read as 0, the hold alone), the twin at every start (session 17:
-   * read as 0, the first start's alone);
+   * read as 0, the first start's alone), the twin's growth in the rank (session 18: read as
+   * 0, off);
    * and they lack fields inserted inside nms_options since, all of them just before
    * fall_height_frac: in version 5 (sessions 10 to 12) the pitch hold (two doubles,
    * assist_pitch_moment_Nm and assist_pitch_damping), in version 4 (sessions 9 and 10) also
@@ -206,7 +207,8 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
    * new part not cut, the new criteria off).  The size alone cannot tell the
    * versions apart (a version-1 layout with every field is as long as a version-2 one without
    * the last) */
-  const size_t known[] = {sizeof *w, offsetof(nms_walk_options, twin_every_start),
+  const size_t known[] = {sizeof *w, offsetof(nms_walk_options, twin_rate_ref_per_s),
+                          offsetof(nms_walk_options, twin_every_start),
                           offsetof(nms_walk_options, descent_of),
                           offsetof(nms_walk_options, hold_descent),
                           offsetof(nms_walk_options, twin),
@@ -217,7 +219,7 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
                           offsetof(nms_walk_options, track_hips),
                           offsetof(nms_walk_options, limit_ref_bw_m)};
   _Static_assert(sizeof(nms_walk_options) ==
-                     offsetof(nms_walk_options, pad_after_twin_every_start) + sizeof(int32_t),
+                     offsetof(nms_walk_options, twin_rate_ref_per_s) + sizeof(double),
                  "the walk options end at their last field (no tail padding): a field appended "
                  "later makes the struct longer, so that its size tells the layouts apart");
   const size_t gap_end = offsetof(nms_walk_options, sim) + offsetof(nms_options, fall_height_frac);
@@ -280,6 +282,8 @@ static void get_eval(nms_rbuf *b, nms_walk_eval *e) {
   e->criterion = d[4];
   e->has_mid_state = (int)nms_rbuf_u32(b);
   nms_rbuf_f64s(b, e->mid_state, NMS_STATE_LEN);
+  /* (the twin's figures are not stored: not known until a new best) */
+  e->twin_s = e->twin_rate_per_s = NAN;
 }
 
 static void put_row(nms_wbuf *b, const hist_row *h, int hold) {
@@ -948,7 +952,11 @@ static int run_loop(const nms_model *m, run_t *r, const char *dir, const nms_opt
       r->best_params = *cand;
       r->best_score = score[gbest];
       r->best_ev = ev[gbest];
-      if (rc[gbest]) memset(&r->best_ev, 0, sizeof r->best_ev), r->best_ev.score = -INFINITY;
+      if (rc[gbest]) {
+        memset(&r->best_ev, 0, sizeof r->best_ev);
+        r->best_ev.score = -INFINITY;
+        r->best_ev.twin_s = r->best_ev.twin_rate_per_s = NAN; /* (none ran) */
+      }
       r->best_ev.hold_share = r->opt.walk.hold_share;
       r->has_best = 1;
     }
@@ -1021,6 +1029,7 @@ done:
     res->wall_s = now_s() - t_start;
     res->evals_per_s = res->wall_s > 0 ? (r->gen - gen0) * L / res->wall_s : 0;
     res->failed_evaluations = (long)r->failed;
+    res->twin_on = r->opt.walk.twin.weight > 0;
     res->hold_descent = r->opt.walk.hold_descent;
     res->hold_share = r->opt.walk.hold_share;
     res->descent_of = nms_descent_mask(&r->opt.walk);
@@ -1107,6 +1116,7 @@ int nms_optimize(const nms_model *m, const nms_params *start, const nms_optimize
   }
   /* (the descent starts from the whole of the stage's hold) */
   r->opt.walk.hold_share = r->best_ev.hold_share = 1.0;
+  r->best_ev.twin_s = r->best_ev.twin_rate_per_s = NAN; /* (no best yet) */
   int maxpop = o->algorithm == NMS_ALG_GA ? NMS_GA_MAXPOP : NMS_CMA_MAXLAMBDA;
   int minpop = o->algorithm == NMS_ALG_GA ? 4 : 2;
   int L = o->population ? o->population : nms_optimize_default_population(o->algorithm, r->n);

@@ -76,6 +76,9 @@ typedef struct {
   double wall_s;            /* this session */
   double evals_per_s;       /* this session */
   long failed_evaluations;  /* the objective returned an error (scored -inf) */
+  int twin_on;              /* the run's twin is on (best.twin_s and best.twin_rate_per_s:
+                               best.par's first start, NaN where not known: a best of an
+                               earlier session, read from the checkpoint) */
   double hold_descent;      /* the run's hold descent (0: off); best.hold_share is best.par's */
   double hold_share;        /* and the share the next generation will run on */
   uint64_t descent_of;      /* and what it takes away (nms_descent_mask: never 0 with it) */
