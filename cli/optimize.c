@@ -112,6 +112,9 @@ static void optimize_usage(FILE *f) {
         "                 (hold) and parts of the aid by their --assist-off names, e.g.\n"
         "                 \"thorax\" or \"hold,thorax\" (a part at its stage level times the\n"
         "                 share; best.hold gives cut_PART, its --assist-off share) (hold)\n"
+        "  --descent-walkers F  with --hold-descent: step down only after a generation in\n"
+        "                 which at least the share F of the candidates walked (F in (0, 1];\n"
+        "                 off: one walker)\n"
         "  --sigma        initial step (CMA-ES), or spread and mutation step (GA), in normalized\n"
         "                 units (default 0.01)\n"
         "  --out DIR      writes DIR/best.par, DIR/history.csv, DIR/checkpoint every generation\n"
@@ -305,7 +308,8 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                         "--assist-pitch-damping", "--push", "--twin",
                                         "--twin-starts", "--twin-eps", "--twin-threshold",
                                         "--twin-rank",
-                                        "--hold-descent", "--descent-of"};
+                                        "--hold-descent", "--descent-of",
+                                        "--descent-walkers"};
     int ok = 0;
     for (size_t k = 0; k < sizeof known / sizeof *known; k++) ok |= !strcmp(a, known[k]);
     if (!ok) {
@@ -430,6 +434,9 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     } else if (!strcmp(a, "--hold-descent")) {
       if (parse_pos(a, v, 1.0, &d)) return NMS_ERR_INPUT;
       o.walk.hold_descent = d;
+    } else if (!strcmp(a, "--descent-walkers")) {
+      if (parse_pos(a, v, 1.0, &d)) return NMS_ERR_INPUT;
+      o.walk.descent_walk_frac = d;
     } else if (!strcmp(a, "--descent-of")) {
       nms_error derr;
       if (nms_descent_parse(v, &o.walk.descent_of, &derr)) {

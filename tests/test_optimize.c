@@ -550,6 +550,9 @@ static void test_cli_run(void **st) {
   expect_exit2("--twin-rank 0.5 --out x", "--twin-rank");               /* no twin */
   expect_exit2("--twin-rank 0 --twin 5 --out x", "--twin-rank");
   expect_exit2("--twin-rank 101 --twin 5 --out x", "--twin-rank");
+  expect_exit2("--descent-walkers 0.5 --out x", "--descent-walkers"); /* no descent */
+  expect_exit2("--hold-descent 0.1 --assist 1 --assist-pitch-moment 5 --descent-walkers 2 "
+               "--out x", "--descent-walkers");
   expect_exit2("--generations 2", "--out");
   expect_exit2("--out", "--out");
   snprintf(args, sizeof args, "--params %s/missing.par --out %s/m", tmpdir, tmpdir);
@@ -757,6 +760,76 @@ static void test_hold_descent(void **st) {
   assert_int_equal(nms_optimize(model, &start, &o, d2, &r2, &err), -1);
   assert_int_equal(err.code, NMS_ERR_INPUT);
   assert_non_null(strstr(err.msg, "hold's descent"));
+}
+
+/* The descent's share of walkers (descent_walk_frac 0.5): the shares, recomputed from the
+ * history's rows by the rule, go down only after a generation in which at least half of the
+ * candidates (ceil(L / 2)) walked, and up after NMS_HOLD_WAIT_GENS in a row on one share
+ * without any walker; some generation has walkers but too few to step down (the rule
+ * differs from one walker's), and the descent still reaches the least share walked on (0.4);
+ * the checkpoint keeps the share (peek); refused without a descent or out of (0, 1]. */
+static void test_descent_walkers(void **st) {
+  (void)st;
+  nms_params start;
+  start_params(&start);
+  nms_optimize_options o;
+  const double D = 0.0625;
+  const int G = 120;
+  options(&o, NMS_ALG_CMAES, G, 1, NULL);
+  o.objective = cheap_hold;
+  o.objective_user = NULL;
+  o.walk.sim.assist = 1.0;
+  o.walk.sim.assist_pitch_moment_Nm = 50.0;
+  o.walk.sim.assist_pitch_damping = 10.0;
+  o.walk.hold_descent = D;
+  o.walk.descent_walk_frac = 0.5;
+  char d[128];
+  dir(d, sizeof d, "descent_walkers");
+  nms_optimize_result r;
+  run_ok(&start, &o, d, &r);
+  const int lambda = r.population, need = (lambda + 1) / 2;
+  char path[256];
+  snprintf(path, sizeof path, "%s/history.csv", d);
+  char *h = slurp(path, NULL);
+  double share = 1.0, least_walked = 2.0;
+  int g = 0, wait = 0, downs = 0, few = 0;
+  for (char *line = strchr(h, '\n') + 1; *line; line = strchr(line, '\n') + 1, g++) {
+    char *f = line;
+    for (int k = 0; k < 5; k++) f = strchr(f, ',') + 1;
+    int walked = atoi(f);
+    char *last = strchr(line, '\n');
+    while (last[-1] != ',') last--;
+    assert_close(atof(last), share, 1e-12);
+    if (walked) least_walked = fmin(least_walked, share);
+    if (walked > 0 && walked < need) few++;
+    wait = walked ? 0 : wait + 1;
+    if (walked >= need) share = fmax(0.0, share - D), downs++, wait = 0;
+    else if (wait >= NMS_HOLD_WAIT_GENS) share = fmin(1.0, share + D / 2), wait = 0;
+  }
+  free(h);
+  assert_int_equal(g, G);
+  assert_close(r.hold_share, share, 1e-12);
+  double best = file_share(d, 50.0, 10.0);
+  printf("descent walkers 0.5 (%d of %d): %d steps down, %d generations with 1-%d walkers; "
+         "the least share walked on %.4f, best.par's %.4f\n", need, lambda, downs, few,
+         need - 1, least_walked, best);
+  assert_true(few >= 1 && downs >= 9);
+  assert_close(best, least_walked, 0.0);
+  assert_true(best >= 0.4 && best < 0.4 + D);
+  nms_optimize_options peek;
+  int done = 0;
+  nms_error err = {0};
+  if (nms_optimize_peek(d, &peek, &done, &err)) fail_msg("peek: %s", err.msg);
+  assert_close(peek.walk.descent_walk_frac, 0.5, 0.0);
+  char d2[128];
+  dir(d2, sizeof d2, "descent_walkers_refused");
+  o.walk.descent_walk_frac = 1.5;
+  assert_int_equal(nms_optimize(model, &start, &o, d2, &r, &err), -1);
+  assert_non_null(strstr(err.msg, "--descent-walkers"));
+  o.walk.descent_walk_frac = 0.5;
+  o.walk.hold_descent = 0.0;
+  assert_int_equal(nms_optimize(model, &start, &o, d2, &r, &err), -1);
+  assert_non_null(strstr(err.msg, "--descent-walkers"));
 }
 
 /* The twin at every start (nms_walk_options.twin_every_start; its evaluation: test_objective
@@ -1246,7 +1319,8 @@ static void test_checkpoint_v6s16(void **st) {
 /* A version-6 checkpoint of session 17's layout (tests/data/checkpoint-v6s17: written by the
  * build of session 17, before the twin's growth in the rank; as checkpoint-v6s16, with the
  * seed 5, the twin's change 1e-4 and threshold 0.5 deg, and the twin at every start): its
- * options read as given, the growth off, and generation 3 is the session-17 build's. */
+ * options read as given, the growth in the rank off, the descent stepping down on one
+ * walker, and generation 3 is the session-17 build's. */
 static void test_checkpoint_v6s17(void **st) {
   (void)st;
   nms_optimize_options o;
@@ -1263,6 +1337,7 @@ static void test_checkpoint_v6s17(void **st) {
   assert_true(o.walk.descent_of == (NMS_DESCENT_HOLD | NMS_DESCENT_PART(NMS_ASSIST_harness)));
   assert_int_equal(o.walk.twin_every_start, 1);
   assert_close(o.walk.twin_rate_ref_per_s, 0.0, 0);
+  assert_close(o.walk.descent_walk_frac, 0.0, 0);
 }
 
 int main(void) {
@@ -1285,6 +1360,7 @@ int main(void) {
       cmocka_unit_test(test_checkpoint_v6s16),
       cmocka_unit_test(test_checkpoint_v6s17),
       cmocka_unit_test(test_twin_every_start_stored),
+      cmocka_unit_test(test_descent_walkers),
       cmocka_unit_test(test_descent_of_part),
       cmocka_unit_test(test_cli_run),
       cmocka_unit_test(test_mpi),

@@ -125,10 +125,15 @@ int nms_descent_check(const nms_walk_options *o, char *why, size_t cap) {
              (unsigned long long)(o->descent_of & ~NMS_DESCENT_ALL));
     return -1;
   }
+  if (!(o->descent_walk_frac >= 0 && o->descent_walk_frac <= 1)) {
+    snprintf(why, cap, "--descent-walkers: %g is not a share in (0, 1]", o->descent_walk_frac);
+    return -1;
+  }
   if (!(o->hold_descent > 0)) {
-    if (o->descent_of) {
-      snprintf(why, cap, "--descent-of: it says what the descent takes away and needs "
-               "--hold-descent");
+    if (o->descent_of || o->descent_walk_frac > 0) {
+      snprintf(why, cap, "--%s: it says %s and needs --hold-descent",
+               o->descent_of ? "descent-of" : "descent-walkers",
+               o->descent_of ? "what the descent takes away" : "when the descent steps down");
       return -1;
     }
     return 0;

@@ -234,6 +234,16 @@ typedef struct {
    * (docs/acquisition.md, "Session 17").  In the rank, the search can climb toward walks
    * whose twin grows slower.  A checkpoint of a build without it reads it as 0 */
   double twin_rate_ref_per_s;
+  /* When the hold's descent steps down (session 18; with hold_descent): after a generation
+   * in which at least max(1, ceil(descent_walk_frac * L)) of its L candidates walked (0: one,
+   * the rule of sessions 15-17).  On one walker the descent goes as soon as a lucky point
+   * walks and then waits at the edge of what walks: h1a's generations on 0.36-0.52 of its
+   * aid had a walker in 1 of 10-20 (of 17 candidates each), and the other candidates of its
+   * best's generation fell (docs/acquisition.md, "Session 18").  With a share of the
+   * population it steps down only once most of the search's neighbourhood walks.  (It rises
+   * as before, after NMS_HOLD_WAIT_GENS generations on one share without any walker.)  A
+   * checkpoint of a build without it reads it as 0 */
+  double descent_walk_frac;
 } nms_walk_options;
 
 /* the bits of nms_walk_options.descent_of: bit k (k < NMS_ASSIST_NPART) the aid's part k,

@@ -195,8 +195,8 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
    * the pelvis shaping (session 7), the trunk shaping (session 8), the starts' pitch spread
    * (session 13), the twin (session 14), the hold's descent (session 15), what the descent
    * takes away (session 16: read as 0, the hold alone), the twin at every start (session 17:
-   * read as 0, the first start's alone), the twin's growth in the rank (session 18: read as
-   * 0, off);
+   * read as 0, the first start's alone), the twin's growth in the rank and the descent's
+   * share of walkers (both session 18: read as 0, off and one walker);
    * and they lack fields inserted inside nms_options since, all of them just before
    * fall_height_frac: in version 5 (sessions 10 to 12) the pitch hold (two doubles,
    * assist_pitch_moment_Nm and assist_pitch_damping), in version 4 (sessions 9 and 10) also
@@ -219,7 +219,7 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
                           offsetof(nms_walk_options, track_hips),
                           offsetof(nms_walk_options, limit_ref_bw_m)};
   _Static_assert(sizeof(nms_walk_options) ==
-                     offsetof(nms_walk_options, twin_rate_ref_per_s) + sizeof(double),
+                     offsetof(nms_walk_options, descent_walk_frac) + sizeof(double),
                  "the walk options end at their last field (no tail padding): a field appended "
                  "later makes the struct longer, so that its size tells the layouts apart");
   const size_t gap_end = offsetof(nms_walk_options, sim) + offsetof(nms_options, fall_height_frac);
@@ -993,7 +993,8 @@ static int run_loop(const nms_model *m, run_t *r, const char *dir, const nms_opt
     hr->spread = r->opt.algorithm == NMS_ALG_GA ? nms_ga_spread(r->ga) : r->es->sigma;
     hr->wall_s = wall;
     hr->hold_share = r->opt.walk.hold_share;
-    /* the hold's descent: down after a generation that walked, up by half a step after
+    /* the hold's descent: down after a generation that walked (with descent_walk_frac, in
+     * which that share of the candidates walked), up by half a step after
      * NMS_HOLD_WAIT_GENS generations in a row on this share without a walk */
     if (r->opt.walk.hold_descent > 0) {
       nms_walk_options *w = &r->opt.walk;
@@ -1002,7 +1003,9 @@ static int run_loop(const nms_model *m, run_t *r, const char *dir, const nms_opt
              r->hist[r->nhist - 1 - k].hold_share == w->hold_share &&
              r->hist[r->nhist - 1 - k].walked_count == 0)
         k++;
-      if (walked) w->hold_share = fmax(0.0, w->hold_share - w->hold_descent);
+      /* (down once enough of the generation walked: descent_walk_frac, else one) */
+      const long need = (long)fmax(1.0, ceil(w->descent_walk_frac * (double)L - 1e-9));
+      if (walked >= need) w->hold_share = fmax(0.0, w->hold_share - w->hold_descent);
       else if (k >= NMS_HOLD_WAIT_GENS) w->hold_share = fmin(1.0, w->hold_share + 0.5 * w->hold_descent);
       /* (repeated steps of D leave a residue where they should reach 0: 1 - 10 x 0.1 is
        * 1.4e-16; none of the hold is 0) */
