@@ -95,8 +95,9 @@ static void optimize_usage(FILE *f) {
         "  --twin-rank R  with --twin: a walk's rank (an assisted walk's, or C) is divided by\n"
         "                 1 + max(r, 0) / R, r its twin's growth rate (1/s; the slope of the\n"
         "                 log difference between 1e-5 and 0.1 deg, as tools/twin.sh fits it),\n"
-        "                 so that a walk whose twin grows slower ranks first (R in (0, 100]\n"
-        "                 /s; off)\n"
+        "                 so that a walk whose twin grows slower ranks first; one that\n"
+        "                 crossed that window in under 10 samples has rank 0 (R in (0,\n"
+        "                 100] /s; off)\n"
         "  --push SPEC    a push in every evaluation, from every start, as simulate's --push\n"
         "                 (t, dur, fx, fy, fz, body; e.g. \"t=4,dur=0.2,fx=-60\"; repeatable,\n"
         "                 at most 16; each must start before --max-time): a walk must also\n"
@@ -113,8 +114,8 @@ static void optimize_usage(FILE *f) {
         "                 \"thorax\" or \"hold,thorax\" (a part at its stage level times the\n"
         "                 share; best.hold gives cut_PART, its --assist-off share) (hold)\n"
         "  --descent-walkers F  with --hold-descent: step down only after a generation in\n"
-        "                 which at least the share F of the candidates walked (F in (0, 1];\n"
-        "                 off: one walker)\n"
+        "                 which at least the share F of the candidates walked, and up after\n"
+        "                 10 on one share with fewer (F in (0, 1]; off: one walker)\n"
         "  --sigma        initial step (CMA-ES), or spread and mutation step (GA), in normalized\n"
         "                 units (default 0.01)\n"
         "  --out DIR      writes DIR/best.par, DIR/history.csv, DIR/checkpoint every generation\n"
@@ -261,9 +262,15 @@ static void report(const nms_optimize_result *r, const char *dir) {
     printf("the best's twin (its first start): kept %.4g s", r->best.twin_s);
     if (isfinite(r->best.twin_rate_per_s))
       printf(", the difference growing at %.4g /s\n", r->best.twin_rate_per_s);
+    else if (r->best.twin_rate_per_s > 0)
+      printf(", the difference growing too fast to fit (fewer than %d samples between %g and "
+             "%g deg)\n", NMS_TWIN_RATE_MIN_SAMPLES, NMS_TWIN_RATE_LO_DEG, NMS_TWIN_RATE_HI_DEG);
     else
       printf(", no growth fitted (fewer than %d samples between %g and %g deg)\n",
              NMS_TWIN_RATE_MIN_SAMPLES, NMS_TWIN_RATE_LO_DEG, NMS_TWIN_RATE_HI_DEG);
+    if (r->twin_every_start)
+      printf("(every start ran its own twin, and each start's rank was divided by its own "
+             "growth)\n");
   }
   if (r->hold_descent > 0) {
     char what[128];

@@ -763,16 +763,19 @@ static void test_twin_every_start(void **st) {
 
 /* the twin's growth rate by hand (after twin_by_hand's two runs): the least-squares slope of
  * log(RMS difference in deg) over the samples, up to the first beyond the threshold, whose
- * difference is within (1e-5, 0.1) deg (tools/twin.sh's window); n_fit: how many */
+ * difference is within (1e-5, 0.1) deg (tools/twin.sh's window); n_fit: how many (with
+ * fewer than 10, +inf if the difference reached 1e-5 deg, else NaN) */
 static double twin_rate_by_hand(const rec_t *r0, const rec_t *r1, double threshold_rad,
                                 long *n_fit) {
   long n = r0->n < r1->n ? r0->n : r1->n, k = 0;
   double st = 0, sy = 0, stt = 0, sty = 0;
+  int reached = 0;
   for (long j = 0; j < n; j++) {
     double e2 = 0;
     for (int i = 0; i < NMS_TWIN_NANG; i++)
       e2 += (r1->a[j][i] - r0->a[j][i]) * (r1->a[j][i] - r0->a[j][i]);
     double rms = sqrt(e2 / NMS_TWIN_NANG), deg = rms * 180 / M_PI, t = r0->t[j];
+    if (deg >= 1e-5) reached = 1;
     if (deg > 1e-5 && deg < 0.1) {
       k++;
       st += t, sy += log(deg), stt += t * t, sty += t * log(deg);
@@ -780,7 +783,8 @@ static double twin_rate_by_hand(const rec_t *r0, const rec_t *r1, double thresho
     if (rms > threshold_rad) break;
   }
   *n_fit = k;
-  return k >= 10 ? (k * sty - st * sy) / (k * stt - st * st) : NAN;
+  if (k < 10) return reached ? INFINITY : NAN; /* (too fast to fit; or no growth seen) */
+  return (k * sty - st * sy) / (k * stt - st * st);
 }
 
 /* The twin's growth in the rank (twin_rate_ref_per_s): the evaluation's growth rate is the
@@ -820,6 +824,59 @@ static void test_twin_rate(void **st) {
   assert_int_equal(nms_walk_evaluate(m, &p, &z, &ez_off, &err), 0);
   assert_true(ez.walked && isnan(ez.twin_rate_per_s));
   assert_close(ez.score, ez_off.score, 0.0);
+  /* a change so large that the difference crosses the window within a few samples (a
+   * 0.3 s walk, the twin kept within a threshold of 20 deg): too fast to fit, +inf, and the
+   * walk's rank is 0 */
+  nms_walk_options big = o;
+  big.max_time_s = 0.3;
+  big.twin.eps = 0.03;
+  big.twin.threshold_rad = 20 * M_PI / 180;
+  nms_walk_eval eb;
+  assert_int_equal(nms_walk_evaluate(m, &p, &big, &eb, &err), 0);
+  twin_by_hand(m, &p, &big, r0, r1);
+  double rb = twin_rate_by_hand(r0, r1, big.twin.threshold_rad, &nfit);
+  printf("  a change of 0.03: %ld samples in the window, rate %g (by hand %g); score %.6f\n",
+         nfit, eb.twin_rate_per_s, rb, eb.score);
+  assert_true(isinf(rb) && rb > 0 && isinf(eb.twin_rate_per_s) && eb.twin_rate_per_s > 0);
+  assert_true(eb.walked);
+  assert_close(eb.score, NMS_WALK_SCORE, 0.0);
+  /* a twin that leaves (0.01 deg): the fit ends at its leaving, by hand the same; a fall */
+  nms_walk_options lv = o;
+  lv.twin.threshold_rad = 0.01 * M_PI / 180;
+  nms_walk_eval el;
+  assert_int_equal(nms_walk_evaluate(m, &p, &lv, &el, &err), 0);
+  double tl = twin_by_hand(m, &p, &lv, r0, r1);
+  double rl = twin_rate_by_hand(r0, r1, lv.twin.threshold_rad, &nfit);
+  printf("  a threshold of 0.01 deg: the twin leaves at %.2f s of %.2f, rate %.6f /s (by hand "
+         "%.6f, %ld samples)\n", el.twin_s, el.time_s, el.twin_rate_per_s, rl, nfit);
+  assert_true(!el.walked && el.twin_s < el.time_s - 0.1 && nfit >= 10);
+  assert_close(el.twin_s, tl, 1e-12);
+  assert_close(el.twin_rate_per_s, rl, 1e-9 * fabs(rl));
+  /* with the hold's descent (on half the hold, a hold of 0: the same run): the rank is
+   * divided before the share's 0.9 (1 - s) is added */
+  nms_walk_options hd = o;
+  hd.hold_descent = 0.1;
+  hd.hold_share = 0.5;
+  nms_walk_eval eh;
+  assert_int_equal(nms_walk_evaluate(m, &p, &hd, &eh, &err), 0);
+  assert_true(eh.walked);
+  assert_close(eh.score - NMS_WALK_SCORE,
+               0.9 * 0.5 + 0.1 * (off.score - NMS_WALK_SCORE) / (1.0 + rate / 0.5), 1e-12);
+  /* without the aid (a walk of 0.25 s asking for no step: the criterion's branch): C over the
+   * same divisor */
+  nms_walk_options ua = o;
+  ua.sim.assist = 0.0;
+  ua.max_time_s = 0.25;
+  ua.steps = 0;
+  nms_walk_eval eu, eu_off;
+  assert_int_equal(nms_walk_evaluate(m, &p, &ua, &eu, &err), 0);
+  ua.twin_rate_ref_per_s = 0.0;
+  assert_int_equal(nms_walk_evaluate(m, &p, &ua, &eu_off, &err), 0);
+  printf("  without the aid: %s, C %.6g, rate %.4f /s, score %.9f (without the rank %.9f)\n",
+         eu.walked ? "walks" : "falls", eu.criterion, eu.twin_rate_per_s, eu.score, eu_off.score);
+  assert_true(eu.walked && eu_off.walked && isfinite(eu.twin_rate_per_s) && eu.twin_rate_per_s > 0);
+  assert_close(eu.score - NMS_WALK_SCORE,
+               eu_off.criterion / (1.0 + eu.twin_rate_per_s / 0.5), 1e-12);
   /* three starts: each start's rank over its own twin's growth (twin_every_start), or the
    * first start's alone (the others run no twin) */
   o.starts = 3;

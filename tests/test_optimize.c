@@ -587,6 +587,9 @@ typedef struct {
 } hold_cfg;
 static double hold_min = 0.4;
 static int hold_rank_top = 0;
+/* with hold_few_share > 0: below that share only about a quarter of the walks walk (those
+ * whose distance, a function of the candidate, has a millionth's digit count divisible by 4) */
+static double hold_few_share = 0.0;
 
 static int cheap_hold(const nms_model *m, const nms_params *p, const nms_walk_options *o,
                       nms_walk_eval *ev, nms_error *err, void *user) {
@@ -594,6 +597,8 @@ static int cheap_hold(const nms_model *m, const nms_params *p, const nms_walk_op
   hold_cfg *c = user;
   if (c && c->ncall < 8192) c->share[c->ncall++] = o->hold_share;
   ev->walked &= o->hold_share >= hold_min;
+  if (hold_few_share > 0 && o->hold_share < hold_few_share)
+    ev->walked &= (long)(ev->distance_m * 1e6) % 4 == 0;
   double rank = hold_rank_top ? (o->hold_share == 1.0) : ev->criterion / 100.0;
   if (ev->walked) ev->score = NMS_WALK_SCORE + 0.9 * (1.0 - o->hold_share) + 0.1 * rank;
   else if (ev->score > NMS_WALK_SCORE)
@@ -762,12 +767,13 @@ static void test_hold_descent(void **st) {
   assert_non_null(strstr(err.msg, "hold's descent"));
 }
 
-/* The descent's share of walkers (descent_walk_frac 0.5): the shares, recomputed from the
- * history's rows by the rule, go down only after a generation in which at least half of the
- * candidates (ceil(L / 2)) walked, and up after NMS_HOLD_WAIT_GENS in a row on one share
- * without any walker; some generation has walkers but too few to step down (the rule
- * differs from one walker's), and the descent still reaches the least share walked on (0.4);
- * the checkpoint keeps the share (peek); refused without a descent or out of (0, 1]. */
+/* The descent's share of walkers (descent_walk_frac 0.5 of 12 candidates: need 6; below
+ * 0.7 of the hold only about a quarter of the cheap walks walk): the shares, recomputed from
+ * the history's rows by the rule, go down only after a generation in which at least need
+ * candidates walked, and up after NMS_HOLD_WAIT_GENS in a row on one share with fewer; so
+ * the descent waits about 0.7, where a quarter of the neighbourhood walks, and the rise
+ * of one walker's rule (after generations without any) parts from the history there; the
+ * checkpoint keeps the share (peek); refused without a descent or out of (0, 1]. */
 static void test_descent_walkers(void **st) {
   (void)st;
   nms_params start;
@@ -782,45 +788,58 @@ static void test_descent_walkers(void **st) {
   o.walk.sim.assist_pitch_moment_Nm = 50.0;
   o.walk.sim.assist_pitch_damping = 10.0;
   o.walk.hold_descent = D;
-  o.walk.descent_walk_frac = 0.5;
+  o.walk.descent_walk_frac = 0.45; /* (ceil(5.4) = 6) */
   char d[128];
   dir(d, sizeof d, "descent_walkers");
   nms_optimize_result r;
+  hold_few_share = 0.7;
   run_ok(&start, &o, d, &r);
-  const int lambda = r.population, need = (lambda + 1) / 2;
+  hold_few_share = 0.0;
+  const int lambda = r.population, need = (int)ceil(0.45 * lambda);
+  assert_int_equal(lambda, 12);
+  assert_int_equal(need, 6);
   char path[256];
   snprintf(path, sizeof path, "%s/history.csv", d);
   char *h = slurp(path, NULL);
-  double share = 1.0, least_walked = 2.0;
-  int g = 0, wait = 0, downs = 0, few = 0;
+  double share = 1.0, least_walked = 2.0, old_share = 1.0;
+  int g = 0, wait = 0, downs = 0, ups = 0, few = 0, old_wait = 0, old_parts = 0;
   for (char *line = strchr(h, '\n') + 1; *line; line = strchr(line, '\n') + 1, g++) {
     char *f = line;
     for (int k = 0; k < 5; k++) f = strchr(f, ',') + 1;
     int walked = atoi(f);
     char *last = strchr(line, '\n');
     while (last[-1] != ',') last--;
-    assert_close(atof(last), share, 1e-12);
+    const double row_share = atof(last);
+    assert_close(row_share, share, 1e-12);
     if (walked) least_walked = fmin(least_walked, share);
     if (walked > 0 && walked < need) few++;
-    wait = walked ? 0 : wait + 1;
+    /* (one walker's rise: after generations without any walker) */
+    if (!old_parts) {
+      if (fabs(row_share - old_share) > 1e-12) old_parts = 1;
+      old_wait = walked ? 0 : old_wait + 1;
+      if (walked >= need) old_share = fmax(0.0, old_share - D), old_wait = 0;
+      else if (old_wait >= NMS_HOLD_WAIT_GENS) old_share = fmin(1.0, old_share + D / 2), old_wait = 0;
+    }
+    wait = walked >= need ? 0 : wait + 1;
     if (walked >= need) share = fmax(0.0, share - D), downs++, wait = 0;
-    else if (wait >= NMS_HOLD_WAIT_GENS) share = fmin(1.0, share + D / 2), wait = 0;
+    else if (wait >= NMS_HOLD_WAIT_GENS) share = fmin(1.0, share + D / 2), wait = 0, ups++;
   }
   free(h);
   assert_int_equal(g, G);
   assert_close(r.hold_share, share, 1e-12);
   double best = file_share(d, 50.0, 10.0);
-  printf("descent walkers 0.5 (%d of %d): %d steps down, %d generations with 1-%d walkers; "
-         "the least share walked on %.4f, best.par's %.4f\n", need, lambda, downs, few,
-         need - 1, least_walked, best);
-  assert_true(few >= 1 && downs >= 9);
+  printf("descent walkers 0.45 (%d of %d): %d steps down, %d up, %d generations with 1-%d "
+         "walkers; the least share walked on %.4f, best.par's %.4f; one walker's rule %s\n",
+         need, lambda, downs, ups, few, need - 1, least_walked, best,
+         old_parts ? "parts from the history" : "gives the same shares");
+  assert_true(few >= 10 && downs >= 4 && ups >= 2 && old_parts);
   assert_close(best, least_walked, 0.0);
-  assert_true(best >= 0.4 && best < 0.4 + D);
+  assert_true(best < 0.7 && best > 0.4);
   nms_optimize_options peek;
   int done = 0;
   nms_error err = {0};
   if (nms_optimize_peek(d, &peek, &done, &err)) fail_msg("peek: %s", err.msg);
-  assert_close(peek.walk.descent_walk_frac, 0.5, 0.0);
+  assert_close(peek.walk.descent_walk_frac, 0.45, 0.0);
   char d2[128];
   dir(d2, sizeof d2, "descent_walkers_refused");
   o.walk.descent_walk_frac = 1.5;
@@ -830,6 +849,29 @@ static void test_descent_walkers(void **st) {
   o.walk.hold_descent = 0.0;
   assert_int_equal(nms_optimize(model, &start, &o, d2, &r, &err), -1);
   assert_non_null(strstr(err.msg, "--descent-walkers"));
+}
+
+/* The layout of commit 62f6791 (session 18, the twin's growth in the rank before the
+ * descent's share of walkers; tests/fuzz/corpus/checkpoint/valid_v6_twin_rank_62f6791_2gen,
+ * written by that build with --twin-rank 0.5): its options read as given, the share of
+ * walkers as one walker. */
+static void test_checkpoint_62f6791(void **st) {
+  (void)st;
+  char d[128], cmd[512];
+  dir(d, sizeof d, "ck62f6791");
+  snprintf(cmd, sizeof cmd, "mkdir -p %s && cp tests/fuzz/corpus/checkpoint/"
+           "valid_v6_twin_rank_62f6791_2gen %s/checkpoint", d, d);
+  assert_int_equal(system(cmd), 0);
+  nms_optimize_options o;
+  int done = 0;
+  nms_error err = {0};
+  if (nms_optimize_peek(d, &o, &done, &err)) fail_msg("peek: %s", err.msg);
+  assert_int_equal(done, 2);
+  assert_close(o.walk.twin.weight, 5.0, 0);
+  assert_int_equal(o.walk.twin_every_start, 1);
+  assert_close(o.walk.twin_rate_ref_per_s, 0.5, 0);
+  assert_close(o.walk.hold_descent, 0.5, 0);
+  assert_close(o.walk.descent_walk_frac, 0.0, 0);
 }
 
 /* The twin at every start (nms_walk_options.twin_every_start; its evaluation: test_objective
@@ -1359,6 +1401,7 @@ int main(void) {
       cmocka_unit_test(test_checkpoint_v6s15),
       cmocka_unit_test(test_checkpoint_v6s16),
       cmocka_unit_test(test_checkpoint_v6s17),
+      cmocka_unit_test(test_checkpoint_62f6791),
       cmocka_unit_test(test_twin_every_start_stored),
       cmocka_unit_test(test_descent_walkers),
       cmocka_unit_test(test_descent_of_part),

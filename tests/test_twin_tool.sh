@@ -64,7 +64,7 @@ for e in 0 8; do
   "$NMS" optimize --params params/default.par --assist 1 --stage sagittal --population 4 \
     --generations 1 --seed 3 --max-time 1 --threads 1 --sigma 1e-12 \
     $([ $e = 0 ] || echo --twin $e --twin-eps 1e-3 --twin-threshold 0.05) \
-    --out "$tmp/e$e" > /dev/null 2>&1 || { echo "  FAIL: optimize (twin $e, 1e-3) failed"; exit 1; }
+    --out "$tmp/e$e" > "$tmp/e$e.out" 2>&1 || { echo "  FAIL: optimize (twin $e, 1e-3) failed"; exit 1; }
 done
 e0=$(sed -n 2p "$tmp/e0/history.csv" | cut -d, -f3)
 e8=$(sed -n 2p "$tmp/e8/history.csv" | cut -d, -f3)
@@ -74,6 +74,12 @@ ee=$(sed -n 's/^twin_s [^ ]* (the run: \([^ ]*\) s)/\1/p' "$tmp/e.out")
 echo "  --twin-eps 1e-3 --twin-threshold 0.05: twin_s $(awk -v a="$e0" -v b="$e8" 'BEGIN { print (b - a) / 8 }') s; tools/twin.sh 1e-3 0.05: $te s of $ee s"
 awk -v a="$e0" -v b="$e8" -v t="$te" -v r="$ee" 'BEGIN { d = (b - a) / 8; exit !(t > 0 && t < r && d - t < 1e-6 && t - d < 1e-6) }'
 report $? "the search's twin with --twin-eps and --twin-threshold is the tool's with them"
+# and the growth rate up to the twin's leaving (a fall: the fit ends there in both)
+es=$(sed -n 's/^the best.s twin .*growing at \([^ ]*\) \/s$/\1/p' "$tmp/e8.out")
+et=$(sed -n 's/^rate \([^ ]*\) \/s$/\1/p' "$tmp/e.out")
+echo "  up to the twin's leaving: the difference grows at $es /s (optimize); tools/twin.sh: $et /s"
+awk -v a="$es" -v b="$et" 'BEGIN { d = a - b; exit !(a > 1 && (d < 0 ? -d : d) < 0.002 * a + 0.001) }'
+report $? "the growth rate of a twin that leaves is the tool's (both fit up to its leaving)"
 # the twin's growth rate (optimize's summary, with --twin-rank: the rate the rank divides by)
 # against the tool's fit from the two runs' .sto files: start_reference.par walks its 1 s
 # (one heel strike asked for, the plain fall criteria), its twin kept

@@ -6,9 +6,9 @@
 #           q1..q22, the coordinates.sto columns after time) differ by more than DEG (default
 #           1) RMS, else the last sample both runs have: the twin of optimize --twin;
 #   rate:   the growth rate of that difference (1/s), a least-squares fit of its logarithm
-#           over the samples where it is between 1e-5 and 1e-1 deg ("none" with fewer than
-#           10 such samples): the rate optimize --twin-rank ranks walks by, and reports
-#           for its best.
+#           over the samples up to twin_s where it is between 1e-5 and 1e-1 deg (with fewer
+#           than 10 such samples, "none" if it never reached 1e-5 deg, "too fast" if it did):
+#           the rate optimize --twin-rank ranks walks by, and reports for its best.
 # A stable gait (a limit cycle) keeps its twin to the end; every walker of sessions 12 and 13
 # lost it within 0.7-4.5 s, the difference growing at 1.8-9.5 /s.
 #   tools/twin.sh BEST.par [EPS [DEG]] -- [nmsgait simulate options]
@@ -64,10 +64,12 @@ awk -v deg="$deg" '
       e2 = 0
       for (c = 2; c <= 23; c++) { x = q[2, r, c] - q[1, r, c]; e2 += x * x }
       rms = sqrt(e2 / 22)
-      if (left == "" && rms > deg) left = t[1, r]
+      if (left != "") continue               # (the fit ends where the twin leaves, as in the search)
+      if (rms >= 1e-5) reached = 1
       if (rms > 1e-5 && rms < 1e-1) { k++; sx += t[1, r]; sy += log(rms); sxx += t[1, r] ^ 2; sxy += t[1, r] * log(rms) }
+      if (rms > deg) left = t[1, r]
     }
     if (left == "") left = t[1, m]
-    rate = k >= 10 ? sprintf("%.3f /s", (k * sxy - sx * sy) / (k * sxx - sx * sx)) : "none"
+    rate = k >= 10 ? sprintf("%.3f /s", (k * sxy - sx * sy) / (k * sxx - sx * sx)) : reached ? "too fast" : "none"
     printf "twin_s %s (the run: %s s)\nrate %s\n", left + 0, t[1, n[1]] + 0, rate
   }' "$tmp/a/coordinates.sto" "$tmp/b/coordinates.sto"

@@ -357,11 +357,13 @@ typedef struct {
    * sums of t, y = log(difference in deg), t^2 and t y over them */
   long nfit;
   double st, sy, stt, sty;
+  int reached;          /* the difference reached the window's floor (NMS_TWIN_RATE_LO_DEG) */
 } twin_ctx;
 
-/* the fit's slope (1/s), NaN with too few samples */
+/* the fit's slope (1/s); with too few samples, NaN if the difference stayed below the window,
+ * +inf if it got there (too fast to fit) */
 static double twin_rate(const twin_ctx *c) {
-  if (c->nfit < NMS_TWIN_RATE_MIN_SAMPLES) return NAN;
+  if (c->nfit < NMS_TWIN_RATE_MIN_SAMPLES) return c->reached ? INFINITY : NAN;
   const double n = (double)c->nfit, den = n * c->stt - c->st * c->st;
   return den > 0 ? (n * c->sty - c->st * c->sy) / den : NAN;
 }
@@ -384,6 +386,7 @@ static void twin_compare(void *ctx, double t, const double *x, int n) {
   for (int i = 0; i < NMS_TWIN_NANG; i++) e2 += (a[i] - r[i]) * (a[i] - r[i]);
   c->t_last = t;
   const double rms = sqrt(e2 / NMS_TWIN_NANG), deg = rms * (180.0 / M_PI);
+  if (!(deg < NMS_TWIN_RATE_LO_DEG)) c->reached = 1; /* (NaN too) */
   if (deg > NMS_TWIN_RATE_LO_DEG && deg < NMS_TWIN_RATE_HI_DEG) {
     const double y = log(deg);
     c->nfit++;
@@ -435,6 +438,7 @@ static int twin_run(const nms_model *m, const nms_params *p, const nms_walk_opti
   tw->k = 0;
   tw->t_left = tw->t_last = -1.0;
   tw->nfit = 0;
+  tw->reached = 0;
   tw->st = tw->sy = tw->stt = tw->sty = 0.0;
   tw->threshold_rad = o->twin.threshold_rad;
   nms_result r;
@@ -493,9 +497,9 @@ static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk
     if (twin_run(m, p, o, &opt, r.sim_time_s, tw, &ev->twin_s, err)) return -1;
     ev->twin_rate_per_s = twin_rate(tw);
   }
-  /* the twin's growth in the rank (twin_rate_ref_per_s; a rate the fit could not give, no
-   * growth seen, leaves the rank as it is) */
-  const double grow = tw && o->twin_rate_ref_per_s > 0 && isfinite(ev->twin_rate_per_s)
+  /* the twin's growth in the rank (twin_rate_ref_per_s; NaN, no growth seen, leaves the rank
+   * as it is; +inf, too fast to fit, takes it all) */
+  const double grow = tw && o->twin_rate_ref_per_s > 0 && !isnan(ev->twin_rate_per_s)
                           ? 1.0 + fmax(ev->twin_rate_per_s, 0.0) / o->twin_rate_ref_per_s
                           : 1.0;
   ev->tracking = tc.sum;

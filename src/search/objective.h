@@ -227,22 +227,24 @@ typedef struct {
    * (the assisted walk's, or the criterion C without the aid) is divided by
    * 1 + max(r, 0) / twin_rate_ref_per_s at each start that runs a twin (every start with
    * twin_every_start, else the first alone), r that twin's growth rate
-   * (nms_walk_eval.twin_rate_per_s; a rate the fit cannot give leaves the rank as it is).  The twin as a bar passes every walk whose difference stays under the
-   * threshold for the run, and every walker so far passed it growing at 0.36-0.90 /s: none
-   * a limit cycle, which would keep the difference from growing, and each fell within
-   * 13-21 s of 30 and from 0.9 or 1.1 of its initial speeds within 4.7 s
-   * (docs/acquisition.md, "Session 17").  In the rank, the search can climb toward walks
-   * whose twin grows slower.  A checkpoint of a build without it reads it as 0 */
+   * (nms_walk_eval.twin_rate_per_s: NaN, a difference that stayed below the fit's window,
+   * leaves the rank as it is; +inf, one too fast to fit, takes all of it).  The twin as a
+   * bar passes every walk whose difference stays under the threshold for the run, and
+   * every walker so far passed it growing at 0.36-0.90 /s: none a limit cycle, which would
+   * keep the difference from growing, and each fell within 13-21 s of 30 and from 0.9 or
+   * 1.1 of its initial speeds within 4.7 s (docs/acquisition.md, "Session 17").  In the
+   * rank, the search can climb toward walks whose twin grows slower.  A checkpoint of a
+   * build without it reads it as 0 */
   double twin_rate_ref_per_s;
-  /* When the hold's descent steps down (session 18; with hold_descent): after a generation
-   * in which at least max(1, ceil(descent_walk_frac * L)) of its L candidates walked (0: one,
-   * the rule of sessions 15-17).  On one walker the descent goes as soon as a lucky point
-   * walks and then waits at the edge of what walks: h1a's generations on 0.36-0.52 of its
-   * aid had a walker in 1 of 10-20 (of 17 candidates each), and the other candidates of its
-   * best's generation fell (docs/acquisition.md, "Session 18").  With a share of the
-   * population it steps down only once most of the search's neighbourhood walks.  (It rises
-   * as before, after NMS_HOLD_WAIT_GENS generations on one share without any walker.)  A
-   * checkpoint of a build without it reads it as 0 */
+  /* When the hold's descent steps (session 18; with hold_descent): down after a generation
+   * in which at least need = max(1, ceil(descent_walk_frac * L)) of its L candidates
+   * walked, up after NMS_HOLD_WAIT_GENS generations in a row on one share in which fewer
+   * walked (0: need is one, the rule of sessions 15-17).  On one walker the descent goes as
+   * soon as a lucky point walks and then waits at the edge of what walks: h1a's generations
+   * on 0.36-0.52 of its aid had a walker in 14 of 301 (never more than 2 of its 17
+   * candidates; docs/acquisition.md, "Session 18").  With a share of the population it
+   * steps down only where that much of the search's neighbourhood walks, and gives aid
+   * back where it does not.  A checkpoint of a build without it reads it as 0 */
   double descent_walk_frac;
 } nms_walk_options;
 
@@ -302,15 +304,17 @@ typedef struct {
                            tracking is off) */
   double stride_change_rad; /* nms_result.stride_change_rad of the run (NaN if not known) */
   double twin_s;        /* with twin.weight > 0: the time the twin stayed with the first
-                           start's run (s; 0 when off) */
+                           start's run (s; 0 when off; search/optimize's best read from a
+                           checkpoint, which does not keep it: NaN) */
   int twin_stayed;      /* and whether it stayed to that run's last sample */
   double twin_rate_per_s; /* with twin.weight > 0: the difference's growth rate (1/s), the
                            least-squares slope of log(RMS difference) over the samples, up to
-                           the twin's leaving, where the difference is within
-                           [NMS_TWIN_RATE_LO_DEG, NMS_TWIN_RATE_HI_DEG] (as tools/twin.sh
-                           fits it); NaN with fewer than NMS_TWIN_RATE_MIN_SAMPLES such
-                           samples (a twin that stays below the window: no growth seen) or
-                           with the twin off */
+                           the twin's leaving, where the difference is strictly between
+                           NMS_TWIN_RATE_LO_DEG and NMS_TWIN_RATE_HI_DEG (as tools/twin.sh
+                           fits it); with fewer than NMS_TWIN_RATE_MIN_SAMPLES such samples,
+                           NaN if the difference never reached NMS_TWIN_RATE_LO_DEG (no growth
+                           seen) and +inf if it did (it crossed the window too fast to fit, or
+                           started above it: a large eps); NaN with the twin off */
   double hold_share;    /* with hold_descent: the share of the hold it walked on (else 1) */
   int has_mid_state;    /* the state at the middle right heel strike, for the paper's
                            initial-condition update */

@@ -195,8 +195,9 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
    * the pelvis shaping (session 7), the trunk shaping (session 8), the starts' pitch spread
    * (session 13), the twin (session 14), the hold's descent (session 15), what the descent
    * takes away (session 16: read as 0, the hold alone), the twin at every start (session 17:
-   * read as 0, the first start's alone), the twin's growth in the rank and the descent's
-   * share of walkers (both session 18: read as 0, off and one walker);
+   * read as 0, the first start's alone), the twin's growth in the rank (session 18, commit
+   * 62f6791: read as 0, off) and the descent's share of walkers (session 18, later: read as
+   * 0, one walker);
    * and they lack fields inserted inside nms_options since, all of them just before
    * fall_height_frac: in version 5 (sessions 10 to 12) the pitch hold (two doubles,
    * assist_pitch_moment_Nm and assist_pitch_damping), in version 4 (sessions 9 and 10) also
@@ -207,7 +208,8 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
    * new part not cut, the new criteria off).  The size alone cannot tell the
    * versions apart (a version-1 layout with every field is as long as a version-2 one without
    * the last) */
-  const size_t known[] = {sizeof *w, offsetof(nms_walk_options, twin_rate_ref_per_s),
+  const size_t known[] = {sizeof *w, offsetof(nms_walk_options, descent_walk_frac),
+                          offsetof(nms_walk_options, twin_rate_ref_per_s),
                           offsetof(nms_walk_options, twin_every_start),
                           offsetof(nms_walk_options, descent_of),
                           offsetof(nms_walk_options, hold_descent),
@@ -994,17 +996,17 @@ static int run_loop(const nms_model *m, run_t *r, const char *dir, const nms_opt
     hr->wall_s = wall;
     hr->hold_share = r->opt.walk.hold_share;
     /* the hold's descent: down after a generation that walked (with descent_walk_frac, in
-     * which that share of the candidates walked), up by half a step after
-     * NMS_HOLD_WAIT_GENS generations in a row on this share without a walk */
+     * which at least that share of the candidates walked: need of them, else one), up by half
+     * a step after NMS_HOLD_WAIT_GENS generations in a row on this share with fewer (without
+     * a walk, for one) */
     if (r->opt.walk.hold_descent > 0) {
       nms_walk_options *w = &r->opt.walk;
+      const long need = (long)fmax(1.0, ceil(w->descent_walk_frac * (double)L - 1e-9));
       size_t k = 0;
       while (k < NMS_HOLD_WAIT_GENS && k < r->nhist &&
              r->hist[r->nhist - 1 - k].hold_share == w->hold_share &&
-             r->hist[r->nhist - 1 - k].walked_count == 0)
+             r->hist[r->nhist - 1 - k].walked_count < need)
         k++;
-      /* (down once enough of the generation walked: descent_walk_frac, else one) */
-      const long need = (long)fmax(1.0, ceil(w->descent_walk_frac * (double)L - 1e-9));
       if (walked >= need) w->hold_share = fmax(0.0, w->hold_share - w->hold_descent);
       else if (k >= NMS_HOLD_WAIT_GENS) w->hold_share = fmin(1.0, w->hold_share + 0.5 * w->hold_descent);
       /* (repeated steps of D leave a residue where they should reach 0: 1 - 10 x 0.1 is
@@ -1033,6 +1035,7 @@ done:
     res->evals_per_s = res->wall_s > 0 ? (r->gen - gen0) * L / res->wall_s : 0;
     res->failed_evaluations = (long)r->failed;
     res->twin_on = r->opt.walk.twin.weight > 0;
+    res->twin_every_start = r->opt.walk.twin_every_start;
     res->hold_descent = r->opt.walk.hold_descent;
     res->hold_share = r->opt.walk.hold_share;
     res->descent_of = nms_descent_mask(&r->opt.walk);

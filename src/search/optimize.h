@@ -76,6 +76,7 @@ typedef struct {
   double wall_s;            /* this session */
   double evals_per_s;       /* this session */
   long failed_evaluations;  /* the objective returned an error (scored -inf) */
+  int twin_every_start;     /* and every start ran its own twin */
   int twin_on;              /* the run's twin is on (best.twin_s and best.twin_rate_per_s:
                                best.par's first start, NaN where not known: a best of an
                                earlier session, read from the checkpoint) */
