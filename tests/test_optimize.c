@@ -620,6 +620,41 @@ static double file_share(const char *d, double moment_Nm, double damping_want) {
   return share;
 }
 
+/* a history row's walked_count (column 6) and hold_share (the last column) */
+static void row_walked_share(const char *line, int *walked, double *share) {
+  const char *f = line;
+  for (int k = 0; k < 5; k++) f = strchr(f, ',') + 1;
+  *walked = atoi(f);
+  const char *last = strchr(line, '\n');
+  while (last[-1] != ',') last--;
+  *share = atof(last);
+}
+
+/* a run the library refuses (NMS_ERR_INPUT), its message naming what */
+static void expect_refused(const nms_params *start, const nms_optimize_options *o,
+                           const char *d, const char *what) {
+  nms_optimize_result r;
+  nms_error err = {0};
+  assert_int_equal(nms_optimize(model, start, o, d, &r, &err), -1);
+  assert_int_equal(err.code, NMS_ERR_INPUT);
+  if (!strstr(err.msg, what)) fail_msg("refused, but the message does not name '%s': %s", what, err.msg);
+}
+
+/* one generation of the descent's rule, by hand: down by D after one in which at least need
+ * walked, up by D / 2 after NMS_HOLD_WAIT_GENS in a row with fewer (rise_on_none: without
+ * any walker, the one-walker rule of sessions 15-17); counts the steps into downs, ups */
+static void descent_step(double *share, int *wait, int walked, int need, int rise_on_none,
+                         double D, int *downs, int *ups) {
+  *wait = (rise_on_none ? walked > 0 : walked >= need) ? 0 : *wait + 1;
+  if (walked >= need) {
+    *share = fmax(0.0, *share - D), *wait = 0;
+    if (downs) (*downs)++;
+  } else if (*wait >= NMS_HOLD_WAIT_GENS) {
+    *share = fmin(1.0, *share + D / 2), *wait = 0;
+    if (ups) (*ups)++;
+  }
+}
+
 /* The descent, recomputed from the history's rows (walked_count, hold_share) by its rule: the
  * first generation runs on 1; after a generation that walked the share goes down by D (not
  * below 0), after NMS_HOLD_WAIT_GENS generations in a row on one share without a walk up by
@@ -661,20 +696,13 @@ static void test_hold_descent(void **st) {
   double share = 1.0, least_walked = 2.0;
   int g = 0, wait = 0, ups = 0, downs = 0;
   for (char *line = strchr(h, '\n') + 1; *line; line = strchr(line, '\n') + 1, g++) {
-    int walked = 0;
-    char *f = line;
-    for (int k = 0; k < 5; k++) f = strchr(f, ',') + 1;
-    walked = atoi(f);
-    char *nl = strchr(line, '\n');
-    char *last = nl;
-    while (last[-1] != ',') last--;
-    double row_share = atof(last);
+    int walked;
+    double row_share;
+    row_walked_share(line, &walked, &row_share);
     assert_close(row_share, share, 1e-12);
     for (int i = 0; i < lambda; i++) assert_close(c.share[g * lambda + i], share, 0.0);
     if (walked) least_walked = fmin(least_walked, share);
-    wait = walked ? 0 : wait + 1;
-    if (walked) share = fmax(0.0, share - D), downs++;
-    else if (wait >= NMS_HOLD_WAIT_GENS) share = fmin(1.0, share + D / 2), wait = 0, ups++;
+    descent_step(&share, &wait, walked, 1, 1, D, &downs, &ups);
   }
   free(h);
   assert_int_equal(g, G);
@@ -804,25 +832,18 @@ static void test_descent_walkers(void **st) {
   double share = 1.0, least_walked = 2.0, old_share = 1.0;
   int g = 0, wait = 0, downs = 0, ups = 0, few = 0, old_wait = 0, old_parts = 0;
   for (char *line = strchr(h, '\n') + 1; *line; line = strchr(line, '\n') + 1, g++) {
-    char *f = line;
-    for (int k = 0; k < 5; k++) f = strchr(f, ',') + 1;
-    int walked = atoi(f);
-    char *last = strchr(line, '\n');
-    while (last[-1] != ',') last--;
-    const double row_share = atof(last);
+    int walked;
+    double row_share;
+    row_walked_share(line, &walked, &row_share);
     assert_close(row_share, share, 1e-12);
     if (walked) least_walked = fmin(least_walked, share);
     if (walked > 0 && walked < need) few++;
     /* (one walker's rise: after generations without any walker) */
     if (!old_parts) {
       if (fabs(row_share - old_share) > 1e-12) old_parts = 1;
-      old_wait = walked ? 0 : old_wait + 1;
-      if (walked >= need) old_share = fmax(0.0, old_share - D), old_wait = 0;
-      else if (old_wait >= NMS_HOLD_WAIT_GENS) old_share = fmin(1.0, old_share + D / 2), old_wait = 0;
+      descent_step(&old_share, &old_wait, walked, need, 1, D, NULL, NULL);
     }
-    wait = walked >= need ? 0 : wait + 1;
-    if (walked >= need) share = fmax(0.0, share - D), downs++, wait = 0;
-    else if (wait >= NMS_HOLD_WAIT_GENS) share = fmin(1.0, share + D / 2), wait = 0, ups++;
+    descent_step(&share, &wait, walked, need, 0, D, &downs, &ups);
   }
   free(h);
   assert_int_equal(g, G);
@@ -843,12 +864,10 @@ static void test_descent_walkers(void **st) {
   char d2[128];
   dir(d2, sizeof d2, "descent_walkers_refused");
   o.walk.descent_walk_frac = 1.5;
-  assert_int_equal(nms_optimize(model, &start, &o, d2, &r, &err), -1);
-  assert_non_null(strstr(err.msg, "--descent-walkers"));
+  expect_refused(&start, &o, d2, "--descent-walkers");
   o.walk.descent_walk_frac = 0.5;
   o.walk.hold_descent = 0.0;
-  assert_int_equal(nms_optimize(model, &start, &o, d2, &r, &err), -1);
-  assert_non_null(strstr(err.msg, "--descent-walkers"));
+  expect_refused(&start, &o, d2, "--descent-walkers");
 }
 
 /* The layout of commit 62f6791 (session 18, the twin's growth in the rank before the
@@ -922,12 +941,10 @@ static void test_twin_every_start_stored(void **st) {
   assert_int_equal(err.code, NMS_ERR_INPUT);
   assert_non_null(strstr(err.msg, "twin at every start needs the twin"));
   o.walk.twin_every_start = 0;
-  assert_int_equal(nms_optimize(model, &start, &o, d2, &r, &err), -1);
-  assert_non_null(strstr(err.msg, "twin in the rank needs the twin"));
+  expect_refused(&start, &o, d2, "twin in the rank needs the twin");
   o.walk.twin.weight = 5.0;
   o.walk.twin_rate_ref_per_s = 200.0;
-  assert_int_equal(nms_optimize(model, &start, &o, d2, &r, &err), -1);
-  assert_non_null(strstr(err.msg, "growth reference 200"));
+  expect_refused(&start, &o, d2, "growth reference 200");
   o.walk.twin_rate_ref_per_s = 0.7;
   o.walk.twin_every_start = 2;
   assert_int_equal(nms_optimize(model, &start, &o, d2, &r, &err), -1);
