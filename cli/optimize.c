@@ -262,11 +262,10 @@ static void report(const nms_optimize_result *r, const char *dir) {
     printf("the best's twin (its first start): kept %.4g s", r->best.twin_s);
     if (isfinite(r->best.twin_rate_per_s))
       printf(", the difference growing at %.4g /s\n", r->best.twin_rate_per_s);
-    else if (r->best.twin_rate_per_s > 0)
-      printf(", the difference growing too fast to fit (fewer than %d samples between %g and "
-             "%g deg)\n", NMS_TWIN_RATE_MIN_SAMPLES, NMS_TWIN_RATE_LO_DEG, NMS_TWIN_RATE_HI_DEG);
-    else
-      printf(", no growth fitted (fewer than %d samples between %g and %g deg)\n",
+    else /* (+inf: it crossed the window too fast; NaN: it stayed below it) */
+      printf(", %s (fewer than %d samples between %g and %g deg)\n",
+             r->best.twin_rate_per_s > 0 ? "the difference growing too fast to fit"
+                                         : "no growth fitted",
              NMS_TWIN_RATE_MIN_SAMPLES, NMS_TWIN_RATE_LO_DEG, NMS_TWIN_RATE_HI_DEG);
     if (r->twin_every_start)
       printf("(every start ran its own twin, and each start's rank was divided by its own "

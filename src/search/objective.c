@@ -368,6 +368,15 @@ static double twin_rate(const twin_ctx *c) {
   return den > 0 ? (n * c->sty - c->st * c->sy) / den : NAN;
 }
 
+/* the twin's comparison from its first row on: none compared, not left, no fit yet */
+static void twin_restart(twin_ctx *c) {
+  c->k = 0;
+  c->t_left = c->t_last = -1.0;
+  c->nfit = 0;
+  c->reached = 0;
+  c->st = c->sy = c->stt = c->sty = 0.0;
+}
+
 static void twin_angles(const nms_model *m, const double *x, double *a) {
   for (int i = 0; i < NMS_TWIN_NANG; i++) a[i] = x[m->coord[i].qpos];
 }
@@ -435,11 +444,7 @@ static int twin_run(const nms_model *m, const nms_params *p, const nms_walk_opti
   t.capture_right_strike = 0;
   t.on_sample = twin_compare;
   t.on_sample_ctx = tw;
-  tw->k = 0;
-  tw->t_left = tw->t_last = -1.0;
-  tw->nfit = 0;
-  tw->reached = 0;
-  tw->st = tw->sy = tw->stt = tw->sty = 0.0;
+  twin_restart(tw);
   tw->threshold_rad = o->twin.threshold_rad;
   nms_result r;
   /* (a twin that diverges numerically ends there: its last compared sample counts) */
@@ -486,8 +491,8 @@ static int evaluate_once(const nms_model *m, const nms_params *p, const nms_walk
     opt.on_sample_ctx = &sc;
   }
   if (tw) { /* (this start's run, recorded anew; not stayed until twin_run says so) */
-    tw->n = tw->k = 0;
-    tw->t_left = tw->t_last = -1.0;
+    tw->n = 0;
+    twin_restart(tw);
   }
   nms_result r;
   if (nms_simulate(m, &c, &opt, NULL, &r, err)) return -1;
