@@ -65,12 +65,19 @@ test: deps-test
 	@./tests/run_tests.sh $(BUILD)
 
 # Regenerate the model from the anatomy data; check-model verifies the committed file.
+# The variant with the limits' tissue damping (docs/model.md, "Limit damping") carries its
+# relaxation time in each joint's user[8].
+LIMIT_TAU ?= 0.005
 model:
 	python3 tools/gen_model.py $(ANATOMY) models/hase2002.xml
+	python3 tools/gen_model.py --limit-tau $(LIMIT_TAU) $(ANATOMY) models/hase2002-limit-damping.xml
 
 check-model:
 	python3 tools/gen_model.py $(ANATOMY) $(BUILD)/hase2002.check.xml
 	cmp $(BUILD)/hase2002.check.xml models/hase2002.xml && echo "models/hase2002.xml is up to date"
+	python3 tools/gen_model.py --limit-tau $(LIMIT_TAU) $(ANATOMY) $(BUILD)/hase2002-limit-damping.check.xml
+	cmp $(BUILD)/hase2002-limit-damping.check.xml models/hase2002-limit-damping.xml && \
+	  echo "models/hase2002-limit-damping.xml is up to date"
 
 clean:
 	rm -rf $(BUILD) out nmsgait

@@ -38,9 +38,10 @@ static int load_coords(nms_model *m, nms_error *err) {
                   m->path, mm->njnt, mm->nq, NMS_NQ);
     return -1;
   }
-  if (mm->nuser_jnt < 8) {
+  if (mm->nuser_jnt != 8 && mm->nuser_jnt != 9) {
     nms_error_set(err, NMS_ERR_INPUT,
-                  "%s: <size nuser_jnt> is %d, expected 8 (paper index + 7 passive coefficients)",
+                  "%s: <size nuser_jnt> is %d, expected 8 (paper index + 7 passive coefficients) "
+                  "or 9 (and the limits' relaxation time, s)",
                   m->path, mm->nuser_jnt);
     return -1;
   }
@@ -87,6 +88,13 @@ static int load_coords(nms_model *m, nms_error *err) {
       }
     }
     passive_cap_points(c->passive, c->passive_xcap);
+    c->limit_tau_s = mm->nuser_jnt == 9 ? u[8] : 0.0; /* passive.h: the limits' tissue damping */
+    if (!(c->limit_tau_s >= 0.0 && c->limit_tau_s <= NMS_LIMIT_TAU_MAX_S)) {
+      nms_error_set(err, NMS_ERR_INPUT,
+                    "%s: joint '%s', field user[8] (limit relaxation time, s): %g is not in [0, %g]",
+                    m->path, c->name, c->limit_tau_s, NMS_LIMIT_TAU_MAX_S);
+      return -1;
+    }
     m->coord_of_qpos[c->qpos] = idx - 1;
   }
   return 0;

@@ -23,6 +23,8 @@ typedef struct {
   int is_angle;           /* hinge: 1, slide: 0 */
   double passive[7];      /* A2, canonical: A1 B1 C1 A2 B2 C2 D (docs/model.md) */
   double passive_xcap[2]; /* where its terms reach the cap (passive.h) */
+  double limit_tau_s;     /* the limits' tissue damping, a relaxation time (s; passive.h);
+                             MJCF user[8] where nuser_jnt is 9, else 0 (A2 as written) */
 } nms_coord;
 
 typedef struct {

@@ -20,7 +20,22 @@ double passive_moment(const double k[7], double q, double qd);
 /* The exponents x = -B (q - C) at which the two terms reach the cap (model load caches them
  * in nms_coord.passive_xcap), and A2 with them. */
 void passive_cap_points(const double k[7], double xc[2]);
-double passive_moment_capped(const double k[7], const double xc[2], double q, double qd);
+
+/* A2 (capped) with the limits' tissue damping, a Kelvin-Voigt element in each limit:
+ *   n = A2(q, qd) - tau k_el(q) qd,   k_el = -d(n at qd = 0)/dq = B1 (term 1) + B2 (term 2),
+ * the local stiffness of the two exponential terms (beyond the cap, that of the tangent).  With
+ * tau = 0 it is A2 as the paper writes it.  Why (docs/model.md, "Limit damping"): A2's damping is
+ * one constant, 0.1 N m s/rad, so a limit's stiffness, which grows with its moment (the ankle's
+ * plantarflexion limit: 360 N m/rad at 30 N m), rings on a light segment at 30-95 Hz with a
+ * damping ratio near 0.03; a damping proportional to that stiffness keeps the ratio where a
+ * joint's measured impedance has it (b/k of 3-12 ms in walking) and leaves the free range as A2
+ * has it. */
+double passive_moment_capped(const double k[7], const double xc[2], double tau_s, double q,
+                             double qd);
+
+/* The largest relaxation time a model may give (s): a tenth of a second is already a damper
+ * that would hold a limit's swing for the length of a step. */
+#define NMS_LIMIT_TAU_MAX_S 0.1
 
 /* Passive moments on every DOF (qpos order); zero on the six pelvis DOFs. */
 void passive_moments(const nms_model *m, const double *q, const double *qd, double *n);

@@ -10,6 +10,7 @@
 #include "assist.h"
 #include "body.h"
 #include "contact.h"
+#include "passive.h"
 #include "controller.h"
 #include "derivative.h"
 #include "energy.h"
@@ -639,13 +640,15 @@ int nms_simulate(const nms_model *m, const nms_controller *ctrl, const nms_optio
     for (int k = 0; k < NMS_ASSIST_NPART; k++) assist_part_int[k] += d->assist_part_load[k] * h;
     pitch_int += d->assist_pitch_moment * h;
     /* the joint-limit load (passive.h: passive_limit_load), from this evaluation's passive
-     * moments less their damping */
+     * moments less their damping (A2's, and the limits' where the model has it) */
     {
       double lim = 0.0;
       for (int i = 0; i < NMS_NQ; i++) {
         const nms_coord *c = &m->coord[i];
-        if (c->paper_index >= 4 && c->paper_index <= 22)
-          lim += fabs(d->moment_passive[c->qpos] + c->passive[6] * x[NMS_NQ + c->qpos]);
+        if (c->paper_index < 4 || c->paper_index > 22) continue;
+        lim += c->limit_tau_s > 0.0
+                   ? fabs(passive_moment_capped(c->passive, c->passive_xcap, 0.0, x[c->qpos], 0.0))
+                   : fabs(d->moment_passive[c->qpos] + c->passive[6] * x[NMS_NQ + c->qpos]);
       }
       limit_int += lim / (m->mass_kg * NMS_GRAVITY) * h;
     }

@@ -198,6 +198,67 @@ static void test_passive_cap(void **st) {
   nms_data_free(d);
 }
 
+/* The limits' tissue damping (passive.h): what it adds to A2 at a speed qd is -tau k qd, with k
+ * the elastic part's stiffness -dn/dq from a central difference (in the free range, beyond
+ * the start of a limit, beyond the cap); at qd = 0 it adds nothing; tau = 0 is A2 exactly.  A
+ * model generated with --limit-tau carries tau in user[8] of each anatomical joint, and a
+ * value out of range names that field. */
+static void test_passive_limit_damping(void **st) {
+  const double tau = 0.005, h = 1e-6;
+  for (int i = 0; i < NMS_NQ; i++) {
+    const nms_coord *c = &M->coord[i];
+    if (c->paper_index < 4 || c->paper_index > 22) continue;
+    assert_true(c->limit_tau_s == 0.0); /* the paper's model: A2 as written */
+    const double *k = c->passive;
+    /* the free range's middle, 0.1 rad past each limit's start, and past each cap */
+    double qs[5] = {0.5 * (k[2] + k[5]), k[2] - 0.1, k[5] + 0.1, k[2] - log(NMS_PASSIVE_CAP_NM / k[0]) / k[1] - 0.05,
+                    k[5] + log(NMS_PASSIVE_CAP_NM / k[3]) / k[4] + 0.05};
+    for (int j = 0; j < 5; j++) {
+      double q = qs[j], qd = 1.7;
+      double kfd = -(passive_moment_capped(k, c->passive_xcap, 0.0, q + h, 0.0) -
+                     passive_moment_capped(k, c->passive_xcap, 0.0, q - h, 0.0)) / (2 * h);
+      double n0 = passive_moment_capped(k, c->passive_xcap, tau, q, 0.0);
+      double n1 = passive_moment_capped(k, c->passive_xcap, tau, q, qd);
+      assert_close(n0, passive_moment(k, q, 0.0), 1e-12 * fmax(1.0, fabs(n0)));
+      assert_close(n1 - n0, -(k[6] + tau * kfd) * qd, 1e-6 * fmax(1.0, tau * kfd * qd));
+      assert_close(passive_moment_capped(k, c->passive_xcap, 0.0, q, qd), passive_moment(k, q, qd), 1e-12 * fmax(1.0, fabs(n1)));
+    }
+  }
+  /* the generated model */
+  const char *path = "/tmp/nmsgait_limit_tau.xml";
+  char cmd[256];
+  snprintf(cmd, sizeof cmd, "python3 tools/gen_model.py --limit-tau %g data/anatomy %s", tau, path);
+  assert_int_equal(system(cmd), 0);
+  nms_error err;
+  nms_model *m = nms_model_load(path, &err);
+  if (!m) fail_msg("%s", err.msg);
+  double q[NMS_NQ] = {0}, qd[NMS_NQ], n[NMS_NQ];
+  for (int i = 0; i < NMS_NQ; i++) qd[i] = -2.0;
+  q[m->coord[11].qpos] = -0.35; /* the right knee 20 deg hyperextended, into its cap */
+  passive_moments(m, q, qd, n);
+  for (int i = 0; i < NMS_NQ; i++) {
+    const nms_coord *c = &m->coord[i];
+    int anat = c->paper_index >= 4 && c->paper_index <= 22;
+    assert_true(c->limit_tau_s == (anat ? tau : 0.0));
+    if (anat)
+      assert_close(n[c->qpos], passive_moment_capped(c->passive, c->passive_xcap, tau, q[c->qpos], qd[c->qpos]), 1e-12);
+  }
+  const nms_coord *knee = &m->coord[11];
+  double extra = n[knee->qpos] - passive_moment(knee->passive, q[knee->qpos], qd[knee->qpos]);
+  /* beyond the cap the stiffness is the tangent's, 300 B1: the damping there is tau 300 B1 */
+  assert_close(extra, tau * NMS_PASSIVE_CAP_NM * knee->passive[1] * 2.0, 1e-9);
+  printf("  knee 20 deg hyperextended at -2 rad/s: limit damping %.1f N m (A2's own %.1f N m)\n", extra,
+         knee->passive[6] * 2.0);
+  nms_model_free(m);
+  /* out of range: the field is named */
+  snprintf(cmd, sizeof cmd, "sed -i 's/ 0.005\"\\/>/ 0.5\"\\/>/' %s", path);
+  assert_int_equal(system(cmd), 0);
+  m = nms_model_load(path, &err);
+  assert_null(m);
+  if (!strstr(err.msg, "user[8]") || !strstr(err.msg, "0.5")) fail_msg("message: %s", err.msg);
+  assert_int_equal(system("rm -f /tmp/nmsgait_limit_tau.xml"), 0);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_static_deflection),
@@ -205,6 +266,7 @@ int main(void) {
       cmocka_unit_test(test_passive),
       cmocka_unit_test(test_passive_cap),
       cmocka_unit_test(test_passive_limit_load),
+      cmocka_unit_test(test_passive_limit_damping),
   };
   return cmocka_run_group_tests_name("contact_passive", tests, setup, teardown);
 }

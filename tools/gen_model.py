@@ -207,7 +207,7 @@ def build_muscles(anat):
     return out
 
 # ---------------------------------------------------------------- writer
-def generate(anat):
+def generate(anat, limit_tau=None):
     seg = segments(os.path.join(anat, "segments.csv"))
     prow = passive_rows(os.path.join(anat, "passive_joints.csv"))
     muscles = build_muscles(anat)
@@ -234,9 +234,13 @@ def generate(anat):
     w('<!-- Segment inertias: de Leva (1996). Muscles: OpenSim gait2392 (Delp 1990), arm26 and')
     w('     MyoSuite MyoArm/MyoTorso (Caggiano 2022). Passive joints: Anderson (1999) via PredSim.')
     w('     See docs/model.md for the choices and data/anatomy/SOURCES.md for sources. -->')
+    if limit_tau is not None:
+        w('<!-- With the limits\' tissue damping (not the paper\'s A2): user[8] of each anatomical joint is')
+        w('     a relaxation time of %g s, the damping -tau k(q) qd with k the limits\' stiffness' % limit_tau)
+        w('     (src/passive.h; docs/model.md, "Limit damping"). -->')
     w('<mujoco model="hase2002">')
     w('  <compiler angle="radian" autolimits="true"/>')
-    w('  <size nuser_jnt="8" nuser_tendon="2"/>')
+    w('  <size nuser_jnt="%d" nuser_tendon="2"/>' % (8 if limit_tau is None else 9))
     w('  <option timestep="0.0004" gravity="0 0 -9.81" integrator="Euler">')
     w('    <flag contact="disable"/>')
     w('  </option>')
@@ -255,7 +259,9 @@ def generate(anat):
     w('    <geom name="floor" type="plane" size="30 30 0.1" material="grid" group="0"/>')
 
     def joint(name, idx, typ, axis, coeffs=None):
-        c = coeffs if coeffs is not None else [0.0] * 7
+        c = list(coeffs) if coeffs is not None else [0.0] * 7
+        if limit_tau is not None:  # user[8]: the limits' relaxation time (src/passive.h)
+            c.append(limit_tau if coeffs is not None else 0.0)
         return '<joint name="%s" type="%s" axis="%s" user="%d %s"/>' % (
             name, typ, fmt(axis), idx, " ".join("%.6g" % x for x in c))
 
@@ -381,15 +387,22 @@ def generate(anat):
     return "\n".join(L) + "\n", len(muscles)
 
 def main():
-    if len(sys.argv) != 3:
-        sys.exit("usage: gen_model.py ANATOMY_DIR OUT.xml")
-    text, n = generate(sys.argv[1])
+    args = sys.argv[1:]
+    limit_tau = None
+    if len(args) == 4 and args[0] == "--limit-tau":
+        limit_tau = float(args[1])
+        if not 0.0 <= limit_tau <= 0.1:
+            sys.exit("gen_model.py: --limit-tau %s is not in [0, 0.1] s" % args[1])
+        args = args[2:]
+    if len(args) != 2:
+        sys.exit("usage: gen_model.py [--limit-tau S] ANATOMY_DIR OUT.xml")
+    text, n = generate(args[0], limit_tau)
     if n != 60:
         sys.exit("gen_model.py: expected 60 muscles, built %d" % n)
-    tmp = sys.argv[2] + ".tmp"
+    tmp = args[1] + ".tmp"
     with open(tmp, "w") as f:
         f.write(text)
-    os.replace(tmp, sys.argv[2])
+    os.replace(tmp, args[1])
 
 if __name__ == "__main__":
     main()
