@@ -88,11 +88,15 @@ elif [ "$cmd" = simulate ]; then
   [ -n "${FAKE_PARAMS_COPY:-}" ] && cp "$params" "$FAKE_PARAMS_COPY"
   mkdir -p "$out"
   # the run lasts its --duration when the set's alpha_7 is at least FAKE_A7_WALK (5), else
-  # alpha_7 % of it (the transverse start's scan of alpha_7)
-  t=$(awk -v d="$dur" -v w="${FAKE_A7_WALK:-5}" '$1 == "alpha_7" { a = $2 }
-    END { print (a >= w ? d : d * a / 100) }' "$params")
-  printf '{\n\t"sim_time_s":\t%s,\n\t"specific_power":\t4.5,\n\t"tension_rate":\t5e16,\n\t"assist_mean_load":\t0.3,\n\t"assist_mean_pitch_moment_Nm":\t%s\n}\n' \
-    "$t" "${FAKE_PITCH_M:-60}" > "$out/summary.json"
+  # alpha_7 % of it (the transverse start's scan of alpha_7); and half of it when init_qd_1
+  # is over FAKE_QD_MAX (fragility's starts)
+  t=$(awk -v d="$dur" -v w="${FAKE_A7_WALK:-5}" -v m="${FAKE_QD_MAX:-}" '$1 == "alpha_7" { a = $2 }
+    $1 == "init_qd_1" { qd = $2 + 0 }
+    END { t = a >= w ? d : d * a / 100; if (m != "" && qd > m + 0) t = d / 2; print t }' "$params")
+  fell=false
+  awk -v t="$t" -v d="$dur" 'BEGIN { exit !(t + 0 < d + 0) }' && fell=true
+  printf '{\n\t"sim_time_s":\t%s,\n\t"fell":\t%s,\n\t"specific_power":\t4.5,\n\t"tension_rate":\t5e16,\n\t"assist_mean_load":\t0.3,\n\t"assist_mean_pitch_moment_Nm":\t%s\n}\n' \
+    "$t" "$fell" "${FAKE_PITCH_M:-60}" > "$out/summary.json"
 fi
 exit 0
 FAKE
@@ -1013,5 +1017,23 @@ NMS=$tmp/nmsgait FAKE_LOG=$tmp/f.log FAKE_PARAMS_COPY=$tmp/g1.par sh "$here/tool
   "$tmp/g.par" 0.5 1 -- --duration 1 > /dev/null
 awk '$1 == "tau_1" { exit !($2 >= 0.1 && $2 <= 0.101) }' "$tmp/g1.par"
 report $? "fragility: a bounds line sets the range and the clamp"
+# SPEEDS: each copy from each start (init_qd_i times F); a set that falls above 1.05 of its
+# first speed stays up from x1 and 0.9, not from 1.1
+printf '# A6: tau [s]; default bounds [0.005, 0.5]\ntau_1 0.1\nalpha_7 6\nfixed alpha_7\ninit_qd_1 1\ninit_qd_2 -2\n' > "$tmp/q.par"
+SPEEDS="1 1.1 0.9" FAKE_QD_MAX=1.05 NMS=$tmp/nmsgait FAKE_LOG=$tmp/f.log FAKE_PARAMS_COPY=$tmp/q1.par \
+  sh "$here/tools/fragility.sh" "$tmp/q.par" 0.001 2 -- --duration 4 > "$tmp/q.out"
+grep -q '^times up (s): 4/2/4 4/2/4$' "$tmp/q.out" && grep -q '^stay up from each start (SPEED: copies): 1: 2 1.1: 0 0.9: 2$' "$tmp/q.out" &&
+  grep -q '^sigma 0.001: 0 of 2 stay up$' "$tmp/q.out"
+report $? "fragility: SPEEDS counts a copy up only from every start, and each start's copies"
+awk '$1 == "init_qd_1" { a = ($2 == 0.9) } $1 == "init_qd_2" { b = ($2 == -1.8) } END { exit !(a && b) }' "$tmp/q1.par"
+report $? "fragility: the last start's speeds are the set's times 0.9"
+SPEEDS="1 x" NMS=$tmp/nmsgait FAKE_LOG=$tmp/f.log sh "$here/tools/fragility.sh" "$tmp/q.par" 0.001 1 \
+  > /dev/null 2> "$tmp/q.err"
+[ $? -eq 2 ] && grep -q "SPEEDS: 'x' must be a number > 0" "$tmp/q.err"
+report $? "fragility: a bad SPEEDS is refused with exit code 2"
+SPEEDS=1 NMS=$tmp/nmsgait FAKE_LOG=$tmp/f.log sh "$here/tools/fragility.sh" "$tmp/q.par" 0 2 -- --duration 4 > "$tmp/q.out"
+grep -q '^times up (s): 4 4$' "$tmp/q.out" && grep -q '^sigma 0: 2 of 2 stay up$' "$tmp/q.out" &&
+  ! grep -q '^stay up from each' "$tmp/q.out"
+report $? "fragility: from one start, as before"
 
 [ "$fails" -eq 0 ]

@@ -10,6 +10,11 @@
 #        --fall-tilt 45 --fall-yaw 45 --fall-flight 0.05
 # Prints each run's time up and the count.  A walk on a stable limit cycle survives small
 # steps; session 4 measured the acq24 walkers falling at a step of 1e-5.
+# SPEEDS="1 1.1 0.9" runs each copy from each of these starts (every init_qd_i times F, as
+# optimize --starts does and tools/twin.sh's SPEED; default "1"): a copy stays up when it
+# stays up from every start, its times are given as a/b/c in the order of SPEEDS, and the
+# count for each start follows (session 19: about
+# r5's best, 7 of 8 copies walk 12 s from x1, 1.1 and 0.9).
 set -e
 cd "$(dirname "$0")/.."
 [ $# -ge 2 ] || { echo "usage: tools/fragility.sh BEST.par SIGMA [N] -- [simulate options]" >&2; exit 2; }
@@ -18,6 +23,13 @@ shift 2
 if [ $# -gt 0 ] && [ "$1" != -- ]; then n=$1; shift; fi
 [ $# -gt 0 ] && [ "$1" = -- ] && shift
 [ -r "$par" ] || { echo "tools/fragility.sh: $par: cannot read" >&2; exit 2; }
+speeds=${SPEEDS:-1}
+num='^[0-9]*[.]?[0-9]+([eE][-+]?[0-9]+)?$|^[0-9]+[.]([eE][-+]?[0-9]+)?$'
+[ -n "$(echo $speeds)" ] || { echo "tools/fragility.sh: SPEEDS is empty" >&2; exit 2; }
+for f in $speeds; do
+  awk -v f="$f" -v re="$num" 'BEGIN { exit !(f ~ re && f + 0 > 0) }' ||
+    { echo "tools/fragility.sh: SPEEDS: '$f' must be a number > 0" >&2; exit 2; }
+done
 NMS=${NMS:-./build/nmsgait}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -44,11 +56,29 @@ while [ "$i" -lt "$n" ]; do
               sub(/^[^ ]+ +[^ ]+/, f[1] " " sprintf("%.17g", v), line[k])
             }
             print line[k] } }' "$par" > "$tmp/p.par"
-  "$NMS" simulate --params "$tmp/p.par" "$@" --output-rate 10 --out "$tmp/run" > /dev/null 2>&1 ||
-    { echo "tools/fragility.sh: nmsgait simulate failed on run $i" >&2; exit 1; }
-  t=$(sed -n 's/.*"sim_time_s":[[:space:]]*\([-0-9.eE+]*\).*/\1/p' "$tmp/run/summary.json")
-  grep -q '"fell":[[:space:]]*false' "$tmp/run/summary.json" && up=$((up + 1))
-  times="$times $t"
+  all=1 row="" j=0
+  for f in $speeds; do
+    j=$((j + 1))
+    # the start: each init_qd_i times f (in double precision, as the search's)
+    awk -v f="$f" '/^init_qd_[0-9]+ / { sub(/^[^ ]+ +[^ ]+/, $1 " " sprintf("%.17g", $2 * f)) }
+      { print }' "$tmp/p.par" > "$tmp/s.par"
+    "$NMS" simulate --params "$tmp/s.par" "$@" --output-rate 10 --out "$tmp/run" > /dev/null 2>&1 ||
+      { echo "tools/fragility.sh: nmsgait simulate failed on run $i (SPEED $f)" >&2; exit 1; }
+    t=$(sed -n 's/.*"sim_time_s":[[:space:]]*\([-0-9.eE+]*\).*/\1/p' "$tmp/run/summary.json")
+    if grep -q '"fell":[[:space:]]*false' "$tmp/run/summary.json"; then
+      eval "up_$j=\$((\${up_$j:-0} + 1))"
+    else
+      all=0
+    fi
+    row="${row:+$row/}$t"
+  done
+  [ "$all" = 1 ] && up=$((up + 1))
+  times="$times $row"
 done
 echo "times up (s):$times"
+if [ "$speeds" != 1 ]; then
+  line="" j=0
+  for f in $speeds; do j=$((j + 1)); eval "line=\"\$line \$f: \${up_$j:-0}\""; done
+  echo "stay up from each start (SPEED: copies):$line"
+fi
 echo "sigma $sigma: $up of $n stay up"
