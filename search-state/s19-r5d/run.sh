@@ -1,4 +1,7 @@
 #!/bin/bash
+# To go on from the saved state: mkdir -p runs/r5d && cp -r search-state/s19-r5d/s runs/r5d/ && search-state/s19-r5d/run.sh
+# (r5e is r5d with RUN=r5e F=0.3 SEED=191; its state is search-state/s19-r5e/s: copy it to
+# runs/r5e/ and run RUN=r5e search-state/s19-r5d/run.sh.)
 # (session 19: begun with the build of fd13c35; resume with NMS=build/nmsgait) The descent
 # from r5's best: r5 made five starts walk 12 s with the aid (7 of 8 copies at a sigma of
 # 0.0005 walk from x1, 1.1 and 0.9).  Can the aid now come off?  Three starts (x1, 1.1, 0.9),
