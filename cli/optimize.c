@@ -116,6 +116,9 @@ static void optimize_usage(FILE *f) {
         "  --descent-walkers F  with --hold-descent: step down only after a generation in\n"
         "                 which at least the share F of the candidates walked, and up after\n"
         "                 10 on one share with fewer (F in (0, 1]; off: one walker)\n"
+        "  --ic-update on|off  the paper's initial-condition update: each generation starts from\n"
+        "                 the state in the middle of the last one's best walk (on), or every\n"
+        "                 generation from the start parameters' initial state (off) (on)\n"
         "  --sigma        initial step (CMA-ES), or spread and mutation step (GA), in normalized\n"
         "                 units (default 0.01)\n"
         "  --out DIR      writes DIR/best.par, DIR/history.csv, DIR/checkpoint every generation\n"
@@ -315,7 +318,7 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
                                         "--twin-starts", "--twin-eps", "--twin-threshold",
                                         "--twin-rank",
                                         "--hold-descent", "--descent-of",
-                                        "--descent-walkers"};
+                                        "--descent-walkers", "--ic-update"};
     int ok = 0;
     for (size_t k = 0; k < sizeof known / sizeof *known; k++) ok |= !strcmp(a, known[k]);
     if (!ok) {
@@ -443,6 +446,12 @@ static int optimize_main(int argc, char **argv, cli_ctx *ctx) {
     } else if (!strcmp(a, "--descent-walkers")) {
       if (parse_pos(a, v, 1.0, &d)) return NMS_ERR_INPUT;
       o.walk.descent_walk_frac = d;
+    } else if (!strcmp(a, "--ic-update")) {
+      if (strcmp(v, "on") && strcmp(v, "off")) {
+        fprintf(stderr, "nmsgait optimize: option --ic-update: '%s' is neither on nor off\n", v);
+        return NMS_ERR_INPUT;
+      }
+      o.walk.ic_update_off = !strcmp(v, "off");
     } else if (!strcmp(a, "--descent-of")) {
       nms_error derr;
       if (nms_descent_parse(v, &o.walk.descent_of, &derr)) {

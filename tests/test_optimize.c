@@ -373,6 +373,64 @@ static void test_initial_condition_update(void **st) {
   assert_true(found);
 }
 
+/* The update off (nms_walk_options.ic_update_off): every generation starts from the start's
+ * own initial state (here none: has_init 0 in every call) though candidates walked, where the
+ * update above moves it; the checkpoint keeps the switch, a resume goes on without the update,
+ * the session-18 layout (the corpus's valid_v6_twin_rank_2gen) reads it as on, and a
+ * switch that is neither 0 nor 1 is refused. */
+static void test_initial_condition_fixed(void **st) {
+  (void)st;
+  nms_params start;
+  start_params(&start);
+  static cheap_cfg cfg;
+  memset(&cfg, 0, sizeof cfg);
+  cfg.record = 1;
+  char d[128];
+  dir(d, sizeof d, "icfix");
+  nms_optimize_options o;
+  nms_optimize_result r;
+  options(&o, NMS_ALG_CMAES, 20, 1, &cfg);
+  o.walk.ic_update_off = 1;
+  run_ok(&start, &o, d, &r);
+  nms_optimize_options ses = o;
+  ses.walk.ic_update_off = 0; /* (the run's own, stored, is what a resume goes on with) */
+  resume_ok(d, 30, &ses, &r);
+  assert_int_equal(r.resumed_from, 20);
+  int L = r.population, walked = 0;
+  assert_int_equal(cfg.ncall, 30 * L);
+  for (int i = 0; i < cfg.ncall; i++) {
+    assert_int_equal(cfg.has_init[i], 0);
+    walked += cfg.walked[i];
+  }
+  assert_true(walked >= 10 * L / 2); /* (the update would have run: see above) */
+  char path[256];
+  snprintf(path, sizeof path, "%s/best.par", d);
+  nms_params best;
+  nms_error err = {0};
+  if (nms_params_read(path, &best, &err)) fail_msg("%s", err.msg);
+  assert_false(best.has_init);
+  nms_optimize_options peek;
+  int done = 0;
+  if (nms_optimize_peek(d, &peek, &done, &err)) fail_msg("peek: %s", err.msg);
+  assert_int_equal(done, 30);
+  assert_int_equal(peek.walk.ic_update_off, 1);
+  char d18[128], cmd[512];
+  dir(d18, sizeof d18, "ck_s18");
+  snprintf(cmd, sizeof cmd, "mkdir -p %s && cp tests/fuzz/corpus/checkpoint/"
+           "valid_v6_twin_rank_2gen %s/checkpoint", d18, d18);
+  assert_int_equal(system(cmd), 0);
+  if (nms_optimize_peek(d18, &peek, &done, &err)) fail_msg("peek: %s", err.msg);
+  assert_int_equal(done, 2);
+  assert_close(peek.walk.twin_rate_ref_per_s, 0.5, 0);
+  assert_int_equal(peek.walk.ic_update_off, 0);
+  o.walk.ic_update_off = 2;
+  char d2[128];
+  dir(d2, sizeof d2, "icfix2");
+  assert_int_equal(nms_optimize(model, &start, &o, d2, &r, &err), -1);
+  assert_int_equal(err.code, NMS_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "initial-condition update"));
+}
+
 static void expect_bad_checkpoint(const char *d, const char *must) {
   nms_error err = {0};
   nms_optimize_result r;
@@ -481,7 +539,8 @@ static void test_cli_run(void **st) {
   char d[128], cmd[1024], err[4096], path[256];
   dir(d, sizeof d, "cli");
   double t0 = now();
-  snprintf(cmd, sizeof cmd, "%s optimize --generations 2 --population 4 --max-time 0.5 --threads 2 --out %s",
+  snprintf(cmd, sizeof cmd, "%s optimize --generations 2 --population 4 --max-time 0.5 --threads 2 "
+           "--ic-update off --out %s",
            bin(), d);
   int rc = sh(cmd, err, sizeof err);
   if (rc) fail_msg("exit %d: %s", rc, err);
@@ -505,6 +564,7 @@ static void test_cli_run(void **st) {
   assert_int_equal(o.population, 4);
   assert_int_equal(o.walk.steps, 6);
   assert_close(o.walk.max_time_s, 0.5, 0);
+  assert_int_equal(o.walk.ic_update_off, 1);
   assert_non_null(strstr(o.model_path, "hase2002.xml"));
   /* resume to 3 generations */
   snprintf(cmd, sizeof cmd, "%s optimize --resume %s --generations 3", bin(), d);
@@ -551,6 +611,7 @@ static void test_cli_run(void **st) {
   expect_exit2("--twin-rank 0 --twin 5 --out x", "--twin-rank");
   expect_exit2("--twin-rank 101 --twin 5 --out x", "--twin-rank");
   expect_exit2("--descent-walkers 0.5 --out x", "--descent-walkers"); /* no descent */
+  expect_exit2("--ic-update maybe --out x", "--ic-update");
   expect_exit2("--hold-descent 0.1 --assist 1 --assist-pitch-moment 5 --descent-walkers 2 "
                "--out x", "--descent-walkers");
   expect_exit2("--generations 2", "--out");
@@ -1405,6 +1466,7 @@ int main(void) {
       cmocka_unit_test(test_stop_resume),
       cmocka_unit_test(test_kill_resume),
       cmocka_unit_test(test_initial_condition_update),
+      cmocka_unit_test(test_initial_condition_fixed),
       cmocka_unit_test(test_hold_descent),
       cmocka_unit_test(test_bad_checkpoint),
       cmocka_unit_test(test_checkpoint_v1),

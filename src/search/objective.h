@@ -246,6 +246,18 @@ typedef struct {
    * steps down only where that much of the search's neighbourhood walks, and gives aid
    * back where it does not.  A checkpoint of a build without it reads it as 0 */
   double descent_walk_frac;
+  /* The paper's initial-condition update off (session 19; 0 = on, the paper's 2.6): 1 keeps
+   * every generation's start at the start parameters' initial state, where the update puts
+   * the state from the middle of the last generation's best walk.  On a chaotic walker that
+   * state is wherever the walk happened to be, and the neighbourhood's walking goes with it:
+   * about r5d's best (generation 5 of a run from r5's best, on r5's aid), 1 of 8 copies walk
+   * 12 s from three starts from its own initial state and 6 of 8 from r5's (r5's parameters:
+   * 7 of 8 from theirs, 4 of 8 from r5d's; docs/acquisition.md, "Session 19").  A descent
+   * that steps on the population's walking then measures the start as much as the
+   * parameters.  A checkpoint of a build without it reads it as 0.  (Padded, as
+   * twin_every_start, so that the struct's size is its end.) */
+  int32_t ic_update_off;
+  int32_t pad_after_ic_update_off;
 } nms_walk_options;
 
 /* the bits of nms_walk_options.descent_of: bit k (k < NMS_ASSIST_NPART) the aid's part k,

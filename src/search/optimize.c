@@ -196,8 +196,8 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
    * (session 13), the twin (session 14), the hold's descent (session 15), what the descent
    * takes away (session 16: read as 0, the hold alone), the twin at every start (session 17:
    * read as 0, the first start's alone), the twin's growth in the rank (session 18, commit
-   * 62f6791: read as 0, off) and the descent's share of walkers (session 18, later: read as
-   * 0, one walker);
+   * 62f6791: read as 0, off), the descent's share of walkers (session 18, later: read as
+   * 0, one walker) and the initial-condition update's switch (session 19: read as 0, on);
    * and they lack fields inserted inside nms_options since, all of them just before
    * fall_height_frac: in version 5 (sessions 10 to 12) the pitch hold (two doubles,
    * assist_pitch_moment_Nm and assist_pitch_damping), in version 4 (sessions 9 and 10) also
@@ -208,7 +208,8 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
    * new part not cut, the new criteria off).  The size alone cannot tell the
    * versions apart (a version-1 layout with every field is as long as a version-2 one without
    * the last) */
-  const size_t known[] = {sizeof *w, offsetof(nms_walk_options, descent_walk_frac),
+  const size_t known[] = {sizeof *w, offsetof(nms_walk_options, ic_update_off),
+                          offsetof(nms_walk_options, descent_walk_frac),
                           offsetof(nms_walk_options, twin_rate_ref_per_s),
                           offsetof(nms_walk_options, twin_every_start),
                           offsetof(nms_walk_options, descent_of),
@@ -221,7 +222,9 @@ static void get_walk(nms_rbuf *b, nms_walk_options *w, unsigned ver) {
                           offsetof(nms_walk_options, track_hips),
                           offsetof(nms_walk_options, limit_ref_bw_m)};
   _Static_assert(sizeof(nms_walk_options) ==
-                     offsetof(nms_walk_options, descent_walk_frac) + sizeof(double),
+                     offsetof(nms_walk_options, pad_after_ic_update_off) + sizeof(int32_t) &&
+                     offsetof(nms_walk_options, ic_update_off) ==
+                         offsetof(nms_walk_options, descent_walk_frac) + sizeof(double),
                  "the walk options end at their last field (no tail padding): a field appended "
                  "later makes the struct longer, so that its size tells the layouts apart");
   const size_t gap_end = offsetof(nms_walk_options, sim) + offsetof(nms_options, fall_height_frac);
@@ -407,6 +410,11 @@ static int get_run(nms_rbuf *b, run_t *r, unsigned ver, char *why, size_t cap) {
   if (nms_twin_check(&o->walk, dwhy, sizeof dwhy)) {
     snprintf(why, cap, "the run's twin: %s (written by another build? resume it with the "
              "build that wrote it)", dwhy);
+    return -1;
+  }
+  if (o->walk.ic_update_off != 0 && o->walk.ic_update_off != 1) {
+    snprintf(why, cap, "the initial-condition update's switch is %d, neither 0 nor 1 (written "
+             "by another build? resume it with the build that wrote it)", (int)o->walk.ic_update_off);
     return -1;
   }
   /* (a layout before the descent reads its share as 0: it means the whole hold, unused) */
@@ -962,8 +970,8 @@ static int run_loop(const nms_model *m, run_t *r, const char *dir, const nms_opt
       r->best_ev.hold_share = r->opt.walk.hold_share;
       r->has_best = 1;
     }
-    /* the paper's initial-condition update */
-    if (!rc[gbest] && ev[gbest].walked && ev[gbest].has_mid_state)
+    /* the paper's initial-condition update (unless the run keeps its start: ic_update_off) */
+    if (!r->opt.walk.ic_update_off && !rc[gbest] && ev[gbest].walked && ev[gbest].has_mid_state)
       nms_params_set_initial_state(m, &r->base, ev[gbest].mid_state);
     r->gen++;
     r->evals += L;
@@ -1117,6 +1125,12 @@ int nms_optimize(const nms_model *m, const nms_params *start, const nms_optimize
   }
   if (nms_twin_check(&o->walk, dwhy, sizeof dwhy)) {
     nms_error_set(err, NMS_ERR_INPUT, "optimize: %s", dwhy);
+    run_free(r);
+    return -1;
+  }
+  if (o->walk.ic_update_off != 0 && o->walk.ic_update_off != 1) {
+    nms_error_set(err, NMS_ERR_INPUT, "optimize: the initial-condition update's switch is %d, "
+                  "neither 0 nor 1", (int)o->walk.ic_update_off);
     run_free(r);
     return -1;
   }
