@@ -66,8 +66,9 @@ test: deps-test
 
 # Regenerate the model from the anatomy data; check-model verifies the committed file.
 # The variant with the limits' tissue damping (docs/model.md, "Limit damping") carries its
-# relaxation time in each joint's user[8].
-LIMIT_TAU ?= 0.005
+# relaxation time in each joint's user[8] (5 ms: the shipped file; another time goes to another
+# file, python3 tools/gen_model.py --limit-tau S data/anatomy OUT.xml).
+LIMIT_TAU := 0.005
 model:
 	python3 tools/gen_model.py $(ANATOMY) models/hase2002.xml
 	python3 tools/gen_model.py --limit-tau $(LIMIT_TAU) $(ANATOMY) models/hase2002-limit-damping.xml

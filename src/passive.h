@@ -28,14 +28,16 @@ void passive_cap_points(const double k[7], double xc[2]);
  * one constant, 0.1 N m s/rad, so a limit's stiffness, which grows with its moment (the ankle's
  * plantarflexion limit: 360 N m/rad at 30 N m), rings on a light segment at 30-95 Hz with a
  * damping ratio near 0.03; a damping proportional to that stiffness keeps the ratio where a
- * joint's measured impedance has it (b/k of 3-12 ms in walking) and leaves the free range as A2
+ * joint's measured impedance has it (b/k of 2-20 ms in stance) and leaves the free range as A2
  * has it. */
 double passive_moment_capped(const double k[7], const double xc[2], double tau_s, double q,
                              double qd);
 
-/* The largest relaxation time a model may give (s): a tenth of a second is already a damper
- * that would hold a limit's swing for the length of a step. */
-#define NMS_LIMIT_TAU_MAX_S 0.1
+/* The largest relaxation time a model may give (s): the top of the stance b/k measured (20 ms,
+ * docs/model.md), and where the explicit integrators stay stable on the damper:
+ * Heun's bound tau k h / I < 2 holds at the default step (0.4 ms) for a free foot (about
+ * 0.01 kg m^2) up to a limit stiffness of 2500 N m/rad at 20 ms (10 000 at 5 ms). */
+#define NMS_LIMIT_TAU_MAX_S 0.02
 
 /* Passive moments on every DOF (qpos order); zero on the six pelvis DOFs. */
 void passive_moments(const nms_model *m, const double *q, const double *qd, double *n);

@@ -1031,6 +1031,10 @@ SPEEDS="1 x" NMS=$tmp/nmsgait FAKE_LOG=$tmp/f.log sh "$here/tools/fragility.sh" 
   > /dev/null 2> "$tmp/q.err"
 [ $? -eq 2 ] && grep -q "SPEEDS: 'x' must be a number > 0" "$tmp/q.err"
 report $? "fragility: a bad SPEEDS is refused with exit code 2"
+SPEEDS="1 1.1" NMS=$tmp/nmsgait FAKE_LOG=$tmp/f.log sh "$here/tools/fragility.sh" "$tmp/f.par" 0.001 1 \
+  > /dev/null 2> "$tmp/q.err"
+[ $? -eq 2 ] && grep -q "SPEEDS scales init_qd_\* lines" "$tmp/q.err"
+report $? "fragility: SPEEDS on a set without initial speeds is refused (it would scale nothing)"
 SPEEDS=1 NMS=$tmp/nmsgait FAKE_LOG=$tmp/f.log sh "$here/tools/fragility.sh" "$tmp/q.par" 0 2 -- --duration 4 > "$tmp/q.out"
 grep -q '^times up (s): 4 4$' "$tmp/q.out" && grep -q '^sigma 0: 2 of 2 stay up$' "$tmp/q.out" &&
   ! grep -q '^stay up from each' "$tmp/q.out"

@@ -1,5 +1,6 @@
 /* Ground contact (A4) and passive joint moments (A2). */
 #include <string.h>
+#include <unistd.h>
 
 #include "body.h"
 #include "contact.h"
@@ -225,8 +226,8 @@ static void test_passive_limit_damping(void **st) {
     }
   }
   /* the generated model */
-  const char *path = "/tmp/nmsgait_limit_tau.xml";
-  char cmd[256];
+  char path[64], cmd[256];
+  snprintf(path, sizeof path, "/tmp/nmsgait_limit_tau_%d.xml", (int)getpid());
   snprintf(cmd, sizeof cmd, "python3 tools/gen_model.py --limit-tau %g data/anatomy %s", tau, path);
   assert_int_equal(system(cmd), 0);
   nms_error err;
@@ -256,7 +257,8 @@ static void test_passive_limit_damping(void **st) {
   m = nms_model_load(path, &err);
   assert_null(m);
   if (!strstr(err.msg, "user[8]") || !strstr(err.msg, "0.5")) fail_msg("message: %s", err.msg);
-  assert_int_equal(system("rm -f /tmp/nmsgait_limit_tau.xml"), 0);
+  snprintf(cmd, sizeof cmd, "rm -f %s", path);
+  assert_int_equal(system(cmd), 0);
 }
 
 int main(void) {

@@ -377,7 +377,8 @@ static void test_initial_condition_update(void **st) {
  * own initial state (here none: has_init 0 in every call) though candidates walked, where the
  * update above moves it; the checkpoint keeps the switch, a resume goes on without the update,
  * the session-18 layout (the corpus's valid_v6_twin_rank_2gen) reads it as on, and a
- * switch that is neither 0 nor 1 is refused. */
+ * switch that is neither 0 nor 1 is refused, as is the switch off with several starts and
+ * no initial state. */
 static void test_initial_condition_fixed(void **st) {
   (void)st;
   nms_params start;
@@ -423,12 +424,26 @@ static void test_initial_condition_fixed(void **st) {
   assert_int_equal(done, 2);
   assert_close(peek.walk.twin_rate_ref_per_s, 0.5, 0);
   assert_int_equal(peek.walk.ic_update_off, 0);
+  /* and the corpus's checkpoint of this layout (nmsgait optimize --ic-update off, 2
+   * generations) reads it as off */
+  snprintf(cmd, sizeof cmd, "cp tests/fuzz/corpus/checkpoint/valid_v6_ic_update_off_2gen "
+           "%s/checkpoint", d18);
+  assert_int_equal(system(cmd), 0);
+  if (nms_optimize_peek(d18, &peek, &done, &err)) fail_msg("peek: %s", err.msg);
+  assert_int_equal(done, 2);
+  assert_int_equal(peek.walk.ic_update_off, 1);
   o.walk.ic_update_off = 2;
   char d2[128];
   dir(d2, sizeof d2, "icfix2");
   assert_int_equal(nms_optimize(model, &start, &o, d2, &r, &err), -1);
   assert_int_equal(err.code, NMS_ERR_INPUT);
   assert_non_null(strstr(err.msg, "initial-condition update"));
+  /* kept at a start without speeds, three starts would be one */
+  o.walk.ic_update_off = 1;
+  o.walk.starts = 3;
+  assert_int_equal(nms_optimize(model, &start, &o, d2, &r, &err), -1);
+  assert_int_equal(err.code, NMS_ERR_INPUT);
+  assert_non_null(strstr(err.msg, "--ic-update off with 3 starts"));
 }
 
 static void expect_bad_checkpoint(const char *d, const char *must) {

@@ -16,6 +16,7 @@
 # count for each start follows (session 19: about
 # r5's best, 7 of 8 copies walk 12 s from x1, 1.1 and 0.9).
 set -e
+set -f                                   # (SPEEDS is split into words, never globbed)
 cd "$(dirname "$0")/.."
 [ $# -ge 2 ] || { echo "usage: tools/fragility.sh BEST.par SIGMA [N] -- [simulate options]" >&2; exit 2; }
 par=$1 sigma=$2 n=12
@@ -30,11 +31,18 @@ for f in $speeds; do
   awk -v f="$f" -v re="$num" 'BEGIN { exit !(f ~ re && f + 0 > 0) }' ||
     { echo "tools/fragility.sh: SPEEDS: '$f' must be a number > 0" >&2; exit 2; }
 done
+nspeeds=$(echo $speeds | wc -w)
+if [ "$nspeeds" -gt 1 ] || [ "$(echo $speeds)" != 1 ]; then
+  grep -q '^init_qd_[0-9]* ' "$par" ||
+    { echo "tools/fragility.sh: SPEEDS scales init_qd_* lines, and $par has none" >&2; exit 2; }
+fi
 NMS=${NMS:-./build/nmsgait}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 up=0
 times=""
+j=0
+for f in $speeds; do j=$((j + 1)); eval "up_$j=0"; done
 i=0
 while [ "$i" -lt "$n" ]; do
   i=$((i + 1))
@@ -66,7 +74,7 @@ while [ "$i" -lt "$n" ]; do
       { echo "tools/fragility.sh: nmsgait simulate failed on run $i (SPEED $f)" >&2; exit 1; }
     t=$(sed -n 's/.*"sim_time_s":[[:space:]]*\([-0-9.eE+]*\).*/\1/p' "$tmp/run/summary.json")
     if grep -q '"fell":[[:space:]]*false' "$tmp/run/summary.json"; then
-      eval "up_$j=\$((\${up_$j:-0} + 1))"
+      eval "up_$j=\$((up_$j + 1))"
     else
       all=0
     fi
@@ -76,9 +84,9 @@ while [ "$i" -lt "$n" ]; do
   times="$times $row"
 done
 echo "times up (s):$times"
-if [ "$speeds" != 1 ]; then
+if [ "$nspeeds" -gt 1 ] || [ "$(echo $speeds)" != 1 ]; then
   line="" j=0
-  for f in $speeds; do j=$((j + 1)); eval "line=\"\$line \$f: \${up_$j:-0}\""; done
+  for f in $speeds; do j=$((j + 1)); eval "line=\"\$line \$f: \$up_$j\""; done
   echo "stay up from each start (SPEED: copies):$line"
 fi
 echo "sigma $sigma: $up of $n stay up"

@@ -390,9 +390,12 @@ def main():
     args = sys.argv[1:]
     limit_tau = None
     if len(args) == 4 and args[0] == "--limit-tau":
-        limit_tau = float(args[1])
-        if not 0.0 <= limit_tau <= 0.1:
-            sys.exit("gen_model.py: --limit-tau %s is not in [0, 0.1] s" % args[1])
+        try:
+            limit_tau = float(args[1])
+        except ValueError:
+            limit_tau = float("nan")
+        if not 0.0 <= limit_tau <= 0.02:  # (NMS_LIMIT_TAU_MAX_S, src/passive.h)
+            sys.exit("gen_model.py: --limit-tau %s is not a time in [0, 0.02] s" % args[1])
         args = args[2:]
     if len(args) != 2:
         sys.exit("usage: gen_model.py [--limit-tau S] ANATOMY_DIR OUT.xml")

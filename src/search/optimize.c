@@ -354,6 +354,7 @@ static int get_run(nms_rbuf *b, run_t *r, unsigned ver, char *why, size_t cap) {
   o->seed = nms_rbuf_u64(b);
   o->sigma0 = nms_rbuf_f64(b);
   get_walk(b, &o->walk, ver);
+  o->walk.pad_after_twin_every_start = o->walk.pad_after_ic_update_off = 0;
   nms_rbuf_str(b, o->model_path, sizeof o->model_path);
   nms_rbuf_str(b, o->params_path, sizeof o->params_path);
   if (b->layout) {
@@ -1107,6 +1108,8 @@ int nms_optimize(const nms_model *m, const nms_params *start, const nms_optimize
     return -1;
   }
   r->opt = *o;
+  /* (the padding travels in the checkpoint's copy of the struct: always 0 there) */
+  r->opt.walk.pad_after_twin_every_start = r->opt.walk.pad_after_ic_update_off = 0;
   r->opt.sigma0 = sigma0;
   r->opt.objective = NULL;
   r->opt.objective_user = NULL;
@@ -1131,6 +1134,14 @@ int nms_optimize(const nms_model *m, const nms_params *start, const nms_optimize
   if (o->walk.ic_update_off != 0 && o->walk.ic_update_off != 1) {
     nms_error_set(err, NMS_ERR_INPUT, "optimize: the initial-condition update's switch is %d, "
                   "neither 0 nor 1", (int)o->walk.ic_update_off);
+    run_free(r);
+    return -1;
+  }
+  /* the starts scale the initial speeds: kept at a start file's without any, they stay one */
+  if (o->walk.ic_update_off && o->walk.starts > 1 && !start->has_init) {
+    nms_error_set(err, NMS_ERR_INPUT, "optimize: --ic-update off with %d starts needs a start "
+                  "file with an initial state (init_* lines): without one every start is the "
+                  "same, at rest", o->walk.starts);
     run_free(r);
     return -1;
   }
