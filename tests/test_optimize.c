@@ -328,18 +328,27 @@ static void test_kill_resume(void **st) {
 /* The initial state of every candidate of generation g >= 1 is the mid state of the best
  * candidate of the generation before when it walked, else the one before (threads = 1, so
  * the calls come in candidate order). */
+/* a CMA-ES run of gens generations on one thread in tmpdir/name, every call recorded in cfg
+ * (the initial-condition update on or off) */
+static void run_recorded(const char *name, int gens, int ic_update_off, cheap_cfg *cfg,
+                         nms_params *start, nms_optimize_options *o, char *d, size_t cap,
+                         nms_optimize_result *r) {
+  start_params(start);
+  memset(cfg, 0, sizeof *cfg);
+  cfg->record = 1;
+  dir(d, cap, name);
+  options(o, NMS_ALG_CMAES, gens, 1, cfg);
+  o->walk.ic_update_off = ic_update_off;
+  run_ok(start, o, d, r);
+}
+
 static void test_initial_condition_update(void **st) {
   nms_params start;
-  start_params(&start);
   static cheap_cfg cfg;
-  memset(&cfg, 0, sizeof cfg);
-  cfg.record = 1;
   char d[128];
-  dir(d, sizeof d, "icu");
   nms_optimize_options o;
   nms_optimize_result r;
-  options(&o, NMS_ALG_CMAES, 30, 1, &cfg);
-  run_ok(&start, &o, d, &r);
+  run_recorded("icu", 30, 0, &cfg, &start, &o, d, sizeof d, &r);
   int L = r.population;
   assert_int_equal(cfg.ncall, 30 * L);
   int has = 0, updates = 0, walked_gens = 0;
@@ -382,17 +391,11 @@ static void test_initial_condition_update(void **st) {
 static void test_initial_condition_fixed(void **st) {
   (void)st;
   nms_params start;
-  start_params(&start);
   static cheap_cfg cfg;
-  memset(&cfg, 0, sizeof cfg);
-  cfg.record = 1;
   char d[128];
-  dir(d, sizeof d, "icfix");
   nms_optimize_options o;
   nms_optimize_result r;
-  options(&o, NMS_ALG_CMAES, 20, 1, &cfg);
-  o.walk.ic_update_off = 1;
-  run_ok(&start, &o, d, &r);
+  run_recorded("icfix", 20, 1, &cfg, &start, &o, d, sizeof d, &r);
   nms_optimize_options ses = o;
   ses.walk.ic_update_off = 0; /* (the run's own, stored, is what a resume goes on with) */
   resume_ok(d, 30, &ses, &r);

@@ -31,8 +31,9 @@ for f in $speeds; do
   awk -v f="$f" -v re="$num" 'BEGIN { exit !(f ~ re && f + 0 > 0) }' ||
     { echo "tools/fragility.sh: SPEEDS: '$f' must be a number > 0" >&2; exit 2; }
 done
-nspeeds=$(echo $speeds | wc -w)
-if [ "$nspeeds" -gt 1 ] || [ "$(echo $speeds)" != 1 ]; then
+several=1                                # (starts other than the set's own alone)
+[ "$(echo $speeds)" = 1 ] && several=0
+if [ "$several" = 1 ]; then
   grep -q '^init_qd_[0-9]* ' "$par" ||
     { echo "tools/fragility.sh: SPEEDS scales init_qd_* lines, and $par has none" >&2; exit 2; }
 fi
@@ -84,7 +85,7 @@ while [ "$i" -lt "$n" ]; do
   times="$times $row"
 done
 echo "times up (s):$times"
-if [ "$nspeeds" -gt 1 ] || [ "$(echo $speeds)" != 1 ]; then
+if [ "$several" = 1 ]; then
   line="" j=0
   for f in $speeds; do j=$((j + 1)); eval "line=\"\$line \$f: \$up_$j\""; done
   echo "stay up from each start (SPEED: copies):$line"
