@@ -325,9 +325,6 @@ static void test_kill_resume(void **st) {
   }
 }
 
-/* The initial state of every candidate of generation g >= 1 is the mid state of the best
- * candidate of the generation before when it walked, else the one before (threads = 1, so
- * the calls come in candidate order). */
 /* a CMA-ES run of gens generations on one thread in tmpdir/name, every call recorded in cfg
  * (the initial-condition update on or off) */
 static void run_recorded(const char *name, int gens, int ic_update_off, cheap_cfg *cfg,
@@ -342,6 +339,9 @@ static void run_recorded(const char *name, int gens, int ic_update_off, cheap_cf
   run_ok(start, o, d, r);
 }
 
+/* The initial state of every candidate of generation g >= 1 is the mid state of the best
+ * candidate of the generation before when it walked, else the one before (threads = 1, so
+ * the calls come in candidate order). */
 static void test_initial_condition_update(void **st) {
   nms_params start;
   static cheap_cfg cfg;
